@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.18)
+project(des VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DES_WERROR "Treat compiler warnings as errors" OFF)
+option(DES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DES_BUILD_TESTS "Build the test suite" ON)
+option(DES_BUILD_TOOLS "Build the des command" ON)
+option(DES_BUILD_BENCH "Build the benchmark generators" ON)
+
+add_library(des_warnings INTERFACE)
+target_compile_options(des_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${DES_WERROR}>:-Werror>)
+if(DES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # Boost.Graph is header-only
+
+include(GNUInstallDirs)
+add_subdirectory(libdes)
+add_subdirectory(libabstraction)
+if(DES_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(DES_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DES_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+# The CMake package that user projects consume with find_package(des).
+include(CMakePackageConfigHelpers)
+install(EXPORT desTargets NAMESPACE des:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/des)
+configure_package_config_file(cmake/desConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/desConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/des)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/desConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/desConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/desConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/des)

@@ -1,0 +1,1 @@
+# The continuous side (polar abstraction, interface layer, simulation) lands here.

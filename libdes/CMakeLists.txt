@@ -1,0 +1,13 @@
+file(GLOB DES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(des ${DES_SOURCES})
+add_library(des::des ALIAS des)
+target_include_directories(des PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Boost::boost
+                          PRIVATE $<BUILD_INTERFACE:des_warnings>)
+set_target_properties(des PROPERTIES POSITION_INDEPENDENT_CODE ON)
+install(TARGETS des EXPORT desTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/des DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

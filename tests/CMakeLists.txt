@@ -1,0 +1,20 @@
+include(Catch)
+add_library(des_catch_main OBJECT catch_main.cpp)
+target_link_libraries(des_catch_main PUBLIC Catch2::Catch2)
+
+# One executable per test file keeps rebuilds small and failures easy to place.
+function(des_add_test_dir dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(source ${sources})
+    get_filename_component(stem ${source} NAME_WE)
+    set(target ${dir}_${stem})
+    add_executable(${target} ${source} $<TARGET_OBJECTS:des_catch_main>)
+    target_link_libraries(${target} PRIVATE ${ARGN} Catch2::Catch2 des_warnings)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE
+      DES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DES_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME ${target} COMMAND ${target})
+  endforeach()
+endfunction()
+
+des_add_test_dir(des des::des)
