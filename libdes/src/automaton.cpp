@@ -32,6 +32,12 @@ std::string Automaton::state_label(StateId state) const {
   return state_names_.empty() ? std::to_string(state) : state_names_[state];
 }
 
+void Automaton::set_state_names(std::vector<std::string> names) {
+  if (!names.empty() && names.size() != num_states_)
+    throw ModelError("automaton '" + name_ + "': one name per state expected");
+  state_names_ = std::move(names);
+}
+
 bool Automaton::is_deterministic() const {
   if (initial_.size() > 1) return false;
   for (StateId s = 0; s < num_states_; ++s) {

@@ -73,6 +73,8 @@ class Automaton {
   /// The state's name, or its id in decimal for anonymous states.
   std::string state_label(StateId state) const;
   void drop_state_names() { state_names_.clear(); }
+  /// One name per state, or empty for anonymous states.
+  void set_state_names(std::vector<std::string> names);
 
   /// At most one initial state and at most one target per (state, event).
   bool is_deterministic() const;

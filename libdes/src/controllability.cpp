@@ -1,0 +1,34 @@
+#include "des/controllability.h"
+
+#include "product_explorer.h"
+#include "des/synchronous_product.h"
+
+namespace des {
+
+Verdict is_controllable(const std::vector<const Automaton*>& plants, const Automaton& supervisor,
+                        const ControllabilityOptions& options) {
+  std::vector<const Automaton*> components(plants);
+  components.push_back(&supervisor);
+  for (const Automaton* c : components) require_deterministic(*c, "the controllability check");
+  detail::ExplorerOptions explore;
+  explore.max_states = options.max_states;
+  explore.record_parents = true;
+  explore.stop_at_first_bad = true;
+  detail::ProductExplorer explorer(components, plants.size(),
+                                   options.alphabet ? *options.alphabet : union_alphabet(components),
+                                   explore);
+  explorer.run();
+  Verdict verdict;
+  if (explorer.bad_list().empty()) return verdict;
+  const auto [state, event] = explorer.bad_list().front();
+  verdict.holds = false;
+  for (EventId e : explorer.path_to(state))
+    verdict.witness.push_back(explorer.alphabet()[e].name);
+  const std::string& name = explorer.alphabet()[event].name;
+  verdict.witness.push_back(name);
+  verdict.explanation = "after the string before it, the plant can execute the uncontrollable event '" +
+                        name + "' but the supervisor disables it";
+  return verdict;
+}
+
+}  // namespace des

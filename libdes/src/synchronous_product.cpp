@@ -1,0 +1,51 @@
+#include "des/synchronous_product.h"
+
+#include "des/error.h"
+#include "product_explorer.h"
+
+namespace des {
+
+Alphabet union_alphabet(const std::vector<const Automaton*>& components) {
+  Alphabet result;
+  std::vector<const Automaton*> declared_by;  // who fixed each event's control
+  for (const Automaton* component : components) {
+    for (const Event& event : component->alphabet()) {
+      const EventId id = result.add(Event{event.name});
+      if (id >= declared_by.size()) declared_by.resize(id + 1, nullptr);
+      Event& merged = result[id];
+      if (!event.observable) merged.observable = false;
+      if (event.control == Control::unspecified) continue;
+      if (merged.control == Control::unspecified) {
+        merged.control = event.control;
+        declared_by[id] = component;
+      } else if (merged.control != event.control) {
+        auto word = [](Control c) {
+          return c == Control::controllable ? "controllable" : "uncontrollable";
+        };
+        throw ModelError("event '" + event.name + "' is " + word(merged.control) + " in '" +
+                         declared_by[id]->name() + "' but " + word(event.control) + " in '" +
+                         component->name() + "'");
+      }
+    }
+  }
+  return result;
+}
+
+Automaton synchronous_product(const std::vector<const Automaton*>& components,
+                              const ProductOptions& options) {
+  detail::ExplorerOptions explore;
+  explore.max_states = options.max_states;
+  detail::ProductExplorer explorer(components, components.size(), union_alphabet(components),
+                                   explore);
+  explorer.run();
+  std::string name;
+  for (const Automaton* c : components) name += (name.empty() ? "" : "||") + c->name();
+  return explorer.take_automaton(std::move(name), nullptr, options.naming);
+}
+
+Automaton synchronous_product(const Automaton& a, const Automaton& b,
+                              const ProductOptions& options) {
+  return synchronous_product(std::vector<const Automaton*>{&a, &b}, options);
+}
+
+}  // namespace des
