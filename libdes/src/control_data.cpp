@@ -1,46 +1,65 @@
 #include "des/control_data.h"
 
 #include <algorithm>
-#include <unordered_set>
+#include <map>
 
 #include "des/error.h"
 
 namespace des {
 
-ControlData control_data(const Automaton& plant, const Automaton& supervisor) {
-  require_deterministic(plant, "condat");
+ControlData control_data(const std::vector<const Automaton*>& plants, const Automaton& supervisor) {
+  for (const Automaton* p : plants) require_deterministic(*p, "condat");
   require_deterministic(supervisor, "condat");
   const Alphabet& sup_events = supervisor.alphabet();
-  // Plant event id of each supervisor event (kNoEvent: the plant self-loops it).
-  std::vector<EventId> to_plant(sup_events.size());
-  for (EventId e = 0; e < sup_events.size(); ++e) to_plant[e] = plant.alphabet().find(sup_events[e].name);
+  const std::size_t k = plants.size();
+  // to_plant[c][e]: component c's id of supervisor event e (kNoEvent: c self-loops it).
+  std::vector<std::vector<EventId>> to_plant(k, std::vector<EventId>(sup_events.size()));
+  for (std::size_t c = 0; c < k; ++c)
+    for (EventId e = 0; e < sup_events.size(); ++e)
+      to_plant[c][e] = plants[c]->alphabet().find(sup_events[e].name);
+  // Controllable supervisor events that some plant component has: candidates to disable.
+  std::vector<EventId> candidates;
+  for (EventId e = 0; e < sup_events.size(); ++e) {
+    bool in_plant = false;
+    for (std::size_t c = 0; c < k; ++c) in_plant |= to_plant[c][e] != Alphabet::kNoEvent;
+    if (in_plant && sup_events[e].controllable()) candidates.push_back(e);
+  }
 
   ControlData data;
   data.disabled.resize(supervisor.num_states());
-  if (supervisor.initial_states().empty() || plant.initial_states().empty()) return data;
-  std::unordered_set<std::uint64_t> seen;
-  auto key = [](StateId s, StateId p) { return (std::uint64_t{s} << 32) | p; };
-  std::vector<std::pair<StateId, StateId>> stack{{supervisor.initial_state(), plant.initial_state()}};
-  seen.insert(key(stack.back().first, stack.back().second));
-  while (!stack.empty()) {
-    const auto [s, p] = stack.back();
-    stack.pop_back();
-    for (const Transition& t : plant.transitions_from(p)) {
-      const EventId e = sup_events.find(plant.alphabet()[t.event].name);
-      if (e != Alphabet::kNoEvent && sup_events[e].controllable() &&
-          supervisor.successor(s, e) == kNoState)
-        data.disabled[s].push_back(e);
-    }
-    for (const Transition& t : supervisor.transitions_from(s)) {
-      StateId next_plant = p;
-      if (to_plant[t.event] != Alphabet::kNoEvent) {
-        next_plant = plant.successor(p, to_plant[t.event]);
-        if (next_plant == kNoState)
-          throw ModelError("supervisor '" + supervisor.name() + "' executes '" +
-                           sup_events[t.event].name + "' in state '" + supervisor.state_label(s) +
-                           "' where plant '" + plant.name() + "' cannot");
+  if (supervisor.initial_states().empty()) return data;
+  using Node = std::vector<StateId>;  // supervisor state, then one state per component
+  Node start{supervisor.initial_state()};
+  for (const Automaton* p : plants) {
+    if (p->initial_states().empty()) return data;
+    start.push_back(p->initial_state());
+  }
+  std::map<Node, bool> seen{{start, true}};
+  std::vector<Node> stack{start};
+  auto plant_successor = [&](const Node& node, EventId e, Node& next) {
+    next = node;
+    for (std::size_t c = 0; c < k; ++c)
+      if (to_plant[c][e] != Alphabet::kNoEvent) {
+        next[c + 1] = plants[c]->successor(node[c + 1], to_plant[c][e]);
+        if (next[c + 1] == kNoState) return false;
       }
-      if (seen.insert(key(t.target, next_plant)).second) stack.emplace_back(t.target, next_plant);
+    return true;
+  };
+  Node next;
+  while (!stack.empty()) {
+    const Node node = stack.back();
+    stack.pop_back();
+    const StateId s = node[0];
+    for (EventId e : candidates)
+      if (supervisor.successor(s, e) == kNoState && plant_successor(node, e, next))
+        data.disabled[s].push_back(e);
+    for (const Transition& t : supervisor.transitions_from(s)) {
+      if (!plant_successor(node, t.event, next))
+        throw ModelError("supervisor '" + supervisor.name() + "' executes '" +
+                         sup_events[t.event].name + "' in state '" + supervisor.state_label(s) +
+                         "' where the plant cannot");
+      next[0] = t.target;
+      if (seen.emplace(next, true).second) stack.push_back(next);
     }
   }
   for (auto& events : data.disabled) {

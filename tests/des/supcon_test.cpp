@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "des/control_data.h"
 #include "des/controllability.h"
 #include "des/nonblocking.h"
 #include "des/supcon.h"
@@ -121,4 +122,22 @@ TEST_CASE("nonblocking witness is a shortest string into a blocking state") {
   Verdict v = is_nonblocking(a);
   CHECK_FALSE(v.holds);
   CHECK(v.witness == std::vector<std::string>{"z"});
+}
+
+TEST_CASE("condat of the small factory: a1 off when the buffer is full, a2 when it is empty") {
+  Automaton m1 = machine(1), m2 = machine(2), buf = buffer();
+  SupconOptions options;
+  options.naming = StateNaming::always;
+  Automaton sup = supcon({&m1, &m2}, {&buf}, options).supervisor;
+  ControlData data = control_data({&m1, &m2}, sup);
+  const EventId a1 = sup.alphabet().find("a1"), a2 = sup.alphabet().find("a2");
+  for (StateId s = 0; s < sup.num_states(); ++s) {
+    const std::string& name = sup.state_names()[s];  // "(m1,m2,buffer)"
+    const bool full = name[5] == '1', m2_idle = name[3] == '0';
+    std::vector<EventId> expected;
+    if (full) expected.push_back(a1);  // MACH1 is never working with a full buffer here
+    if (!full && m2_idle) expected.push_back(a2);
+    CAPTURE(name);
+    CHECK(data.disabled[s] == expected);
+  }
 }

@@ -15,10 +15,12 @@ struct ControlData {
   std::vector<std::vector<EventId>> disabled;
 };
 
-/// Control data of `supervisor` against `plant` (deterministic both). The supervisor's
-/// alphabet must contain the plant's; each supervisor state is paired with the plant
-/// state reached by the same string, found by a joint traversal from the initial states.
-/// Throws ModelError when a supervisor string is not a plant string.
-ControlData control_data(const Automaton& plant, const Automaton& supervisor);
+/// Control data of `supervisor` against the synchronous product of `plants`
+/// (deterministic all). Each supervisor state is paired with the plant states reached by
+/// the same strings, found by a joint traversal from the initial states, so the plant is
+/// never composed beyond what the supervisor visits; plant events missing from the
+/// supervisor's alphabet are never disabled. Throws ModelError when a supervisor string
+/// is not a plant string.
+ControlData control_data(const std::vector<const Automaton*>& plants, const Automaton& supervisor);
 
 }  // namespace des
