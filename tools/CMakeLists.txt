@@ -1,0 +1,6 @@
+find_package(CLI11 2.1 REQUIRED)
+file(GLOB DES_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/des/*.cpp)
+add_executable(des_cli ${DES_TOOL_SOURCES})
+set_target_properties(des_cli PROPERTIES OUTPUT_NAME des RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(des_cli PRIVATE des::des CLI11::CLI11 des_warnings)
+install(TARGETS des_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,83 @@
+// des check: controllable, nonblocking, nonconflicting, equivalent. Prints one JSON
+// line (holds, witness, explanation) and exits 0 when the property holds, 1 otherwise.
+
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "des/controllability.h"
+#include "des/language.h"
+#include "des/nonblocking.h"
+
+namespace des::cli {
+
+namespace {
+
+struct CheckArgs {
+  std::vector<std::string> plants, inputs, controllable;
+  std::string supervisor;
+  std::size_t max_states = 0;
+};
+
+int report(const std::string& property, const Verdict& verdict) {
+  nlohmann::json line = {{"property", property}, {"holds", verdict.holds}};
+  if (!verdict.holds) {
+    line["witness"] = verdict.witness;
+    line["explanation"] = verdict.explanation;
+    std::cerr << "des: " << property << ": does not hold: " << verdict.explanation << '\n';
+  }
+  std::cout << line.dump() << '\n';
+  return verdict.holds ? kSuccess : kPropertyFails;
+}
+
+}  // namespace
+
+Subcommand add_check(CLI::App& parent) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* app = parent.add_subcommand("check", "Check a property; exit 0 if it holds, 1 if not");
+  app->require_subcommand(1);
+
+  CLI::App* controllable = app->add_subcommand(
+      "controllable", "Is L(supervisor) controllable with respect to the composed plant?");
+  controllable->add_option("--plant", args->plants, "Plant components")->required()->check(CLI::ExistingFile);
+  controllable->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(CLI::ExistingFile);
+  controllable->add_option("--controllable", args->controllable,
+                           "Exactly these events are controllable (comma-separated)")
+      ->delimiter(',');
+  controllable->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+
+  CLI::App* nonblocking = app->add_subcommand("nonblocking", "Can every reachable state reach a marked one?");
+  nonblocking->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(CLI::ExistingFile);
+
+  CLI::App* nonconflicting = app->add_subcommand("nonconflicting", "Is the product of the inputs nonblocking?");
+  nonconflicting->add_option("inputs", args->inputs, "Automata")->required()->check(CLI::ExistingFile);
+  nonconflicting->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+
+  CLI::App* equivalent = app->add_subcommand("equivalent", "Equal closed and marked languages?");
+  equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(CLI::ExistingFile);
+  equivalent->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+
+  return {app, [=] {
+            if (controllable->parsed()) {
+              std::vector<Automaton> plants = read_automata(args->plants);
+              const Automaton supervisor = read_automata({args->supervisor}).front();
+              std::vector<const Automaton*> all = pointers(plants);
+              all.push_back(&supervisor);
+              Alphabet alphabet = union_alphabet(all);
+              if (!args->controllable.empty()) set_controllable(alphabet, args->controllable);
+              ControllabilityOptions options;
+              options.max_states = args->max_states;
+              options.alphabet = &alphabet;
+              return report("controllable", is_controllable(pointers(plants), supervisor, options));
+            }
+            const std::vector<Automaton> inputs = read_automata(args->inputs);
+            if (nonblocking->parsed()) return report("nonblocking", is_nonblocking(inputs.front()));
+            if (nonconflicting->parsed())
+              return report("nonconflicting", is_nonconflicting(pointers(inputs), args->max_states));
+            LanguageOptions options;
+            options.max_states = args->max_states;
+            return report("equivalent", languages_equal(inputs[0], inputs[1], options));
+          }};
+}
+
+}  // namespace des::cli

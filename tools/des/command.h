@@ -1,0 +1,74 @@
+#pragma once
+// What every subcommand shares: exit codes, guarded execution, reading inputs, writing
+// outputs atomically, and the small parsing helpers of the option values.
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "des/automaton.h"
+#include "des/automaton_json.h"
+#include "des/synchronous_product.h"
+
+namespace des::cli {
+
+/// Exit codes, documented in docs/cli.md.
+enum ExitCode : int {
+  kSuccess = 0,          // done, or the checked property holds
+  kPropertyFails = 1,    // des check / des verify: the property does not hold
+  kInputError = 2,       // usage error, unreadable or invalid input, impossible request
+  kResourceLimit = 3,    // --max-states (or another bound) was reached
+};
+
+using Runner = std::function<int()>;
+
+/// A subcommand registers its options on `parent` and returns what runs it.
+struct Subcommand {
+  CLI::App* app;
+  Runner run;
+};
+
+Subcommand add_synth(CLI::App& parent);
+Subcommand add_compose(CLI::App& parent);
+Subcommand add_check(CLI::App& parent);
+Subcommand add_minimize(CLI::App& parent);
+Subcommand add_project(CLI::App& parent);
+Subcommand add_convert(CLI::App& parent);
+Subcommand add_condat(CLI::App& parent);
+Subcommand add_info(CLI::App& parent);
+
+/// Runs `body`, turning library exceptions into a message on stderr and an exit code.
+int guarded(const Runner& body);
+
+std::vector<Automaton> read_automata(const std::vector<std::string>& paths);
+std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
+
+/// Writes to `path` by extension (atomically), or JSON to stdout when `path` is "-".
+void write_result(const std::string& path, const Automaton& automaton,
+                  const JsonWriteOptions& options = {});
+
+/// --names auto|always|never
+StateNaming parse_naming(const std::string& value);
+void add_naming_option(CLI::App& app, std::string& value);
+
+/// Makes exactly `events` controllable; throws InputError naming an unknown event.
+void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events);
+
+/// Peak resident set size of this process so far, in MiB.
+double peak_rss_mib();
+
+class Stopwatch {
+ public:
+  double elapsed_ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+        .count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace des::cli

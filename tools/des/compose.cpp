@@ -1,0 +1,35 @@
+// des compose: synchronous product of automata.
+
+#include <memory>
+
+#include "command.h"
+
+namespace des::cli {
+
+namespace {
+struct ComposeArgs {
+  std::vector<std::string> inputs;
+  std::string output = "-", names = "auto";
+  std::size_t max_states = 0;
+};
+}  // namespace
+
+Subcommand add_compose(CLI::App& parent) {
+  auto args = std::make_shared<ComposeArgs>();
+  CLI::App* app = parent.add_subcommand("compose", "Synchronous product over the union alphabet");
+  app->add_option("inputs", args->inputs, "Automata (.json or .gen)")->required()->check(CLI::ExistingFile);
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+      ->capture_default_str();
+  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+  add_naming_option(*app, args->names);
+  return {app, [args] {
+            const std::vector<Automaton> inputs = read_automata(args->inputs);
+            ProductOptions options;
+            options.max_states = args->max_states;
+            options.naming = parse_naming(args->names);
+            write_result(args->output, synchronous_product(pointers(inputs), options));
+            return kSuccess;
+          }};
+}
+
+}  // namespace des::cli

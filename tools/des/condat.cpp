@@ -1,0 +1,57 @@
+// des condat: the controllable events a supervisor disables in each of its states.
+
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "des/automaton_io.h"
+#include "des/control_data.h"
+
+namespace des::cli {
+
+namespace {
+struct CondatArgs {
+  std::vector<std::string> plants, controllable;
+  std::string supervisor, output = "-";
+};
+}  // namespace
+
+Subcommand add_condat(CLI::App& parent) {
+  auto args = std::make_shared<CondatArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "condat", "Control data: per supervisor state, the controllable events it disables");
+  app->add_option("--plant", args->plants, "Plant components")->required()->check(CLI::ExistingFile);
+  app->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(CLI::ExistingFile);
+  app->add_option("--controllable", args->controllable,
+                  "Exactly these events are controllable (comma-separated)")
+      ->delimiter(',');
+  app->add_option("-o,--output", args->output, "JSON result (- for stdout)")->capture_default_str();
+  return {app, [args] {
+            std::vector<Automaton> plants = read_automata(args->plants);
+            Automaton supervisor = read_automata({args->supervisor}).front();
+            std::vector<const Automaton*> all = pointers(plants);
+            all.push_back(&supervisor);
+            Alphabet alphabet = union_alphabet(all);
+            if (!args->controllable.empty()) set_controllable(alphabet, args->controllable);
+            for (EventId e = 0; e < supervisor.alphabet().size(); ++e)
+              supervisor.alphabet()[e].control =
+                  alphabet[alphabet.find(supervisor.alphabet()[e].name)].control;
+            const ControlData data = control_data(pointers(plants), supervisor);
+            nlohmann::json disabled = nlohmann::json::object();
+            for (StateId s = 0; s < supervisor.num_states(); ++s) {
+              if (data.disabled[s].empty()) continue;
+              nlohmann::json events = nlohmann::json::array();
+              for (EventId e : data.disabled[s]) events.push_back(supervisor.alphabet()[e].name);
+              disabled[supervisor.state_label(s)] = std::move(events);
+            }
+            const nlohmann::json result = {{"supervisor", supervisor.name()}, {"disabled", disabled}};
+            if (args->output == "-")
+              std::cout << result.dump(1) << '\n';
+            else
+              write_file_atomically(args->output,
+                                    [&](std::ostream& out) { out << result.dump(1) << '\n'; });
+            return kSuccess;
+          }};
+}
+
+}  // namespace des::cli

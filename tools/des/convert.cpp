@@ -1,0 +1,30 @@
+// des convert: between JSON, libFAUDES .gen and Graphviz DOT, chosen by extension.
+
+#include <memory>
+
+#include "command.h"
+
+namespace des::cli {
+
+namespace {
+struct ConvertArgs {
+  std::string input, output;
+  bool compact = false;
+};
+}  // namespace
+
+Subcommand add_convert(CLI::App& parent) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* app = parent.add_subcommand("convert", "Convert IN to OUT by extension (.json, .gen, .dot)");
+  app->add_option("input", args->input, "Input (.json or .gen)")->required()->check(CLI::ExistingFile);
+  app->add_option("output", args->output, "Output (.json, .gen, .dot)")->required();
+  app->add_flag("--compact", args->compact, "JSON: integer state ids instead of names");
+  return {app, [args] {
+            JsonWriteOptions options;
+            options.state_names = !args->compact;
+            write_result(args->output, read_automata({args->input}).front(), options);
+            return kSuccess;
+          }};
+}
+
+}  // namespace des::cli

@@ -1,0 +1,47 @@
+// des info: sizes and properties of an automaton.
+
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "des/trim.h"
+
+namespace des::cli {
+
+namespace {
+struct InfoArgs {
+  std::string input;
+  bool json = false;
+};
+}  // namespace
+
+Subcommand add_info(CLI::App& parent) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* app = parent.add_subcommand("info", "States, transitions, marked states, events, determinism");
+  app->add_option("input", args->input, "Automaton (.json or .gen)")->required()->check(CLI::ExistingFile);
+  app->add_flag("--json", args->json, "One JSON object on stdout");
+  return {app, [args] {
+            const Automaton a = read_automata({args->input}).front();
+            std::size_t controllable = 0, accessible = 0;
+            for (const Event& e : a.alphabet()) controllable += e.controllable();
+            for (std::uint8_t r : accessible_states(a)) accessible += r;
+            const nlohmann::json info = {{"name", a.name()},
+                                         {"states", a.num_states()},
+                                         {"transitions", a.num_transitions()},
+                                         {"initial", a.initial_states().size()},
+                                         {"marked", a.num_marked()},
+                                         {"events", a.alphabet().size()},
+                                         {"controllable_events", controllable},
+                                         {"accessible_states", accessible},
+                                         {"deterministic", a.is_deterministic()}};
+            if (args->json) {
+              std::cout << info.dump() << '\n';
+            } else {
+              for (const auto& [key, value] : info.items())
+                std::cout << key << ": " << (value.is_string() ? value.get<std::string>() : value.dump()) << '\n';
+            }
+            return kSuccess;
+          }};
+}
+
+}  // namespace des::cli

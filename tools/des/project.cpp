@@ -1,0 +1,33 @@
+// des project: natural projection onto kept events, determinized.
+
+#include <memory>
+
+#include "command.h"
+#include "des/projection.h"
+
+namespace des::cli {
+
+namespace {
+struct ProjectArgs {
+  std::string input, output = "-";
+  std::vector<std::string> keep;
+  std::size_t max_states = 0;
+};
+}  // namespace
+
+Subcommand add_project(CLI::App& parent) {
+  auto args = std::make_shared<ProjectArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "project", "Natural projection onto the kept events (subset construction)");
+  app->add_option("input", args->input, "Automaton")->required()->check(CLI::ExistingFile);
+  app->add_option("--keep", args->keep, "Events to keep (comma-separated)")->required()->delimiter(',');
+  app->add_option("-o,--output", args->output, "Result file (- for stdout)")->capture_default_str();
+  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many subsets");
+  return {app, [args] {
+            const Automaton input = read_automata({args->input}).front();
+            write_result(args->output, project(input, args->keep, args->max_states));
+            return kSuccess;
+          }};
+}
+
+}  // namespace des::cli

@@ -1,0 +1,169 @@
+// des synth: supervisor synthesis from plant and specification files or a problem file.
+
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "command.h"
+#include "des/automaton_io.h"
+#include "des/control_data.h"
+#include "des/dot_format.h"
+#include "des/error.h"
+#include "des/minimize.h"
+#include "des/supcon.h"
+#include "des/synthesis_problem.h"
+
+namespace des::cli {
+
+namespace {
+
+struct SynthArgs {
+  std::string problem;
+  std::vector<std::string> plants, specs, controllable;
+  std::string output, dot, names = "auto";
+  bool stats = false, closed = false, minimize = false;
+  std::size_t max_states = 0;
+};
+
+StateId find_state(const Automaton& a, const std::string& name) {
+  if (a.has_state_names()) {
+    for (StateId s = 0; s < a.num_states(); ++s)
+      if (a.state_names()[s] == name) return s;
+  } else if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos) {
+    const unsigned long id = std::stoul(name);
+    if (id < a.num_states()) return static_cast<StateId>(id);
+  }
+  return kNoState;
+}
+
+std::vector<ForbiddenStates> resolve_forbidden(const SynthArgs& args,
+                                               const std::vector<ForbiddenPattern>& patterns,
+                                               const std::vector<Automaton>& plants) {
+  std::vector<ForbiddenStates> resolved;
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    const std::string place = "/forbidden/" + std::to_string(i);
+    ForbiddenStates pattern;
+    for (const auto& [component, state] : patterns[i].component_states) {
+      std::size_t found = plants.size();
+      for (std::size_t c = 0; c < plants.size(); ++c)
+        if (plants[c].name() == component) {
+          if (found != plants.size())
+            throw InputError(args.problem, place, "two plant components are named '" + component + "'");
+          found = c;
+        }
+      if (found == plants.size())
+        throw InputError(args.problem, place + "/" + component, "no plant component is named '" + component + "'");
+      const StateId id = find_state(plants[found], state);
+      if (id == kNoState)
+        throw InputError(args.problem, place + "/" + component,
+                         "plant '" + component + "' has no state '" + state + "'");
+      pattern.emplace_back(found, id);
+    }
+    resolved.push_back(std::move(pattern));
+  }
+  return resolved;
+}
+
+int run_synth(const SynthArgs& args) {
+  const Stopwatch clock;
+  std::vector<Automaton> plants, specs;
+  std::optional<std::vector<std::string>> controllable;
+  std::vector<ForbiddenPattern> forbidden;
+  bool closed = args.closed, minimize_result = args.minimize;
+  std::size_t max_states = args.max_states;
+  if (!args.problem.empty()) {
+    SynthesisProblem problem = read_synthesis_problem_file(args.problem);
+    plants = std::move(problem.plants);
+    specs = std::move(problem.specs);
+    controllable = std::move(problem.controllable);
+    forbidden = std::move(problem.forbidden);
+    closed |= problem.closed;
+    minimize_result |= problem.minimize;
+    if (max_states == 0) max_states = problem.max_states;
+  }
+  for (Automaton& a : read_automata(args.plants)) plants.push_back(std::move(a));
+  for (Automaton& a : read_automata(args.specs)) specs.push_back(std::move(a));
+  if (plants.empty())
+    throw InputError("des synth", "", "no plant: give --plant FILE... or a problem file");
+  if (!args.controllable.empty()) controllable = args.controllable;
+
+  const std::vector<const Automaton*> plant_ptrs = pointers(plants), spec_ptrs = pointers(specs);
+  std::vector<const Automaton*> all(plant_ptrs);
+  all.insert(all.end(), spec_ptrs.begin(), spec_ptrs.end());
+  Alphabet alphabet = union_alphabet(all);
+  if (controllable) set_controllable(alphabet, *controllable);
+
+  SupconOptions options;
+  options.prefix_closed = closed;
+  options.max_states = max_states;
+  options.naming = parse_naming(args.names);
+  options.alphabet = &alphabet;
+  options.forbidden = resolve_forbidden(args, forbidden, plants);
+  SupconResult result = supcon(plant_ptrs, spec_ptrs, options);
+  Automaton supervisor = std::move(result.supervisor);
+  if (minimize_result && supervisor.num_states() > 0) {
+    std::string name = supervisor.name();
+    supervisor = minimize(supervisor);
+    supervisor.set_name(std::move(name));
+  }
+  if (supervisor.num_states() == 0)
+    std::cerr << "des: warning: the supervisor is empty: no controllable, nonblocking behaviour "
+                 "satisfies the specification\n";
+
+  if (!args.output.empty()) write_result(args.output, supervisor);
+  if (!args.dot.empty()) {
+    // Plant events the inputs declare controllable are what condat may report disabled.
+    std::vector<Automaton> controlled_plants(plants);
+    for (Automaton& p : controlled_plants)
+      for (EventId e = 0; e < p.alphabet().size(); ++e)
+        p.alphabet()[e].control = alphabet[alphabet.find(p.alphabet()[e].name)].control;
+    const ControlData data = control_data(pointers(controlled_plants), supervisor);
+    DotOptions dot;
+    dot.disabled = &data.disabled;
+    write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, supervisor, dot); });
+  }
+  if (args.stats) {
+    const ProductSize plant_size = product_size(plant_ptrs, max_states);
+    nlohmann::json stats = {{"plant_states", plant_size.states},
+                            {"plant_transitions", plant_size.transitions},
+                            {"product_states", result.stats.product_states},
+                            {"product_transitions", result.stats.product_transitions},
+                            {"bad_states", result.stats.bad_states},
+                            {"states", supervisor.num_states()},
+                            {"transitions", supervisor.num_transitions()},
+                            {"marked", supervisor.num_marked()},
+                            {"rounds", result.stats.rounds},
+                            {"time_ms", clock.elapsed_ms()},
+                            {"peak_rss_mib", peak_rss_mib()}};
+    std::cout << stats.dump() << '\n';
+  } else if (args.output.empty()) {
+    write_result("-", supervisor);
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+Subcommand add_synth(CLI::App& parent) {
+  auto args = std::make_shared<SynthArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "synth", "Supremal controllable and nonblocking supervisor (Wonham & Ramadge)");
+  app->add_option("problem", args->problem, "Synthesis problem file (.json)")->check(CLI::ExistingFile);
+  app->add_option("--plant", args->plants, "Plant components (.json or .gen), composed")
+      ->check(CLI::ExistingFile);
+  app->add_option("--spec", args->specs, "Specification components (.json or .gen), composed")
+      ->check(CLI::ExistingFile);
+  app->add_option("--controllable", args->controllable,
+                  "Exactly these events are controllable (comma-separated)")
+      ->delimiter(',');
+  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot)");
+  app->add_option("--dot", args->dot, "Also write the supervisor as Graphviz DOT, with disabled events");
+  app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
+  app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");
+  app->add_flag("--minimize", args->minimize, "Write the minimal automaton of the supervisor");
+  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many product states");
+  add_naming_option(*app, args->names);
+  return {app, [args] { return run_synth(*args); }};
+}
+
+}  // namespace des::cli
