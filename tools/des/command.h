@@ -8,8 +8,10 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "des/automaton.h"
+#include "des/atomic_write.h"
 #include "des/automaton_json.h"
 #include "des/synchronous_product.h"
 

@@ -1,0 +1,154 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "des/automaton.h"
+#include "des/automaton_io.h"
+#include "des/error.h"
+
+using namespace des;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh directory per test case, removed afterwards.
+struct ScratchDir {
+  fs::path path;
+  explicit ScratchDir(const std::string& tag)
+      : path(fs::temp_directory_path() /
+             ("des_io_test_" + std::to_string(::getpid()) + "_" + tag)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& entry : fs::directory_iterator(path)) out.push_back(entry.path().filename().string());
+    return out;
+  }
+};
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Automaton machine() {
+  AutomatonBuilder b("M1");
+  Event start{"start"};
+  start.control = Control::controllable;
+  Event finish{"finish"};
+  finish.control = Control::uncontrollable;
+  EventId s = b.add_event(start), f = b.add_event(finish);
+  StateId idle = b.add_state("idle"), busy = b.add_state("busy");
+  b.add_initial(idle);
+  b.set_marked(idle);
+  b.add_transition(idle, s, busy);
+  b.add_transition(busy, f, idle);
+  return std::move(b).build();
+}
+
+void require_equal(const Automaton& a, const Automaton& b) {
+  REQUIRE(a.name() == b.name());
+  REQUIRE(a.alphabet().size() == b.alphabet().size());
+  for (EventId e = 0; e < a.alphabet().size(); ++e) {
+    CHECK(a.alphabet()[e].name == b.alphabet()[e].name);
+    CHECK(a.alphabet()[e].control == b.alphabet()[e].control);
+    CHECK(a.alphabet()[e].observable == b.alphabet()[e].observable);
+  }
+  CHECK(a.state_names() == b.state_names());
+  CHECK(a.initial_states() == b.initial_states());
+  CHECK(a.marked() == b.marked());
+  CHECK(a.offsets() == b.offsets());
+  CHECK(a.transitions() == b.transitions());
+}
+
+}  // namespace
+
+TEST_CASE("files are read and written by extension") {
+  ScratchDir dir("ext");
+  const Automaton m = machine();
+  write_automaton_file(dir / "m.json", m);
+  CHECK(contents(dir / "m.json").front() == '{');
+  require_equal(read_automaton_file(dir / "m.json"), m);
+  write_automaton_file(dir / "m.gen", m);
+  CHECK_THAT(contents(dir / "m.gen"), Catch::Contains("<Generator"));
+  require_equal(read_automaton_file(dir / "m.gen"), m);
+  write_automaton_file(dir / "m.dot", m);
+  CHECK_THAT(contents(dir / "m.dot"), Catch::StartsWith("digraph"));
+  // Compact JSON on request.
+  write_automaton_file(dir / "c.json", m, JsonWriteOptions{false});
+  CHECK_FALSE(read_automaton_file(dir / "c.json").has_state_names());
+  CHECK(automaton_file_format("a/b.json") == AutomatonFileFormat::json);
+  CHECK(automaton_file_format("b.gen") == AutomatonFileFormat::gen);
+  CHECK(automaton_file_format("b.dot") == AutomatonFileFormat::dot);
+  CHECK(automaton_file_format("b.json.txt") == AutomatonFileFormat::unknown);
+  CHECK(automaton_file_format("json") == AutomatonFileFormat::unknown);
+}
+
+TEST_CASE("unknown extensions and unreadable formats are input errors") {
+  ScratchDir dir("unknown");
+  CHECK_THROWS_AS(read_automaton_file(dir / "m.txt"), InputError);
+  CHECK_THROWS_AS(read_automaton_file(dir / "m.dot"), InputError);
+  CHECK_THROWS_AS(write_automaton_file(dir / "m.txt", machine()), InputError);
+  CHECK(dir.entries().empty());
+  try {
+    read_automaton_file(dir / "absent.json");
+    FAIL("no InputError");
+  } catch (const InputError& e) {
+    CHECK(e.file() == dir / "absent.json");
+  }
+}
+
+TEST_CASE("a failed write leaves no file and no temporary behind") {
+  ScratchDir dir("atomic");
+  // A directory that does not exist.
+  const std::string missing = dir / "no/such/dir/m.json";
+  CHECK_THROWS_AS(write_automaton_file(missing, machine()), InputError);
+  CHECK_FALSE(fs::exists(missing));
+  CHECK(dir.entries().empty());
+
+  // The writer itself fails part-way (a name JSON cannot carry): the previous file stays
+  // as it was and nothing else appears.
+  write_automaton_file(dir / "m.json", machine());
+  const std::string before = contents(dir / "m.json");
+  AutomatonBuilder b("bad");
+  b.add_event({"ok"});
+  b.add_state("\xff");
+  const Automaton bad = std::move(b).build();
+  CHECK_THROWS_AS(write_automaton_file(dir / "m.json", bad), ModelError);
+  CHECK(contents(dir / "m.json") == before);
+  CHECK(dir.entries() == std::vector<std::string>{"m.json"});
+
+  // Writing onto a directory cannot replace it.
+  fs::create_directory(dir / "d.json");
+  CHECK_THROWS_AS(write_automaton_file(dir / "d.json", machine()), InputError);
+  CHECK(fs::is_directory(dir / "d.json"));
+  std::vector<std::string> entries = dir.entries();
+  std::sort(entries.begin(), entries.end());
+  CHECK(entries == std::vector<std::string>{"d.json", "m.json"});
+}
+
+TEST_CASE("a successful write replaces the previous file") {
+  ScratchDir dir("replace");
+  write_automaton_file(dir / "m.json", machine());
+  AutomatonBuilder b("other");
+  b.add_states(3);
+  const Automaton other = std::move(b).build();
+  write_automaton_file(dir / "m.json", other);
+  require_equal(read_automaton_file(dir / "m.json"), other);
+  CHECK(dir.entries() == std::vector<std::string>{"m.json"});
+}
