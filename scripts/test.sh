@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test twice: a Release build with
-# warnings as errors, then a build under AddressSanitizer and UndefinedBehaviorSanitizer.
+# warnings as errors (plus a user project built against the installed package), then a
+# build under AddressSanitizer and UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+scripts/test_package.sh
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDES_WERROR=ON \
       -DDES_SANITIZE=ON -DDES_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "command.h"
+#include "des/strongly_connected.h"
 #include "des/trim.h"
 
 namespace des::cli {
@@ -17,7 +18,7 @@ struct InfoArgs {
 
 Subcommand add_info(CLI::App& parent) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* app = parent.add_subcommand("info", "States, transitions, marked states, events, determinism");
+  CLI::App* app = parent.add_subcommand("info", "States, transitions, marked states, events, determinism, components");
   app->add_option("input", args->input, "Automaton (.json or .gen)")->required()->check(CLI::ExistingFile);
   app->add_flag("--json", args->json, "One JSON object on stdout");
   return {app, [args] {
@@ -25,7 +26,7 @@ Subcommand add_info(CLI::App& parent) {
             std::size_t controllable = 0, accessible = 0;
             for (const Event& e : a.alphabet()) controllable += e.controllable();
             for (std::uint8_t r : accessible_states(a)) accessible += r;
-            const nlohmann::json info = {{"name", a.name()},
+            const nlohmann::ordered_json info = {{"name", a.name()},
                                          {"states", a.num_states()},
                                          {"transitions", a.num_transitions()},
                                          {"initial", a.initial_states().size()},
@@ -33,7 +34,9 @@ Subcommand add_info(CLI::App& parent) {
                                          {"events", a.alphabet().size()},
                                          {"controllable_events", controllable},
                                          {"accessible_states", accessible},
-                                         {"deterministic", a.is_deterministic()}};
+                                         {"deterministic", a.is_deterministic()},
+                                         {"strongly_connected_components",
+                                          strongly_connected_components(a).count}};
             if (args->json) {
               std::cout << info.dump() << '\n';
             } else {

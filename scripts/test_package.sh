@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Release build into a scratch prefix and builds tests/package against it
+# with find_package(des), then checks the consumer's small-factory supervisor size.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD_DIR:-build}
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/des-package.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+cmake -S tests/package -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake --build "$scratch/consumer" >/dev/null
+got=$("$scratch/consumer/consumer" specs/des/small_factory/problem.json)
+if [ "$got" != "12 25" ]; then
+  echo "package test: expected '12 25' (states transitions), got '$got'" >&2
+  exit 1
+fi
+echo "package test: find_package(des) consumer built and ran (small factory: $got)"
