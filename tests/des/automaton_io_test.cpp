@@ -12,11 +12,14 @@
 #include "des/automaton.h"
 #include "des/automaton_io.h"
 #include "des/error.h"
+#include "automaton_equality.h"
 
 using namespace des;
 namespace fs = std::filesystem;
 
 namespace {
+
+using des::test::require_equal;
 
 // A fresh directory per test case, removed afterwards.
 struct ScratchDir {
@@ -59,21 +62,6 @@ Automaton machine() {
   b.add_transition(idle, s, busy);
   b.add_transition(busy, f, idle);
   return std::move(b).build();
-}
-
-void require_equal(const Automaton& a, const Automaton& b) {
-  REQUIRE(a.name() == b.name());
-  REQUIRE(a.alphabet().size() == b.alphabet().size());
-  for (EventId e = 0; e < a.alphabet().size(); ++e) {
-    CHECK(a.alphabet()[e].name == b.alphabet()[e].name);
-    CHECK(a.alphabet()[e].control == b.alphabet()[e].control);
-    CHECK(a.alphabet()[e].observable == b.alphabet()[e].observable);
-  }
-  CHECK(a.state_names() == b.state_names());
-  CHECK(a.initial_states() == b.initial_states());
-  CHECK(a.marked() == b.marked());
-  CHECK(a.offsets() == b.offsets());
-  CHECK(a.transitions() == b.transitions());
 }
 
 }  // namespace

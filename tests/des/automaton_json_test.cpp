@@ -12,10 +12,13 @@
 #include "des/automaton.h"
 #include "des/automaton_json.h"
 #include "des/error.h"
+#include "automaton_equality.h"
 
 using namespace des;
 
 namespace {
+
+using des::test::require_equal;
 
 Automaton parse(const std::string& text) {
   std::istringstream in(text);
@@ -26,23 +29,6 @@ std::string write(const Automaton& a, bool state_names = true) {
   std::ostringstream out;
   write_automaton_json(out, a, JsonWriteOptions{state_names});
   return out.str();
-}
-
-// Field-by-field equality; `with_names` = false ignores state names.
-void require_equal(const Automaton& a, const Automaton& b, bool with_names = true) {
-  REQUIRE(a.name() == b.name());
-  REQUIRE(a.alphabet().size() == b.alphabet().size());
-  for (EventId e = 0; e < a.alphabet().size(); ++e) {
-    CHECK(a.alphabet()[e].name == b.alphabet()[e].name);
-    CHECK(a.alphabet()[e].control == b.alphabet()[e].control);
-    CHECK(a.alphabet()[e].observable == b.alphabet()[e].observable);
-  }
-  REQUIRE(a.num_states() == b.num_states());
-  if (with_names) CHECK(a.state_names() == b.state_names());
-  CHECK(a.initial_states() == b.initial_states());
-  CHECK(a.marked() == b.marked());
-  CHECK(a.offsets() == b.offsets());
-  CHECK(a.transitions() == b.transitions());
 }
 
 // Expects an InputError on t.json at `place` whose reason contains `reason`.
