@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
-# The main job: builds the toolkit and synthesises the supervisor of Wonham's small
-# factory, writing it as JSON and DOT (and a PNG when Graphviz is present) into out/.
+# The main job: builds the toolkit and runs the paper's flight test end to end
+# (certify the partition, abstract it, synthesise the supervisor, simulate the closed
+# loop with and without smoothing, export JSON/DOT/CSV and draw the figures) into
+# out/paper_flight_test/, then the small-factory synthesis into out/small_factory/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-mkdir -p out
 des=build/bin/des
-$des synth specs/des/small_factory/problem.json -o out/small_factory_supervisor.json \
-     --dot out/small_factory_supervisor.dot --stats
-$des info out/small_factory_supervisor.json
-if command -v dot >/dev/null; then
-  dot -Tpng out/small_factory_supervisor.dot -o out/small_factory_supervisor.png
-  echo "wrote out/small_factory_supervisor.{json,dot,png}"
-fi
+$des run specs/uav/paper_flight_test.json --out out/paper_flight_test
+echo "wrote out/paper_flight_test/ (summary.json, supervisor.json/.dot, run.csv, *.png)" >&2
+mkdir -p out/small_factory
+$des synth specs/des/small_factory/problem.json -o out/small_factory/supervisor.json \
+     --dot out/small_factory/supervisor.dot --stats

@@ -2,9 +2,11 @@ include(Catch)
 add_library(des_catch_main OBJECT catch_main.cpp)
 target_link_libraries(des_catch_main PUBLIC Catch2::Catch2)
 
-# One executable per test file keeps rebuilds small and failures easy to place.
+# One executable per test file keeps rebuilds small and failures easy to place. The
+# targets made are listed in ${dir}_TEST_TARGETS.
 function(des_add_test_dir dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  set(targets)
   foreach(source ${sources})
     get_filename_component(stem ${source} NAME_WE)
     set(target ${dir}_${stem})
@@ -14,7 +16,19 @@ function(des_add_test_dir dir)
     target_compile_definitions(${target} PRIVATE
       DES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DES_BINARY_DIR="${PROJECT_BINARY_DIR}")
     add_test(NAME ${target} COMMAND ${target})
+    list(APPEND targets ${target})
   endforeach()
+  set(${dir}_TEST_TARGETS ${targets} PARENT_SCOPE)
 endfunction()
 
 des_add_test_dir(des des::des)
+des_add_test_dir(abstraction des::abstraction)
+
+# Tests of the des command run the built binary, so they are built after it.
+if(TARGET des_cli)
+  des_add_test_dir(cli nlohmann_json::nlohmann_json)
+  foreach(target ${cli_TEST_TARGETS})
+    target_compile_definitions(${target} PRIVATE DES_COMMAND="$<TARGET_FILE:des_cli>")
+    add_dependencies(${target} des_cli)
+  endforeach()
+endif()

@@ -2,5 +2,10 @@ find_package(CLI11 2.1 REQUIRED)
 file(GLOB DES_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/des/*.cpp)
 add_executable(des_cli ${DES_TOOL_SOURCES})
 set_target_properties(des_cli PROPERTIES OUTPUT_NAME des RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(des_cli PRIVATE des::des CLI11::CLI11 des_warnings)
+target_link_libraries(des_cli PRIVATE des::des des::abstraction CLI11::CLI11 des_warnings)
+# des run looks for its plotting script in the source tree, then where it is installed.
+target_compile_definitions(des_cli PRIVATE
+  DES_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/python/plot_formation.py"
+  DES_INSTALLED_PLOT_SCRIPT="${CMAKE_INSTALL_FULL_DATADIR}/des/plot_formation.py")
 install(TARGETS des_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/python/plot_formation.py DESTINATION ${CMAKE_INSTALL_DATADIR}/des)

@@ -1,13 +1,16 @@
 #include "product_explorer.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 
 #include "des/error.h"
-#include "des/trim.h"
 
 namespace des::detail {
 
 namespace {
+
+constexpr std::uint64_t kEmptySlot = ~std::uint64_t{0};  // no state has id kNoState
 
 unsigned bits_for(StateId num_states) {
   unsigned bits = 1;
@@ -25,22 +28,21 @@ TransitionRange event_range(const Automaton& a, StateId state, EventId event) {
   return {first, last};
 }
 
-/// Calls visit(choice) for every combination picking one transition from each range,
-/// an odometer so that nondeterministic components cost only where they branch.
-template <typename Visit>
-void for_each_choice(const TransitionRange* ranges, std::size_t count,
-                     std::vector<const Transition*>& choice, Visit&& visit) {
-  choice.resize(count);
-  for (std::size_t i = 0; i < count; ++i) choice[i] = ranges[i].first;
-  while (true) {
-    visit(choice);
-    std::size_t i = 0;
-    while (i < count && ++choice[i] == ranges[i].last) choice[i] = ranges[i].first, ++i;
-    if (i == count) return;
-  }
-}
-
 }  // namespace
+
+void advise_huge_pages(void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kPage = 4096, kHugePage = std::uintptr_t{2} << 20;
+  const auto first = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+  const auto last = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
+  // Only advice: where the kernel declines, the pages are merely small.
+  if (last >= first + kHugePage)
+    ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
                                  std::size_t num_plants, Alphabet alphabet,
@@ -82,46 +84,70 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
       participants_[g].push_back(static_cast<std::uint32_t>(c));
     }
   }
-  uncontrollable_.resize(num_events);
+  event_words_ = std::max<std::size_t>(1, (num_events + 63) / 64);
+  auto set_bit = [](std::uint64_t* bits, EventId g) {
+    bits[g / 64] |= std::uint64_t{1} << (g % 64);
+  };
+  uncontrollable_.assign(event_words_, 0);
+  participating_.assign(event_words_, 0);
   for (EventId g = 0; g < num_events; ++g) {
-    uncontrollable_[g] = alphabet_[g].controllable() ? 0 : 1;
-    const bool plant_has = !participants_[g].empty() && participants_[g].front() < num_plants_;
-    if (uncontrollable_[g] && !plant_has && !participants_[g].empty())
-      spec_private_uncontrollable_.push_back(g);
+    if (!alphabet_[g].controllable()) set_bit(uncontrollable_.data(), g);
+    if (!participants_[g].empty()) set_bit(participating_.data(), g);
   }
+  allows_.resize(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const Automaton& a = *components_[c];
+    std::vector<std::uint64_t> outside(event_words_, ~std::uint64_t{0});
+    for (EventId g : global_event_[c]) outside[g / 64] &= ~(std::uint64_t{1} << (g % 64));
+    std::vector<std::uint64_t>& allows = allows_[c];
+    allows.resize(std::size_t{a.num_states()} * event_words_);
+    for (StateId q = 0; q < a.num_states(); ++q) {
+      std::uint64_t* bits = &allows[std::size_t{q} * event_words_];
+      std::copy(outside.begin(), outside.end(), bits);
+      for (const Transition& t : a.transitions_from(q)) set_bit(bits, global_event_[c][t.event]);
+    }
+  }
+  for (std::size_t c = 0; c < num_plants_ && c < k; ++c)
+    for (EventId le = 0; le < global_event_[c].size(); ++le) {
+      const EventId g = global_event_[c][le];
+      const auto& parts = participants_[g];
+      if (!alphabet_[g].controllable() && parts.front() == c && parts.back() >= num_plants_)
+        blame_order_.push_back(g);
+    }
+  for (EventId g = 0; g < num_events; ++g)
+    if (!alphabet_[g].controllable() && !participants_[g].empty() &&
+        participants_[g].front() >= num_plants_)
+      blame_order_.push_back(g);
+  participant_begin_.assign(1, 0);
+  for (EventId g = 0; g < num_events; ++g) {
+    for (std::uint32_t c : participants_[g])
+      participant_.push_back({c, local_event_[c][g], word_[c], shift_[c], mask_[c]});
+    participant_begin_.push_back(static_cast<std::uint32_t>(participant_.size()));
+  }
+  ranges_.resize(k);
+  choice_.resize(k);
+  plant_allows_.resize(event_words_);
+  spec_allows_.resize(event_words_);
   local_.resize(k);
   current_key_.resize(words_);
   target_key_.resize(words_);
-  table_.assign(1024, kNoState);
+  exact_tags_ = words_ == 1 && used <= 32;
+  table_.assign(1024, kEmptySlot);
   table_mask_ = table_.size() - 1;
-}
-
-void ProductExplorer::set_local(std::uint64_t* key, std::size_t c, StateId local) const {
-  key[word_[c]] = (key[word_[c]] & ~mask_[c]) | (std::uint64_t{local} << shift_[c]);
-}
-
-StateId ProductExplorer::local_state(StateId state, std::size_t c) const {
-  return static_cast<StateId>((keys_[state * words_ + word_[c]] & mask_[c]) >> shift_[c]);
-}
-
-std::uint64_t ProductExplorer::hash(const std::uint64_t* key) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (std::size_t w = 0; w < words_; ++w) {
-    std::uint64_t x = key[w] + h;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    h = x ^ (x >> 31);
-  }
-  return h;
 }
 
 void ProductExplorer::grow_table() {
-  table_.assign(table_.size() * 2, kNoState);
-  table_mask_ = table_.size() - 1;
+  const std::size_t size = table_.size() * 2;
+  std::vector<std::uint64_t>().swap(table_);  // rebuilt from keys_: free the old one first
+  reserve_huge(table_, size);
+  table_.assign(size, kEmptySlot);
+  table_mask_ = size - 1;
   for (StateId id = 0; id < num_states_; ++id) {
-    std::uint64_t slot = hash(&keys_[std::size_t{id} * words_]) & table_mask_;
-    while (table_[slot] != kNoState) slot = (slot + 1) & table_mask_;
-    table_[slot] = id;
+    const std::uint64_t* key = &keys_[std::size_t{id} * words_];
+    const std::uint64_t h = hash(key);
+    std::uint64_t slot = h & table_mask_;
+    while (table_[slot] != kEmptySlot) slot = (slot + 1) & table_mask_;
+    table_[slot] = tag(key, h) | id;
   }
 }
 
@@ -139,19 +165,27 @@ bool ProductExplorer::forbidden(const std::uint64_t* key) const {
 }
 
 StateId ProductExplorer::intern(const std::uint64_t* key, StateId parent, EventId event) {
-  std::uint64_t slot = hash(key) & table_mask_;
-  while (true) {
-    const StateId id = table_[slot];
-    if (id == kNoState) break;
-    if (std::equal(key, key + words_, &keys_[std::size_t{id} * words_])) return id;
-    slot = (slot + 1) & table_mask_;
+  const std::uint64_t h = hash(key);
+  const std::uint64_t key_tag = tag(key, h);
+  std::uint64_t slot = h & table_mask_;
+  for (;; slot = (slot + 1) & table_mask_) {
+    const std::uint64_t entry = table_[slot];
+    if (entry == kEmptySlot) break;
+    if ((entry & kTagMask) != key_tag) continue;
+    const auto id = static_cast<StateId>(entry);
+    if (exact_tags_) return id;
+    const std::uint64_t* stored = &keys_[std::size_t{id} * words_];
+    std::size_t w = 0;
+    while (w < words_ && stored[w] == key[w]) ++w;
+    if (w == words_) return id;
   }
   if (options_.max_states != 0 && num_states_ >= options_.max_states)
     throw ResourceLimit("the product exceeds --max-states " +
                         std::to_string(options_.max_states));
   if (num_states_ == kNoState - 1) throw ResourceLimit("the product exceeds 2^32 states");
   const StateId id = num_states_++;
-  table_[slot] = id;
+  table_[slot] = key_tag | id;
+  make_room(keys_, words_);
   keys_.insert(keys_.end(), key, key + words_);
   bool all_marked = true;
   for (std::size_t c = 0; c < components_.size() && all_marked; ++c)
@@ -168,95 +202,83 @@ StateId ProductExplorer::intern(const std::uint64_t* key, StateId parent, EventI
     parent_.push_back(parent);
     parent_event_.push_back(event);
   }
-  if (std::size_t{num_states_} * 2 > table_.size()) grow_table();
+  // A load of at most 3/4 keeps probe sequences short; tags make long ones cheap.
+  if (std::size_t{num_states_} * 4 > table_.size() * 3) grow_table();
   return id;
 }
 
-void ProductExplorer::expand(StateId state) {
-  const std::size_t k = components_.size();
-  std::copy_n(&keys_[std::size_t{state} * words_], words_, current_key_.data());
-  for (std::size_t c = 0; c < k; ++c) local_[c] = local_state(state, c);
-  enabled_.clear();
-  ranges_.clear();
-  EventId blocked_uncontrollable = Alphabet::kNoEvent;
+EventId ProductExplorer::bad_event(const std::uint64_t* plant_allows,
+                                   const std::uint64_t* spec_allows) const {
+  for (EventId g : blame_order_) {
+    const std::uint64_t bit = std::uint64_t{1} << (g % 64);
+    if ((plant_allows[g / 64] & bit) && !(spec_allows[g / 64] & bit)) return g;
+  }
+  return Alphabet::kNoEvent;
+}
 
-  // Pass 1: which events are enabled, and is the state bad? Each event is examined by
-  // its first participant (plants come first), only where that one enables it.
-  for (std::size_t c = 0; c < k && blocked_uncontrollable == Alphabet::kNoEvent; ++c) {
-    const auto row = components_[c]->transitions_from(local_[c]);
-    for (const Transition* it = row.first; it != row.last;) {
-      const EventId local_event = it->event;
-      const Transition* group_end = it;
-      while (group_end != row.last && group_end->event == local_event) ++group_end;
-      const EventId g = global_event_[c][local_event];
-      const auto& parts = participants_[g];
-      if (parts.front() == c) {
-        const auto first_range = static_cast<std::uint32_t>(ranges_.size());
-        ranges_.push_back({it, group_end});
-        std::size_t blocker = k;
-        for (std::size_t i = 1; i < parts.size(); ++i) {
-          const std::size_t p = parts[i];
-          const TransitionRange r = event_range(*components_[p], local_[p], local_event_[p][g]);
-          if (r.empty()) {
-            blocker = p;
-            break;
-          }
-          ranges_.push_back(r);
-        }
-        if (blocker == k) {
-          enabled_.push_back({g, first_range});
-        } else {
-          ranges_.resize(first_range);
-          if (uncontrollable_[g] && c < num_plants_ && blocker >= num_plants_) {
-            blocked_uncontrollable = g;
-            break;
-          }
-        }
-      }
-      it = group_end;
-    }
+void ProductExplorer::expand(StateId state) {
+  const std::size_t k = components_.size(), words = event_words_;
+  std::copy_n(&keys_[std::size_t{state} * words_], words_, current_key_.data());
+  std::fill(plant_allows_.begin(), plant_allows_.end(), ~std::uint64_t{0});
+  std::fill(spec_allows_.begin(), spec_allows_.end(), ~std::uint64_t{0});
+  for (std::size_t c = 0; c < k; ++c) {
+    const std::uint64_t part = current_key_[word_[c]];
+    local_[c] = static_cast<StateId>((part & mask_[c]) >> shift_[c]);
+    const std::uint64_t* allows = &allows_[c][std::size_t{local_[c]} * words];
+    std::uint64_t* into = c < num_plants_ ? plant_allows_.data() : spec_allows_.data();
+    for (std::size_t w = 0; w < words; ++w) into[w] &= allows[w];
   }
-  for (EventId g : spec_private_uncontrollable_) {
-    if (blocked_uncontrollable != Alphabet::kNoEvent) break;
-    for (std::uint32_t p : participants_[g])
-      if (event_range(*components_[p], local_[p], local_event_[p][g]).empty()) {
-        blocked_uncontrollable = g;
-        break;
-      }
-  }
-  if (blocked_uncontrollable != Alphabet::kNoEvent) {
-    if (!bad_[state]) {
+
+  // An uncontrollable event the plant allows and the specification does not.
+  for (std::size_t w = 0; w < words; ++w)
+    if (plant_allows_[w] & ~spec_allows_[w] & uncontrollable_[w]) {
       bad_[state] = 1;
-      bad_list_.emplace_back(state, blocked_uncontrollable);
-    }
-    if (options_.stop_at_first_bad) {
-      stopped_ = true;
+      bad_list_.emplace_back(state, bad_event(plant_allows_.data(), spec_allows_.data()));
+      if (options_.stop_at_first_bad) stopped_ = true;
       return;
     }
-    if (!options_.expand_bad_states) return;
-  }
 
-  // Pass 2: successors, in (event, target) order within this state's row.
-  std::sort(enabled_.begin(), enabled_.end(),
-            [](const EnabledEvent& a, const EnabledEvent& b) { return a.event < b.event; });
-  std::vector<const Transition*> choice;
-  for (const EnabledEvent& e : enabled_) {
-    const auto& parts = participants_[e.event];
-    const TransitionRange* ranges = &ranges_[e.first_range];
-    const std::size_t event_row_start = transitions_.size();
-    for_each_choice(ranges, parts.size(), choice, [&](const std::vector<const Transition*>& pick) {
-      std::copy_n(current_key_.data(), words_, target_key_.data());
-      for (std::size_t i = 0; i < parts.size(); ++i)
-        set_local(target_key_.data(), parts[i], pick[i]->target);
-      const StateId target = intern(target_key_.data(), state, e.event);
-      transitions_.push_back({e.event, target});
-    });
-    if (transitions_.size() - event_row_start > 1) {
-      auto first = transitions_.begin() + static_cast<std::ptrdiff_t>(event_row_start);
-      std::sort(first, transitions_.end(),
-                [](const Transition& a, const Transition& b) { return a.target < b.target; });
-      transitions_.erase(std::unique(first, transitions_.end()), transitions_.end());
+  // Successors in (event, target) order, as the CSR row must be.
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t enabled = plant_allows_[w] & spec_allows_[w] & participating_[w];
+    while (enabled != 0) {
+      const auto g = static_cast<EventId>(w * 64 + static_cast<unsigned>(__builtin_ctzll(enabled)));
+      enabled &= enabled - 1;
+      add_successors(state, g);
     }
+  }
+}
+
+// Every combination of one transition per participant, an odometer over their ranges so
+// that nondeterministic components cost only where they branch.
+void ProductExplorer::add_successors(StateId state, EventId g) {
+  const Participant* parts = participant_.data() + participant_begin_[g];
+  const std::size_t count = participant_begin_[g + 1] - participant_begin_[g];
+  for (std::size_t i = 0; i < count; ++i) {
+    ranges_[i] = event_range(*components_[parts[i].component], local_[parts[i].component],
+                             parts[i].local_event);
+    choice_[i] = ranges_[i].first;
+  }
+  const std::size_t row_start = transitions_.size();
+  while (true) {
+    std::copy_n(current_key_.data(), words_, target_key_.data());
+    for (std::size_t i = 0; i < count; ++i) {
+      const Participant& p = parts[i];
+      target_key_[p.word] =
+          (target_key_[p.word] & ~p.mask) | (std::uint64_t{choice_[i]->target} << p.shift);
+    }
+    const StateId target = intern(target_key_.data(), state, g);
+    make_room(transitions_, 1);
+    transitions_.push_back({g, target});
+    std::size_t i = 0;
+    while (i < count && ++choice_[i] == ranges_[i].last) choice_[i] = ranges_[i].first, ++i;
+    if (i == count) break;
+  }
+  if (transitions_.size() - row_start > 1) {
+    auto first = transitions_.begin() + static_cast<std::ptrdiff_t>(row_start);
+    std::sort(first, transitions_.end(),
+              [](const Transition& a, const Transition& b) { return a.target < b.target; });
+    transitions_.erase(std::unique(first, transitions_.end()), transitions_.end());
   }
 }
 
@@ -279,9 +301,9 @@ void ProductExplorer::run() {
     while (c < k && ++pick[c] == components_[c]->initial_states().size()) pick[c] = 0, ++c;
     if (c == k) break;
   }
-  offsets_.reserve(num_states_ + 1);
   for (StateId s = 0; s < num_states_; ++s) {
-    if (!stopped_ && (!bad_[s] || options_.expand_bad_states)) expand(s);
+    if (!stopped_ && !bad_[s]) expand(s);
+    make_room(offsets_, 1);
     offsets_.push_back(transitions_.size());
   }
   table_.clear();
@@ -307,24 +329,55 @@ std::string ProductExplorer::tuple_name(StateId state) const {
   return name + ')';
 }
 
+// restrict_to without a copy: kept states keep their relative order, so every write
+// lands at or before the position being read.
+void ProductExplorer::keep_only(const std::vector<std::uint8_t>& keep) {
+  std::vector<StateId> renumber;
+  reserve_huge(renumber, num_states_);
+  renumber.assign(num_states_, kNoState);
+  StateId kept = 0;
+  for (StateId s = 0; s < num_states_; ++s)
+    if (keep[s]) renumber[s] = kept++;
+  std::size_t write = 0;
+  std::uint64_t begin = 0;
+  StateId r = 0;
+  for (StateId s = 0; s < num_states_; ++s) {
+    const std::uint64_t end = offsets_[s + 1];
+    if (keep[s]) {
+      for (std::uint64_t i = begin; i < end; ++i) {
+        const Transition t = transitions_[i];
+        if (keep[t.target]) transitions_[write++] = {t.event, renumber[t.target]};
+      }
+      marked_[r] = marked_[s];
+      offsets_[++r] = write;
+    }
+    begin = end;
+  }
+  offsets_.resize(std::size_t{kept} + 1);
+  transitions_.resize(write);
+  marked_.resize(kept);
+  std::vector<StateId> initial;
+  for (StateId s : initial_)
+    if (keep[s]) initial.push_back(renumber[s]);
+  initial_ = std::move(initial);
+  num_states_ = kept;
+}
+
 Automaton ProductExplorer::take_automaton(std::string name,
                                           const std::vector<std::uint8_t>* keep,
                                           StateNaming naming) {
   constexpr std::size_t kNamingLimit = 100000;
-  std::vector<std::uint8_t> all;
-  if (!keep) all.assign(num_states_, 1), keep = &all;
+  const std::size_t kept =
+      keep ? static_cast<std::size_t>(std::count(keep->begin(), keep->end(), 1)) : num_states_;
   std::vector<std::string> names;
-  const auto kept = static_cast<std::size_t>(std::count(keep->begin(), keep->end(), 1));
   if (naming == StateNaming::always || (naming == StateNaming::automatic && kept <= kNamingLimit)) {
     names.reserve(kept);
     for (StateId s = 0; s < num_states_; ++s)
-      if ((*keep)[s]) names.push_back(tuple_name(s));
+      if (!keep || (*keep)[s]) names.push_back(tuple_name(s));
   }
-  Automaton full(std::move(name), alphabet_, num_states_, std::move(offsets_),
-                 std::move(transitions_), initial_, std::move(marked_));
-  Automaton result = (keep == &all) ? std::move(full) : restrict_to(full, *keep);
-  result.set_state_names(std::move(names));
-  return result;
+  if (keep) keep_only(*keep);
+  return Automaton(std::move(name), alphabet_, num_states_, std::move(offsets_),
+                   std::move(transitions_), initial_, std::move(marked_), std::move(names));
 }
 
 }  // namespace des::detail

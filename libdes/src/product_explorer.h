@@ -1,11 +1,18 @@
 #pragma once
 // Breadth-first exploration of the reachable part of a synchronous product of plant and
 // specification components, shared by the product, supcon and the checks. Tuples are
-// bit-packed into 64-bit words and interned in an open-addressing table, so the hot loop
-// touches flat arrays only. States are numbered in discovery (BFS) order, which lets the
-// forward CSR be appended as states are expanded. O(m * k * log d) time.
+// bit-packed into 64-bit words and interned in an open-addressing table whose slots carry
+// a 32-bit tag next to the state id (the tuple itself when it fits), so that a lookup
+// rarely leaves the table. Which events a tuple enables, and whether it is bad, is the
+// AND of one precomputed event bitset per component state. States are numbered in
+// discovery (BFS) order, which lets the forward CSR be appended as states are expanded.
+// O(m * p * log d + n * k * E / 64) time for p participants per event, out-degree d, k
+// components and E events; the bitsets take sum over components of n_c * E / 8 bytes.
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,13 +22,36 @@
 
 namespace des::detail {
 
+/// Advises the kernel to back [data, data + bytes) with transparent huge pages. The big
+/// arrays of an exploration are written once, front to back, and with 4 KiB pages their
+/// page faults cost as much as the exploration itself.
+void advise_huge_pages(void* data, std::size_t bytes);
+
+/// std::vector::reserve into a fresh buffer advised for huge pages before it is touched.
+template <typename T>
+void reserve_huge(std::vector<T>& v, std::size_t capacity) {
+  if (capacity <= v.capacity()) return;
+  std::vector<T> bigger;
+  bigger.reserve(capacity);
+  advise_huge_pages(bigger.data(), capacity * sizeof(T));
+  bigger.insert(bigger.end(), std::make_move_iterator(v.begin()),
+                std::make_move_iterator(v.end()));
+  v.swap(bigger);
+}
+
+/// Makes room for `count` more elements, growing geometrically through reserve_huge.
+template <typename T>
+void make_room(std::vector<T>& v, std::size_t count) {
+  if (v.capacity() - v.size() < count)
+    reserve_huge(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}));
+}
+
 /// A set of (component, local state) pairs; a tuple matching all of them is forbidden.
 using StatePattern = std::vector<std::pair<std::size_t, StateId>>;
 
 struct ExplorerOptions {
   std::size_t max_states = 0;
   bool record_parents = false;     // BFS tree, for shortest witness strings
-  bool expand_bad_states = false;  // supcon need not look past a bad state
   bool stop_at_first_bad = false;  // a controllability check needs one witness only
   std::vector<StatePattern> forbidden;
 };
@@ -29,7 +59,7 @@ struct ExplorerOptions {
 /// Components [0, num_plants) are plant, the rest specification. A state is bad when an
 /// uncontrollable event that the plant can execute (events private to the
 /// specification count as self-loops of the plant) is blocked by a specification
-/// component, or when it matches a forbidden pattern.
+/// component, or when it matches a forbidden pattern. Bad states are not expanded.
 class ProductExplorer {
  public:
   ProductExplorer(std::vector<const Automaton*> components, std::size_t num_plants,
@@ -51,24 +81,54 @@ class ProductExplorer {
   /// Parent state and event of each state in the BFS tree (kNoState for initial ones).
   std::vector<EventId> path_to(StateId state) const;
 
-  StateId local_state(StateId state, std::size_t component) const;
+  StateId local_state(StateId state, std::size_t component) const {
+    return static_cast<StateId>((keys_[std::size_t{state} * words_ + word_[component]] &
+                                 mask_[component]) >> shift_[component]);
+  }
   std::string tuple_name(StateId state) const;
   /// Moves the explored product out as an automaton restricted to the states with
-  /// keep[s] != 0 (all states when `keep` is null), named by `naming`.
+  /// keep[s] != 0 (all states when `keep` is null), named by `naming`. The explorer is
+  /// spent afterwards.
   Automaton take_automaton(std::string name, const std::vector<std::uint8_t>* keep,
                            StateNaming naming);
 
  private:
-  struct EnabledEvent {
-    EventId event;
-    std::uint32_t first_range;  // into ranges_, one per participant
-  };
   StateId intern(const std::uint64_t* key, StateId parent, EventId event);
   void expand(StateId state);
-  void set_local(std::uint64_t* key, std::size_t component, StateId local) const;
+  void add_successors(StateId state, EventId event);
+  EventId bad_event(const std::uint64_t* plant_allows, const std::uint64_t* spec_allows) const;
+  static constexpr std::uint64_t kTagMask = ~std::uint64_t{0} << 32;  // a slot's tag half
+  // Where a component's local state lives in a tuple, and its id of one global event.
+  struct Participant {
+    std::uint32_t component;
+    EventId local_event;
+    std::uint32_t word, shift;
+    std::uint64_t mask;
+  };
+  // Defined here so that they inline into the hot loops even in position-independent
+  // code, where an out-of-line member could be interposed.
+  void set_local(std::uint64_t* key, std::size_t component, StateId local) const {
+    key[word_[component]] = (key[word_[component]] & ~mask_[component]) |
+                            (std::uint64_t{local} << shift_[component]);
+  }
+  std::uint64_t hash(const std::uint64_t* key) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::size_t w = 0; w < words_; ++w) {  // splitmix64's finaliser per word
+      std::uint64_t x = key[w] + h;
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+      h = x ^ (x >> 31);
+    }
+    return h;
+  }
+  // The slot index takes the low bits of the hash, the tag its high half, so the two are
+  // independent for any table of fewer than 2^32 slots.
+  std::uint64_t tag(const std::uint64_t* key, std::uint64_t hash) const {
+    return exact_tags_ ? key[0] << 32 : hash & kTagMask;
+  }
   bool forbidden(const std::uint64_t* key) const;
-  std::uint64_t hash(const std::uint64_t* key) const;
   void grow_table();
+  void keep_only(const std::vector<std::uint8_t>& keep);
 
   std::vector<const Automaton*> components_;
   std::size_t num_plants_;
@@ -81,13 +141,25 @@ class ProductExplorer {
   std::vector<std::vector<EventId>> local_event_;
   std::vector<std::vector<EventId>> global_event_;  // inverse map per component
   std::vector<std::vector<std::uint32_t>> participants_;  // per global event
-  std::vector<std::uint8_t> uncontrollable_;
-  std::vector<EventId> spec_private_uncontrollable_;
+  // participants_ laid out flat for the successor loop: event g's are
+  // participant_[participant_begin_[g] .. participant_begin_[g + 1]).
+  std::vector<Participant> participant_;
+  std::vector<std::uint32_t> participant_begin_;
+  // Event bitsets of event_words_ words. allows_[c] holds one per local state of c: the
+  // events c has there, plus those outside c's alphabet, which c does not constrain.
+  std::size_t event_words_ = 1;
+  std::vector<std::vector<std::uint64_t>> allows_;
+  std::vector<std::uint64_t> uncontrollable_, participating_;  // the latter: some component has it
+  // Uncontrollable events in the order a bad state is attributed to them: led by a plant
+  // component (component, then local event order), then private to the specification.
+  std::vector<EventId> blame_order_;
 
   StateId num_states_ = 0;
   std::vector<std::uint64_t> keys_;  // words_ per state
-  std::vector<StateId> table_;       // open addressing over state ids
+  // Linear probing; a slot is (tag << 32 | state id), or kEmptySlot.
+  std::vector<std::uint64_t> table_;
   std::uint64_t table_mask_ = 0;
+  bool exact_tags_ = false;  // tuples fit in 32 bits and are their own tags
   std::vector<std::uint64_t> offsets_;
   std::vector<Transition> transitions_;
   std::vector<std::uint8_t> marked_, bad_;
@@ -98,8 +170,9 @@ class ProductExplorer {
   bool stopped_ = false;
   // Scratch space of expand(), kept to avoid allocation per state.
   std::vector<StateId> local_;
-  std::vector<EnabledEvent> enabled_;
+  std::vector<std::uint64_t> plant_allows_, spec_allows_;
   std::vector<TransitionRange> ranges_;
+  std::vector<const Transition*> choice_;
   std::vector<std::uint64_t> current_key_, target_key_;
 };
 

@@ -17,20 +17,26 @@ struct Predecessors {
   std::vector<StateId> entries;
 };
 
+// Counting sort by target. Each count becomes the end of its list and the fill moves it
+// back to the start, so no cursor array is needed; filling from the last source keeps
+// every list in increasing source order.
 Predecessors predecessors(StateId n, const std::vector<std::uint64_t>& offsets,
                           const std::vector<Transition>& transitions, const Alphabet& alphabet) {
   Predecessors pred;
+  detail::reserve_huge(pred.offsets, std::size_t{n} + 1);
   pred.offsets.assign(std::size_t{n} + 1, 0);
-  for (const Transition& t : transitions) ++pred.offsets[t.target + 1];
-  for (std::size_t s = 0; s < n; ++s) pred.offsets[s + 1] += pred.offsets[s];
+  for (const Transition& t : transitions) ++pred.offsets[t.target];
+  std::uint64_t end = 0;
+  for (std::size_t s = 0; s <= n; ++s) end = pred.offsets[s] += end;
+  detail::reserve_huge(pred.entries, transitions.size());
   pred.entries.resize(transitions.size());
-  std::vector<std::uint64_t> cursor(pred.offsets.begin(), pred.offsets.end() - 1);
   std::vector<std::uint8_t> uncontrollable(alphabet.size());
   for (EventId e = 0; e < alphabet.size(); ++e) uncontrollable[e] = !alphabet[e].controllable();
-  for (StateId s = 0; s < n; ++s)
-    for (auto i = offsets[s]; i < offsets[s + 1]; ++i) {
+  for (StateId s = n; s-- > 0;)
+    for (auto i = offsets[s + 1]; i-- > offsets[s];) {
       const Transition& t = transitions[i];
-      pred.entries[cursor[t.target]++] = s | (uncontrollable[t.event] ? kUncontrollableEdge : 0);
+      pred.entries[--pred.offsets[t.target]] =
+          s | (uncontrollable[t.event] ? kUncontrollableEdge : 0);
     }
   return pred;
 }

@@ -44,18 +44,18 @@ Subcommand add_check(CLI::App& parent) {
   controllable->add_option("--controllable", args->controllable,
                            "Exactly these events are controllable (comma-separated)")
       ->delimiter(',');
-  controllable->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+  add_max_states_option(*controllable, args->max_states, "Stop (exit 3) beyond this many states");
 
   CLI::App* nonblocking = app->add_subcommand("nonblocking", "Can every reachable state reach a marked one?");
   nonblocking->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(CLI::ExistingFile);
 
   CLI::App* nonconflicting = app->add_subcommand("nonconflicting", "Is the product of the inputs nonblocking?");
   nonconflicting->add_option("inputs", args->inputs, "Automata")->required()->check(CLI::ExistingFile);
-  nonconflicting->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+  add_max_states_option(*nonconflicting, args->max_states, "Stop (exit 3) beyond this many states");
 
   CLI::App* equivalent = app->add_subcommand("equivalent", "Equal closed and marked languages?");
   equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(CLI::ExistingFile);
-  equivalent->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+  add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
   return {app, [=] {
             if (controllable->parsed()) {

@@ -30,8 +30,17 @@ int guarded(const Runner& body) {
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths) {
   std::vector<Automaton> automata;
   automata.reserve(paths.size());
-  for (const std::string& path : paths) automata.push_back(read_automaton_file(path));
+  for (const std::string& path : paths) {
+    automata.push_back(read_automaton_file(path));
+    warn_if_no_initial_state(automata.back(), path);
+  }
   return automata;
+}
+
+void warn_if_no_initial_state(const Automaton& automaton, const std::string& where) {
+  // Valid input, but every result built from it is empty or vacuous, which is rarely meant.
+  if (automaton.initial_states().empty())
+    std::cerr << "des: warning: " << where << ": no initial state, so its languages are empty\n";
 }
 
 std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
@@ -54,6 +63,10 @@ StateNaming parse_naming(const std::string& value) {
   if (value == "always") return StateNaming::always;
   if (value == "never") return StateNaming::never;
   return StateNaming::automatic;
+}
+
+void add_max_states_option(CLI::App& app, std::size_t& value, const std::string& description) {
+  app.add_option("--max-states", value, description)->check(CLI::NonNegativeNumber);
 }
 
 void add_naming_option(CLI::App& app, std::string& value) {

@@ -41,16 +41,27 @@ Subcommand add_project(CLI::App& parent);
 Subcommand add_convert(CLI::App& parent);
 Subcommand add_condat(CLI::App& parent);
 Subcommand add_info(CLI::App& parent);
+Subcommand add_abstract(CLI::App& parent);
+Subcommand add_simulate(CLI::App& parent);
+Subcommand add_run(CLI::App& parent);
+Subcommand add_bisim(CLI::App& parent);
+Subcommand add_verify(CLI::App& parent);
 
 /// Runs `body`, turning library exceptions into a message on stderr and an exit code.
 int guarded(const Runner& body);
 
+/// Reads each path by extension, warning on stderr about automata without initial state.
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths);
+/// The warning of read_automata, for automata read otherwise; `where` names the source.
+void warn_if_no_initial_state(const Automaton& automaton, const std::string& where);
 std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
 
 /// Writes to `path` by extension (atomically), or JSON to stdout when `path` is "-".
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options = {});
+
+/// --max-states N (0 = no bound), refusing negative numbers, which would wrap around.
+void add_max_states_option(CLI::App& app, std::size_t& value, const std::string& description);
 
 /// --names auto|always|never
 StateNaming parse_naming(const std::string& value);

@@ -20,7 +20,7 @@ Subcommand add_compose(CLI::App& parent) {
   app->add_option("inputs", args->inputs, "Automata (.json or .gen)")->required()->check(CLI::ExistingFile);
   app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
       ->capture_default_str();
-  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many states");
+  add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many states");
   add_naming_option(*app, args->names);
   return {app, [args] {
             const std::vector<Automaton> inputs = read_automata(args->inputs);

@@ -1,8 +1,12 @@
-// des minimize: the minimal automaton of the closed and marked languages.
+// des minimize: the minimal automaton of the closed and marked languages; a
+// nondeterministic input is determinized (subset construction) first. With --bisim, the
+// bisimulation quotient instead.
 
 #include <memory>
 
 #include "command.h"
+#include "des/bisimulation.h"
+#include "des/determinize.h"
 #include "des/minimize.h"
 
 namespace des::cli {
@@ -10,6 +14,8 @@ namespace des::cli {
 namespace {
 struct MinimizeArgs {
   std::string input, output = "-";
+  std::size_t max_states = 0;
+  bool bisim = false;
 };
 }  // namespace
 
@@ -17,11 +23,20 @@ Subcommand add_minimize(CLI::App& parent) {
   auto args = std::make_shared<MinimizeArgs>();
   CLI::App* app = parent.add_subcommand(
       "minimize", "Minimal deterministic automaton (Valmari-Lehtinen), same closed and marked languages");
-  app->add_option("input", args->input, "Deterministic automaton")->required()->check(CLI::ExistingFile);
-  app->add_option("-o,--output", args->output, "Result file (- for stdout)")->capture_default_str();
+  app->add_option("input", args->input, "Automaton (.json or .gen)")->required()->check(CLI::ExistingFile);
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+      ->capture_default_str();
+  add_max_states_option(*app, args->max_states,
+                        "Stop (exit 3) beyond this many subsets when the input is nondeterministic");
+  app->add_flag("--bisim", args->bisim,
+                "Bisimulation quotient instead (Paige-Tarjan): keeps nondeterminism, initial and "
+                "unreachable states");
   return {app, [args] {
             const Automaton input = read_automata({args->input}).front();
-            Automaton result = minimize(input);
+            Automaton result = args->bisim ? bisimulation_quotient(input)
+                               : input.is_deterministic()
+                                   ? minimize(input)
+                                   : minimize(determinize(input, args->max_states));
             result.set_name(input.name());
             write_result(args->output, result);
             return kSuccess;

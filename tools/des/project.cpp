@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "command.h"
+#include "des/error.h"
 #include "des/projection.h"
 
 namespace des::cli {
@@ -19,12 +20,17 @@ Subcommand add_project(CLI::App& parent) {
   auto args = std::make_shared<ProjectArgs>();
   CLI::App* app = parent.add_subcommand(
       "project", "Natural projection onto the kept events (subset construction)");
-  app->add_option("input", args->input, "Automaton")->required()->check(CLI::ExistingFile);
+  app->add_option("input", args->input, "Automaton (.json or .gen)")->required()->check(CLI::ExistingFile);
   app->add_option("--keep", args->keep, "Events to keep (comma-separated)")->required()->delimiter(',');
-  app->add_option("-o,--output", args->output, "Result file (- for stdout)")->capture_default_str();
-  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many subsets");
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+      ->capture_default_str();
+  add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many subsets");
   return {app, [args] {
             const Automaton input = read_automata({args->input}).front();
+            for (const std::string& name : args->keep)
+              if (!input.alphabet().contains(name))
+                throw InputError("--keep", "",
+                                 "event '" + name + "' is not in the alphabet of " + args->input);
             write_result(args->output, project(input, args->keep, args->max_states));
             return kSuccess;
           }};

@@ -73,6 +73,10 @@ int run_synth(const SynthArgs& args) {
   std::size_t max_states = args.max_states;
   if (!args.problem.empty()) {
     SynthesisProblem problem = read_synthesis_problem_file(args.problem);
+    for (std::size_t i = 0; i < problem.plants.size(); ++i)
+      warn_if_no_initial_state(problem.plants[i], args.problem + ": /plant/" + std::to_string(i));
+    for (std::size_t i = 0; i < problem.specs.size(); ++i)
+      warn_if_no_initial_state(problem.specs[i], args.problem + ": /spec/" + std::to_string(i));
     plants = std::move(problem.plants);
     specs = std::move(problem.specs);
     controllable = std::move(problem.controllable);
@@ -161,7 +165,7 @@ Subcommand add_synth(CLI::App& parent) {
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");
   app->add_flag("--minimize", args->minimize, "Write the minimal automaton of the supervisor");
-  app->add_option("--max-states", args->max_states, "Stop (exit 3) beyond this many product states");
+  add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many product states");
   add_naming_option(*app, args->names);
   return {app, [args] { return run_synth(*args); }};
 }

@@ -31,6 +31,11 @@ class Alphabet {
   /// Adds `event`, or returns the id of the event of that name (attributes untouched).
   EventId add(Event event);
   EventId add(const std::string& name) { return add(Event{name}); }
+  /// Room for `count` events, so that adding that many neither rehashes nor reallocates.
+  void reserve(std::size_t count) {
+    events_.reserve(count);
+    index_.reserve(count);
+  }
   /// The id of `name`, or -1 cast to EventId when absent.
   EventId find(const std::string& name) const;
   bool contains(const std::string& name) const { return find(name) != kNoEvent; }

@@ -1,0 +1,18 @@
+#pragma once
+// The machine-readable certification report (`des abstract --report`): per region and
+// label, whether the label is offered, its worst margin and why it fails. O(regions).
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "abstraction/certification.h"
+
+namespace abstraction {
+
+/// {"regions", "labels_available", "labels_failed", "worst_margin" (the least margin of
+/// an available label, m/s), "failures": [{"region", "label", "margin", "reason"}],
+/// "margins": {"R_i_j": {"C0": margin or null, ...}}}. Structurally excluded labels
+/// (Cr- in ring 1) are neither available nor failures; their margin is null.
+nlohmann::ordered_json certification_report(const PolarPartition& partition,
+                                            const Certification& certification);
+
+}  // namespace abstraction

@@ -1,0 +1,26 @@
+#pragma once
+// The control labels of the abstraction: C0 keeps a region invariant, the others make
+// one edge the exit edge (Karimoddini et al., Section III-A).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "abstraction/polar_partition.h"
+
+namespace abstraction {
+
+enum class Label : std::uint8_t { C0, Cr_plus, Cr_minus, Ctheta_plus, Ctheta_minus };
+inline constexpr int kNumLabels = 5;
+inline constexpr std::array<Label, kNumLabels> kLabels = {
+    Label::C0, Label::Cr_plus, Label::Cr_minus, Label::Ctheta_plus, Label::Ctheta_minus};
+
+/// The event and JSON name of each label: "C0", "Cr+", "Cr-", "Ctheta+", "Ctheta-".
+std::string_view label_name(Label label);
+/// The label of that name, or nullopt.
+std::optional<Label> parse_label(std::string_view name);
+/// The edge a label makes the exit edge; nullopt for C0.
+std::optional<Edge> exit_edge(Label label);
+
+}  // namespace abstraction

@@ -1,0 +1,46 @@
+#pragma once
+// The figures of merit of a closed-loop formation run (Karimoddini et al., Section V):
+// when the follower reaches the target ring, how close it ends, how close it comes to
+// the leader, and the largest control step with and without Theorem 3's smoothing.
+// O(samples).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "abstraction/scenario.h"
+#include "abstraction/simulation.h"
+
+namespace abstraction {
+
+struct RunSummary {
+  std::string status;                      // status_name() of the smoothed run
+  std::optional<double> reach_time;        // s: first sample inside the target ring
+  bool formation_kept = false;             // never left the target ring after reaching it
+  double final_distance = 0;               // m: |x| at the last sample
+  double min_leader_distance = 0;          // m: least |x - leader| over the samples
+  bool entered_forbidden = false;          // a sample lay in a forbidden region
+  double max_control_step = 0;             // m/s: largest |u_{k+1} - u_k|, smoothing on
+  double max_control_step_unsmoothed = 0;  // the same run with smoothing off
+  std::size_t ob_events = 0;
+  std::vector<std::string> regions;        // the region of each label switch, in order
+  std::vector<std::string> labels;         // the label of each switch, in order
+};
+
+/// `smoothed` and `unsmoothed` are the same scenario run with smoothing on and off;
+/// `forbidden` has one entry per region (abstraction::forbidden_regions).
+RunSummary summarize_run(const Scenario& scenario, const std::vector<std::uint8_t>& forbidden,
+                         const SimulationResult& smoothed, const SimulationResult& unsmoothed);
+
+/// The largest |u_{k+1} - u_k| between consecutive samples.
+double max_control_step(const SimulationResult& result);
+
+/// The summary.json object: reach_time_s (null when never reached), formation_kept,
+/// final_distance_m, min_leader_distance_m, entered_forbidden, max_control_step,
+/// max_control_step_unsmoothed, ob_events, regions, labels, status.
+nlohmann::ordered_json to_json(const RunSummary& summary);
+
+}  // namespace abstraction

@@ -1,0 +1,78 @@
+#pragma once
+// Formation scenarios: the partition, vertex tables, velocity set, leader and follower of
+// a leader-follower mission (Karimoddini et al., Section V), read from JSON and validated
+// in full before anything is built. O(size of the file + regions).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "abstraction/polar_partition.h"
+#include "abstraction/velocity_bound.h"
+#include "abstraction/vertex_controls.h"
+
+namespace abstraction {
+
+/// The leader's absolute position over time: a straight line at constant velocity, or a
+/// polyline flown at constant speed from its first point, hovering at the last one.
+class LeaderPath {
+ public:
+  static LeaderPath line(const Vec2& start, const Vec2& velocity);
+  /// Throws std::invalid_argument unless there is at least one point and speed > 0.
+  static LeaderPath waypoints(std::vector<Vec2> points, double speed);
+
+  /// O(1) on a line, O(log points) on a polyline. Before t = 0 a polyline is at its
+  /// first point.
+  Vec2 position(double t) const;
+  /// The velocity at t; at a waypoint, that of the leg that starts there.
+  Vec2 velocity(double t) const;
+
+ private:
+  LeaderPath() = default;
+  std::vector<Vec2> points_;      // the line's start, or the waypoints
+  std::vector<double> times_;     // arrival time at each waypoint; empty for a line
+  Vec2 velocity_ = Vec2::Zero();  // the line's velocity
+  double speed_ = 0;
+};
+
+/// Everything a closed-loop run needs. Positions are metres and relative to the
+/// follower's desired position unless said otherwise.
+struct Scenario {
+  std::string name;
+  PolarPartition partition;
+  ControlTables tables;  // the paper's tables at vertex_speed, with the file's overrides
+  VelocityBound bound;
+  double vertex_speed = 0;     // m/s
+  double safety_radius = 0;    // m, about the leader
+  double duration = 0;         // s
+  double transition_time = 0;  // s, Theorem 3's Delta t
+  double sample_rate = 0;      // Hz
+  Vec2 follower_start = Vec2::Zero();
+  Vec2 leader = Vec2::Zero();  // the leader, fixed in the relative frame
+  int target_ring = 0;         // 0-based
+  LeaderPath leader_path;      // absolute leader positions
+};
+
+/// Reads a scenario object. Keys (all others are errors):
+///   required: "Rm" (m, > 0), "nr" (integer >= 2), "ntheta" (integer >= 3),
+///     "vertex_speed" (m/s, > 0), "safety_radius_m" (>= 0), "duration_s" (> 0),
+///     "follower_start" and "leader" ([x, y]), "leader_path":
+///     {"type": "line", "start": [x, y], "velocity": [vx, vy]} or
+///     {"type": "waypoints", "points": [[x, y], ...], "speed": s (> 0)};
+///   optional: "name" (string), "transition_time_s" (>= 0, default 0.5),
+///     "sample_rate_hz" (> 0, default 100), "target_ring" (1-based, default 1),
+///     "velocity_bound" ({"disc": radius} or {"polygon": [[ux, uy], ...]}; default the
+///     disc of radius vertex_speed), "vertex_tables" ([{"region": [i, j] (1-based),
+///     "label": "Cr-", "values": [[ux, uy] x 4]}], each replacing the paper's table of
+///     that region and label).
+/// Throws des::InputError(file, JSON pointer, reason) for unknown keys, wrong types,
+/// non-finite or out-of-range numbers, a follower start beyond the horizon, a vertex
+/// value outside U, a target ring out of range, a leader whose safety disc touches
+/// every region of the target ring (the formation is impossible), unknown label names,
+/// region indices out of range and a region and label given twice.
+Scenario read_scenario(const nlohmann::json& root, const std::string& file);
+/// Parses `path` as JSON (syntax errors as "line L, column C") and reads it.
+Scenario read_scenario_file(const std::string& path);
+
+}  // namespace abstraction

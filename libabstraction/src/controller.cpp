@@ -1,0 +1,116 @@
+// A control policy from a supervisor: attractor ranks toward the marked states of the
+// closed loop plant || supervisor (the controllable-predecessor fixpoint of supervisory
+// control), by one backward worklist over the reverse index, O(states + transitions).
+
+#include "abstraction/controller.h"
+
+#include <array>
+#include <string>
+
+#include "des/error.h"
+#include "des/synchronous_product.h"
+
+namespace abstraction {
+
+namespace {
+
+// Place of each label (indexed by Label) in the tie order C0, Cr-, Ctheta+, Ctheta-, Cr+:
+// among equally short routes, holding beats moving inward, which beats turning, and
+// moving outward comes last.
+constexpr std::array<int, kNumLabels> kTiePlace = {0, 4, 1, 2, 3};
+
+}  // namespace
+
+Controller::Controller(const des::Automaton& plant, const des::Automaton& supervisor) {
+  for (const des::Event& event : supervisor.alphabet())
+    if (!plant.alphabet().contains(event.name))
+      throw des::ModelError("supervisor '" + supervisor.name() + "' uses event '" + event.name +
+                            "' that plant '" + plant.name() + "' lacks");
+  des::require_deterministic(plant, "the controller");
+  des::require_deterministic(supervisor, "the controller");
+  closed_loop_ = des::synchronous_product({&plant, &supervisor});
+
+  const des::Alphabet& events = closed_loop_.alphabet();
+  label_of_event_.resize(events.size());
+  for (des::EventId e = 0; e < events.size(); ++e)
+    if (events[e].controllable()) label_of_event_[e] = parse_label(events[e].name);
+
+  // pending[s]: uncontrollable transitions of s whose target has no rank yet.
+  const des::StateId n = closed_loop_.num_states();
+  std::vector<std::uint32_t> pending(n, 0);
+  std::vector<std::uint8_t> waits(n, 0);
+  for (des::StateId s = 0; s < n; ++s) {
+    for (const des::Transition& t : closed_loop_.transitions_from(s))
+      if (!events[t.event].controllable()) ++pending[s];
+    waits[s] = pending[s] > 0;
+  }
+  ranks_.assign(n, kNoRank);
+  // The queue holds ranked states in nondecreasing rank, so a controllable-only state is
+  // first reached from a successor of least rank, and a waiting state's count runs out
+  // at a successor of greatest rank.
+  std::vector<des::StateId> queue;
+  for (des::StateId s = 0; s < n; ++s)
+    if (closed_loop_.is_marked(s)) {
+      ranks_[s] = 0;
+      queue.push_back(s);
+    }
+  const des::ReverseIndex reverse = des::reverse_index(closed_loop_);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const des::StateId s = queue[head];
+    for (std::uint64_t i = reverse.offsets[s]; i < reverse.offsets[s + 1]; ++i) {
+      const des::StateId p = reverse.sources[i];
+      if (ranks_[p] != kNoRank) continue;
+      // A waiting state's controllable transitions do not count toward its rank.
+      const bool controllable = events[reverse.events[i]].controllable();
+      if (controllable ? waits[p] != 0 : --pending[p] != 0) continue;
+      ranks_[p] = ranks_[s] + 1;
+      queue.push_back(p);
+    }
+  }
+  reset();
+}
+
+void Controller::reset() { state_ = closed_loop_.initial_state(); }
+
+void Controller::observe(std::string_view event) {
+  const std::string name(event);
+  const des::EventId e = closed_loop_.alphabet().find(name);
+  if (e == des::Alphabet::kNoEvent)
+    throw des::ModelError("controller: '" + name + "' is not an event of the closed loop");
+  if (closed_loop_.alphabet()[e].controllable())
+    throw des::ModelError("controller: '" + name +
+                          "' is controllable; the controller issues it through decide()");
+  const des::StateId next =
+      state_ == des::kNoState ? des::kNoState : closed_loop_.successor(state_, e);
+  if (next == des::kNoState)
+    throw des::ModelError("controller: the closed loop does not allow '" + name + "' in state " +
+                          (state_ == des::kNoState ? std::string("(none: the closed loop is empty)")
+                                                   : closed_loop_.state_label(state_)));
+  state_ = next;
+}
+
+std::optional<Label> Controller::decide() {
+  if (state_ == des::kNoState) return std::nullopt;
+  const des::Alphabet& events = closed_loop_.alphabet();
+  const des::Transition* best = nullptr;
+  for (const des::Transition& t : closed_loop_.transitions_from(state_)) {
+    if (!events[t.event].controllable()) return std::nullopt;
+    const std::optional<Label> label = label_of_event_[t.event];
+    if (!label || ranks_[t.target] == kNoRank) continue;
+    if (best == nullptr || ranks_[t.target] < ranks_[best->target] ||
+        (ranks_[t.target] == ranks_[best->target] &&
+         kTiePlace[static_cast<int>(*label)] <
+             kTiePlace[static_cast<int>(*label_of_event_[best->event])]))
+      best = &t;
+  }
+  if (best == nullptr) return std::nullopt;
+  state_ = best->target;
+  return label_of_event_[best->event];
+}
+
+std::optional<std::size_t> Controller::rank() const {
+  if (state_ == des::kNoState || ranks_[state_] == kNoRank) return std::nullopt;
+  return ranks_[state_];
+}
+
+}  // namespace abstraction

@@ -1,0 +1,68 @@
+// Figures of merit of a closed-loop run, from its samples and its switch log.
+
+#include "abstraction/run_summary.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/abstraction_builder.h"
+
+namespace abstraction {
+
+double max_control_step(const SimulationResult& result) {
+  double step = 0;
+  for (std::size_t k = 1; k < result.samples.size(); ++k)
+    step = std::max(step, (result.samples[k].u - result.samples[k - 1].u).norm());
+  return step;
+}
+
+RunSummary summarize_run(const Scenario& scenario, const std::vector<std::uint8_t>& forbidden,
+                         const SimulationResult& smoothed, const SimulationResult& unsmoothed) {
+  const PolarPartition& partition = scenario.partition;
+  RunSummary summary;
+  summary.status = std::string(status_name(smoothed.status));
+  summary.min_leader_distance = std::numeric_limits<double>::infinity();
+  for (const Sample& sample : smoothed.samples) {
+    const bool in_target =
+        sample.region && partition.index(*sample.region).ring == scenario.target_ring;
+    if (in_target && !summary.reach_time) {
+      summary.reach_time = sample.t;
+      summary.formation_kept = true;
+    }
+    if (summary.reach_time && !in_target) summary.formation_kept = false;
+    if (sample.region && forbidden[*sample.region]) summary.entered_forbidden = true;
+    summary.min_leader_distance =
+        std::min(summary.min_leader_distance, (sample.relative - scenario.leader).norm());
+  }
+  if (!smoothed.samples.empty()) summary.final_distance = smoothed.samples.back().relative.norm();
+  summary.max_control_step = max_control_step(smoothed);
+  summary.max_control_step_unsmoothed = max_control_step(unsmoothed);
+  for (const TimedEvent& event : smoothed.events)
+    if (event.event == kObstacleEvent) ++summary.ob_events;
+  for (const LabelSwitch& change : smoothed.switches) {
+    summary.regions.push_back(partition.region_name(change.region));
+    summary.labels.emplace_back(label_name(change.label));
+  }
+  return summary;
+}
+
+nlohmann::ordered_json to_json(const RunSummary& summary) {
+  nlohmann::ordered_json out;
+  out["status"] = summary.status;
+  out["reach_time_s"] = summary.reach_time ? nlohmann::ordered_json(*summary.reach_time)
+                                           : nlohmann::ordered_json(nullptr);
+  out["formation_kept"] = summary.formation_kept;
+  out["final_distance_m"] = summary.final_distance;
+  out["min_leader_distance_m"] = summary.min_leader_distance;
+  out["entered_forbidden"] = summary.entered_forbidden;
+  out["max_control_step"] = summary.max_control_step;
+  out["max_control_step_unsmoothed"] = summary.max_control_step_unsmoothed;
+  out["ob_events"] = summary.ob_events;
+  out["regions"] = summary.regions;
+  out["labels"] = summary.labels;
+  return out;
+}
+
+}  // namespace abstraction

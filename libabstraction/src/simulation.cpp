@@ -1,0 +1,271 @@
+// Closed-loop simulation after Karimoddini et al., Sections III-V: fixed-step RK4 on the
+// relative dynamics x' = u_c(x, t), with each region crossing located by bisection of
+// the sub-step length so that events and switches happen at the crossing time.
+// O(steps + crossings * log2(dt / tolerance)) control evaluations.
+
+#include "abstraction/simulation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/abstraction_builder.h"
+#include "abstraction/detector.h"
+#include "des/error.h"
+
+namespace abstraction {
+
+namespace {
+
+Vec2 rk4(const Actuator& actuator, const Vec2& x, double t, double h) {
+  const Vec2 k1 = actuator.control(x, t);
+  const Vec2 k2 = actuator.control(x + 0.5 * h * k1, t + 0.5 * h);
+  const Vec2 k3 = actuator.control(x + 0.5 * h * k2, t + 0.5 * h);
+  const Vec2 k4 = actuator.control(x + h * k3, t + h);
+  return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+class Run {
+ public:
+  Run(const Scenario& scenario, Controller& controller, const SimulationOptions& options)
+      : scenario_(scenario),
+        controller_(controller),
+        options_(options),
+        detector_(scenario.partition,
+                  obstacle_regions(scenario.partition,
+                                   forbidden_regions(scenario.partition, scenario.leader,
+                                                     scenario.safety_radius))),
+        actuator_(scenario.partition, scenario.tables,
+                  {options.transition_time, options.smoothing}) {}
+
+  SimulationResult run() {
+    controller_.reset();
+    if (!controller_.rank()) {
+      const des::Automaton& loop = controller_.closed_loop();
+      stop(SimulationStatus::no_rank_at_start, 0, "",
+           loop.num_states() == 0
+               ? "the supervisor is empty: no state of the closed loop survives"
+               : "the closed loop's initial state " + loop.state_label(controller_.state()) +
+                     " has no rank: the supervisor cannot force the formation from it");
+      return std::move(result_);
+    }
+    Vec2 x = scenario_.follower_start;
+    if (!enter(detector_.locate(x), 0, true)) return std::move(result_);
+    const long long steps = std::llround(options_.duration / options_.dt);
+    result_.samples.reserve(static_cast<std::size_t>(steps) + 1);
+    for (long long k = 0;; ++k) {
+      double t = static_cast<double>(k) * options_.dt;
+      result_.samples.push_back(sample(t, x));
+      if (k == steps) break;
+      const double end = static_cast<double>(k + 1) * options_.dt;
+      while (t < end) {
+        const Rk4Step step =
+            rk4_step(scenario_.partition, actuator_, x, t, end - t, options_.crossing_tolerance);
+        x = step.x;
+        if (!step.crossed) break;
+        t += step.length;
+        if (!enter(step.region, t, false)) return std::move(result_);
+      }
+    }
+    return std::move(result_);
+  }
+
+ private:
+  // Feeds the events of entering `region` to the controller and applies its label;
+  // false when the run stops here.
+  bool enter(std::optional<RegionId> region, double t, bool first) {
+    for (std::string_view event : detector_.events(region)) {
+      result_.events.push_back({t, std::string(event)});
+      try {
+        controller_.observe(event);
+      } catch (const des::ModelError& error) {
+        stop(SimulationStatus::event_rejected, t, std::string(event), error.what());
+        return false;
+      }
+    }
+    const std::optional<Label> label = controller_.decide();
+    if (!label || !region) {
+      stop(SimulationStatus::no_label, t, "",
+           "no label is decided in closed-loop state " +
+               controller_.closed_loop().state_label(controller_.state()));
+      return false;
+    }
+    if (first)
+      actuator_.start(*region, *label, t);
+    else
+      actuator_.switch_to(*region, *label, t);
+    result_.switches.push_back({t, *region, *label});
+    return true;
+  }
+
+  void stop(SimulationStatus status, double t, std::string event, std::string reason) {
+    result_.status = status;
+    result_.stop_time = t;
+    result_.stop_event = std::move(event);
+    result_.stop_reason = std::move(reason);
+  }
+
+  Sample sample(double t, const Vec2& x) const {
+    Sample s;
+    s.t = t;
+    s.leader = scenario_.leader_path.position(t);
+    s.relative = x;
+    // The desired position is the leader's less the leader's relative offset.
+    s.follower = s.leader - scenario_.leader + x;
+    const PolarPoint polar = to_polar(x);
+    s.r = polar.r;
+    s.theta = polar.theta;
+    s.region = scenario_.partition.locate(x);
+    s.label = actuator_.label();
+    s.u = actuator_.control(x, t);
+    s.follower_velocity = scenario_.leader_path.velocity(t) + s.u;
+    return s;
+  }
+
+  const Scenario& scenario_;
+  Controller& controller_;
+  const SimulationOptions& options_;
+  Detector detector_;
+  Actuator actuator_;
+  SimulationResult result_;
+};
+
+std::string region_text(const PolarPartition& partition, std::optional<RegionId> region) {
+  return region ? partition.region_name(*region) : "outside";
+}
+
+void put_number(std::ostream& out, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  out << text;
+}
+
+}  // namespace
+
+SimulationOptions simulation_options(const Scenario& scenario) {
+  SimulationOptions options;
+  options.duration = scenario.duration;
+  options.dt = 1 / scenario.sample_rate;
+  options.transition_time = scenario.transition_time;
+  return options;
+}
+
+Rk4Step rk4_step(const PolarPartition& partition, const Actuator& actuator, const Vec2& x, double t,
+                 double h, double tolerance) {
+  Rk4Step step{rk4(actuator, x, t, h), h, false, std::nullopt};
+  step.region = partition.locate(step.x);
+  if (step.region == actuator.region()) return step;
+  step.crossed = true;
+  // The RK4 end point moves continuously with the sub-step length, so the bracket
+  // [inside, elsewhere] narrows onto the crossing.
+  double inside = 0;
+  while (step.length - inside > tolerance) {
+    const double middle = 0.5 * (inside + step.length);
+    if (!(middle > inside && middle < step.length)) break;
+    const Vec2 point = rk4(actuator, x, t, middle);
+    const std::optional<RegionId> where = partition.locate(point);
+    if (where == actuator.region()) {
+      inside = middle;
+    } else {
+      step.length = middle;
+      step.x = point;
+      step.region = where;
+    }
+  }
+  return step;
+}
+
+std::string_view status_name(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::completed: return "completed";
+    case SimulationStatus::no_rank_at_start: return "no_rank_at_start";
+    case SimulationStatus::event_rejected: return "event_rejected";
+    case SimulationStatus::no_label: return "no_label";
+  }
+  throw std::invalid_argument("status_name: not a status");
+}
+
+SimulationResult simulate(const Scenario& scenario, Controller& controller,
+                          const SimulationOptions& options) {
+  if (!(options.duration > 0) || !std::isfinite(options.duration))
+    throw std::invalid_argument("simulate: the duration must be positive and finite");
+  if (!(options.dt > 0) || !std::isfinite(options.dt))
+    throw std::invalid_argument("simulate: the time step must be positive and finite");
+  if (!(options.crossing_tolerance > 0))
+    throw std::invalid_argument("simulate: the crossing tolerance must be positive");
+  return Run(scenario, controller, options).run();
+}
+
+void write_simulation_csv(std::ostream& out, const PolarPartition& partition,
+                          const SimulationResult& result) {
+  out << "t,leader_x,leader_y,follower_x,follower_y,rel_x,rel_y,r,theta,region,label,u_x,u_y,"
+         "vf_x,vf_y\n";
+  for (const Sample& s : result.samples) {
+    const double before[] = {s.t,
+                             s.leader.x(),
+                             s.leader.y(),
+                             s.follower.x(),
+                             s.follower.y(),
+                             s.relative.x(),
+                             s.relative.y(),
+                             s.r,
+                             s.theta};
+    for (double value : before) {
+      put_number(out, value);
+      out << ',';
+    }
+    out << region_text(partition, s.region) << ',' << label_name(s.label);
+    for (double value : {s.u.x(), s.u.y(), s.follower_velocity.x(), s.follower_velocity.y()}) {
+      out << ',';
+      put_number(out, value);
+    }
+    out << '\n';
+  }
+}
+
+void write_simulation_json(std::ostream& out, const PolarPartition& partition,
+                           const SimulationResult& result) {
+  using json = nlohmann::ordered_json;
+  json root;
+  root["status"] = std::string(status_name(result.status));
+  if (result.status == SimulationStatus::completed) {
+    root["stop"] = nullptr;
+  } else {
+    root["stop"] = {
+        {"t", result.stop_time}, {"event", result.stop_event}, {"reason", result.stop_reason}};
+  }
+  json samples = json::array();
+  for (const Sample& s : result.samples)
+    samples.push_back({{"t", s.t},
+                       {"leader_x", s.leader.x()},
+                       {"leader_y", s.leader.y()},
+                       {"follower_x", s.follower.x()},
+                       {"follower_y", s.follower.y()},
+                       {"rel_x", s.relative.x()},
+                       {"rel_y", s.relative.y()},
+                       {"r", s.r},
+                       {"theta", s.theta},
+                       {"region", region_text(partition, s.region)},
+                       {"label", std::string(label_name(s.label))},
+                       {"u_x", s.u.x()},
+                       {"u_y", s.u.y()},
+                       {"vf_x", s.follower_velocity.x()},
+                       {"vf_y", s.follower_velocity.y()}});
+  root["samples"] = std::move(samples);
+  json events = json::array();
+  for (const TimedEvent& e : result.events) events.push_back({{"t", e.t}, {"event", e.event}});
+  root["events"] = std::move(events);
+  json switches = json::array();
+  for (const LabelSwitch& s : result.switches)
+    switches.push_back({{"t", s.t},
+                        {"region", partition.region_name(s.region)},
+                        {"label", std::string(label_name(s.label))}});
+  root["switches"] = std::move(switches);
+  out << root.dump() << '\n';
+}
+
+}  // namespace abstraction

@@ -1,0 +1,736 @@
+// The sampled bisimulation check after Karimoddini et al., Theorems 1-3 and Corollary 3:
+// keyed sample points per region and label integrated by the simulation's RK4 step under
+// the actuator's field, exits read from the boundary functions, the observed moves
+// compared with the abstraction by strong bisimulation, and closed-loop runs against
+// bounds fixed before sampling. O(regions x labels x samples x steps per trajectory),
+// spread over threads by region and label.
+
+#include "abstraction/verifier.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/actuator.h"
+#include "abstraction/controller.h"
+#include "abstraction/detector.h"
+#include "abstraction/exit_analysis.h"
+#include "abstraction/simulation.h"
+#include "des/bisimulation.h"
+#include "des/error.h"
+
+namespace abstraction {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Sample points keep this local distance from the edges, so that they start inside.
+constexpr double kEdgeOffset = 1e-4;
+// Entry-edge starts: just inside the entered region.
+constexpr double kEntryOffset = 1e-7;
+// Destinations of a move: staying in the region and leaving the horizon.
+constexpr std::int64_t kStay = -2;
+constexpr std::int64_t kOut = -1;
+// Keys of the closed-loop starts use this region, which no partition reaches.
+constexpr RegionId kClosedLoopKey = 0xFFFFFFFFu;
+
+double unit_interval(std::uint64_t key) {
+  return static_cast<double>(key >> 11) * 0x1.0p-53;
+}
+
+// The sample point of index k of n in local coordinates: the four corners, then points
+// near each edge (stratified along it), a jittered grid, and uniform points.
+std::array<double, 2> sample_local(std::uint64_t key, std::size_t k, std::size_t n) {
+  const double u1 = unit_interval(key);
+  const double u2 = unit_interval(splitmix64(key));
+  const double lo = kEdgeOffset, hi = 1 - kEdgeOffset;
+  const auto inside = [&](double v) { return std::clamp(v, lo, hi); };
+  if (k < 4) return {k % 2 ? hi : lo, k / 2 ? hi : lo};
+  const std::size_t per_edge = std::max<std::size_t>(1, n / 16);
+  const std::size_t near = std::min(n, 4 + 4 * per_edge);
+  if (k < near) {
+    const std::size_t q = k - 4;
+    const double s = inside((static_cast<double>(q / 4) + u1) / static_cast<double>(per_edge));
+    switch (kEdges[q % 4]) {
+      case Edge::r_plus: return {hi, s};
+      case Edge::r_minus: return {lo, s};
+      case Edge::theta_plus: return {s, hi};
+      case Edge::theta_minus: return {s, lo};
+    }
+  }
+  const std::size_t g = static_cast<std::size_t>(std::sqrt(static_cast<double>(n - near) / 2));
+  if (k - near < g * g) {
+    const std::size_t q = k - near;
+    return {inside((static_cast<double>(q / g) + u1) / static_cast<double>(g)),
+            inside((static_cast<double>(q % g) + u2) / static_cast<double>(g))};
+  }
+  return {inside(u1), inside(u2)};
+}
+
+Vec2 local_point(const PolarPartition& partition, RegionId id, double lr, double lt) {
+  const RegionIndex index = partition.index(id);
+  const double r = partition.radius(index.ring) + lr * partition.ring_width();
+  const double theta = partition.angle(index.sector) + lt * partition.sector_width();
+  return {r * std::cos(theta), r * std::sin(theta)};
+}
+
+double table_speed(const VertexTable& table) {
+  double speed = 0;
+  for (const Vec2& u : table) speed = std::max(speed, u.norm());
+  return speed;
+}
+
+// The region's smaller extent (ring width or middle arc) and its crossing extent.
+double region_size(const PolarPartition& partition, RegionId id) {
+  const double middle = partition.radius(partition.index(id).ring) + 0.5 * partition.ring_width();
+  return std::min(partition.ring_width(), middle * partition.sector_width());
+}
+double region_extent(const PolarPartition& partition, RegionId id) {
+  return partition.ring_width() +
+         partition.radius(partition.index(id).ring + 1) * partition.sector_width();
+}
+
+struct Outcome {
+  bool left = false;
+  bool at_rest = false;
+  double time = 0;
+  Vec2 end = Vec2::Zero();
+  std::array<bool, 4> edges{};  // the edges that count at the exit point
+  std::optional<RegionId> beyond;
+};
+
+// Integrates from x until the trajectory leaves the actuator's region, comes to rest
+// (once no vertex rotates), or reaches the horizon.
+Outcome follow(const PolarPartition& partition, const Actuator& actuator, Vec2 x, double h,
+               double horizon, double tolerance, double corner, double rest_speed) {
+  Outcome outcome;
+  double t = 0;
+  while (t < horizon) {
+    const double length = std::min(h, horizon - t);
+    const Rk4Step step = rk4_step(partition, actuator, x, t, length, tolerance);
+    if (step.crossed) {
+      outcome.left = true;
+      outcome.time = t + step.length;
+      outcome.end = step.x;
+      outcome.beyond = step.region;
+      const std::array<double, 4> values = boundary_values(partition, actuator.region(), step.x);
+      for (std::size_t k = 0; k < 4; ++k) outcome.edges[k] = values[k] > -corner;
+      return outcome;
+    }
+    const double moved = (step.x - x).norm();
+    x = step.x;
+    t += length;
+    if (moved < rest_speed * length && !actuator.rotating(t)) {
+      outcome.at_rest = true;
+      break;
+    }
+  }
+  outcome.time = t;
+  outcome.end = x;
+  return outcome;
+}
+
+std::string edge_list(const std::array<bool, 4>& edges) {
+  std::string names;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!edges[k]) continue;
+    if (!names.empty()) names += " and ";
+    names += edge_name(kEdges[k]);
+  }
+  return names.empty() ? "no edge" : names;
+}
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+struct TaskResult {
+  std::size_t trajectories = 0;
+  double largest_exit_time = 0;
+  double largest_ratio = 0;
+  std::vector<std::int64_t> destinations;  // distinct, as observed
+  std::size_t violations = 0;
+  std::vector<Counterexample> examples;
+  // Closed loop only.
+  bool ran = false;
+  double largest_step = 0, largest_step_ratio = 0, reach = 0, reach_bound = 0;
+};
+
+void add_destination(TaskResult& result, std::int64_t destination) {
+  if (std::find(result.destinations.begin(), result.destinations.end(), destination) ==
+      result.destinations.end())
+    result.destinations.push_back(destination);
+}
+
+void add_violation(TaskResult& result, const VerifyOptions& options, Counterexample example) {
+  ++result.violations;
+  if (result.examples.size() < options.max_counterexamples)
+    result.examples.push_back(std::move(example));
+}
+
+// Runs body(worker, k) for k < count on `threads` threads; the first exception is
+// rethrown after all have stopped.
+template <class Body>
+void parallel_for(std::size_t count, unsigned threads, const Body& body) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&](unsigned worker) {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= count) return;
+      try {
+        body(worker, k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = count;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned extra =
+      static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1)) - 1);
+  for (unsigned w = 1; w <= extra; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The automaton of moves: an initial state with d_i_j into each region's decision
+// state, each offered label to a rest state (staying) or to a moving state whose
+// detections lead to the regions reached (or outside, by d_out).
+des::Automaton move_automaton(const std::string& name, const PolarPartition& partition,
+                              const std::vector<std::string>& detections,
+                              const std::vector<std::array<std::vector<std::int64_t>, kNumLabels>>&
+                                  destinations,
+                              const std::vector<std::array<bool, kNumLabels>>& offered) {
+  des::AutomatonBuilder builder(name);
+  std::array<des::EventId, kNumLabels> label_event{};
+  for (Label label : kLabels)
+    label_event[static_cast<int>(label)] =
+        builder.add_event({std::string(label_name(label)), des::Control::controllable});
+  std::vector<des::EventId> detection_event;
+  for (const std::string& event : detections)
+    detection_event.push_back(builder.add_event({event, des::Control::uncontrollable}));
+  const des::EventId out_event = builder.add_event({kOutsideEvent, des::Control::uncontrollable});
+  const RegionId n = static_cast<RegionId>(partition.num_regions());
+  const des::StateId initial = builder.add_states(n + 3);
+  const des::StateId rest = initial + n + 1, outside = initial + n + 2;
+  builder.add_initial(initial);
+  for (RegionId id = 0; id < n; ++id) {
+    const des::StateId decision = initial + 1 + id;
+    builder.add_transition(initial, detection_event[id], decision);
+    for (Label label : kLabels) {
+      if (!offered[id][static_cast<int>(label)]) continue;
+      des::StateId moving = des::kNoState;
+      for (std::int64_t destination : destinations[id][static_cast<int>(label)]) {
+        if (destination == kStay) {
+          builder.add_transition(decision, label_event[static_cast<int>(label)], rest);
+          continue;
+        }
+        if (moving == des::kNoState) {
+          moving = builder.add_states(1);
+          builder.add_transition(decision, label_event[static_cast<int>(label)], moving);
+        }
+        if (destination == kOut)
+          builder.add_transition(moving, out_event, outside);
+        else
+          builder.add_transition(moving, detection_event[static_cast<std::size_t>(destination)],
+                                 initial + 1 + static_cast<des::StateId>(destination));
+      }
+    }
+  }
+  return std::move(builder).build();
+}
+
+// The bound on |du/dt| under smoothing at radius r (docs/theory.md): a rotating vertex
+// value turns by at most pi and changes its norm by at most the speed over the
+// transition time; the weights move at most speed/dr in lambda_r and speed/(r dtheta)
+// in lambda_theta, each against a coefficient of norm at most twice the speed.
+double control_rate_bound(const PolarPartition& partition, double speed, double transition_time,
+                          double r) {
+  return speed * (1 + kPi) / transition_time +
+         2 * speed * speed *
+             (1 / partition.ring_width() + 1 / (r * partition.sector_width()));
+}
+
+}  // namespace
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t sample_key(std::uint64_t seed, RegionId region, Label label, std::uint64_t index) {
+  std::uint64_t key = splitmix64(seed);
+  key = splitmix64(key ^ region);
+  key = splitmix64(key ^ static_cast<std::uint64_t>(label));
+  return splitmix64(key ^ index);
+}
+
+std::string_view check_name(Check check) {
+  switch (check) {
+    case Check::region: return "region";
+    case Check::finite_exit: return "finite_exit";
+    case Check::transition: return "transition";
+    case Check::closed_loop: return "closed_loop";
+  }
+  throw std::invalid_argument("check_name: not a check");
+}
+
+VerifyResult verify(const Scenario& scenario, const Certification& certification,
+                    const Abstraction& abstraction, const des::Automaton* supervisor,
+                    const VerifyOptions& options) {
+  if (options.samples == 0) throw std::invalid_argument("verify: samples must be positive");
+  if (options.threads == 0) throw std::invalid_argument("verify: threads must be positive");
+  const PolarPartition& partition = scenario.partition;
+  const ControlTables& tables = scenario.tables;
+  const RegionId n = static_cast<RegionId>(partition.num_regions());
+  VerifyResult result;
+  StepControl& step = result.step;
+  step.bisection_fraction = 0x1.0p-12;
+
+  std::vector<std::string> detections;
+  std::unordered_map<std::string, std::int64_t> destination_of;
+  for (RegionId id = 0; id < n; ++id) {
+    detections.push_back(detection_event(partition, id));
+    destination_of.emplace(detections.back(), id);
+  }
+  destination_of.emplace(kOutsideEvent, kOut);
+  const auto destination_across = [&](RegionId id, Edge edge) -> std::int64_t {
+    const std::optional<RegionId> next = partition.neighbour(id, edge);
+    return next ? static_cast<std::int64_t>(*next) : kOut;
+  };
+
+  // What a trajectory of `label` from region `id` must do, and how long to follow it.
+  const auto horizon_of = [&](RegionId id, Label label, double speed, double extra) {
+    const double crossing = region_extent(partition, id) / speed;
+    if (label == Label::C0) return step.invariant_horizon * crossing;
+    const double bound =
+        exit_time_bound(partition, id, label, certification.at(id, label).margin);
+    return std::isfinite(bound) ? step.cap_factor * bound + extra
+                                : step.uncertified_cap * crossing + extra;
+  };
+
+  // Judges one trajectory; returns the destination it witnesses.
+  const auto judge = [&](TaskResult& task, Check check, RegionId id, Label label,
+                         std::uint64_t index, const Vec2& start, const Outcome& outcome,
+                         double horizon, std::vector<std::string> prefix) -> std::int64_t {
+    std::vector<std::string> trace = std::move(prefix);
+    trace.push_back(detections[id]);
+    trace.emplace_back(label_name(label));
+    const std::optional<Edge> exit = exit_edge(label);
+    const auto fail = [&](std::string reason) {
+      if (outcome.left)
+        trace.push_back(outcome.beyond ? detections[*outcome.beyond] : kOutsideEvent);
+      add_violation(task, options,
+                    {check, id, label, index, start, std::move(trace), std::move(reason)});
+    };
+    if (!exit) {
+      if (!outcome.left) return kStay;
+      fail("left under C0 through " + edge_list(outcome.edges) + " after " +
+           format_number(outcome.time) + " s");
+      return outcome.beyond ? static_cast<std::int64_t>(*outcome.beyond) : kOut;
+    }
+    if (!outcome.left) {
+      fail(outcome.at_rest ? "came to rest at (" + format_number(outcome.end.x()) + ", " +
+                                 format_number(outcome.end.y()) + ") after " +
+                                 format_number(outcome.time) + " s"
+                           : "no exit within the cap of " + format_number(horizon) + " s");
+      return kStay;
+    }
+    task.largest_exit_time = std::max(task.largest_exit_time, outcome.time);
+    const double bound = exit_time_bound(partition, id, label, certification.at(id, label).margin);
+    if (std::isfinite(bound)) task.largest_ratio = std::max(task.largest_ratio, outcome.time / bound);
+    if (outcome.edges[static_cast<std::size_t>(*exit)]) return destination_across(id, *exit);
+    fail("left through " + edge_list(outcome.edges) + " instead of " + edge_name(*exit));
+    return outcome.beyond ? static_cast<std::int64_t>(*outcome.beyond) : kOut;
+  };
+
+  // Region level (check 1) and finite exit (check 2), one task per region and label.
+  std::vector<std::pair<RegionId, Label>> pairs;
+  for (RegionId id = 0; id < n; ++id)
+    for (Label label : kLabels)
+      if (certification.available(id, label)) pairs.emplace_back(id, label);
+  std::vector<TaskResult> region_tasks(pairs.size());
+  parallel_for(pairs.size(), options.threads, [&](unsigned, std::size_t task_index) {
+    const auto [id, label] = pairs[task_index];
+    TaskResult& task = region_tasks[task_index];
+    const VertexTable& table = tables.table(id, label);
+    if (label != Label::C0) {
+      for (const Equilibrium& e : equilibria(partition, id, table))
+        add_violation(task, options,
+                      {Check::finite_exit, id, label, 0, e.point,
+                       {detections[id], std::string(label_name(label))},
+                       "equilibrium at lambda = (" + format_number(e.lambda_r) + ", " +
+                           format_number(e.lambda_theta) + "): trajectories from it never leave"});
+    }
+    const double speed = std::max(table_speed(table), 1e-12 * scenario.vertex_speed);
+    const double h = region_size(partition, id) / speed / step.steps_per_region;
+    const double horizon = horizon_of(id, label, speed, 0);
+    Actuator actuator(partition, tables, {0, false});
+    actuator.start(id, label, 0);
+    for (std::size_t k = 0; k < options.samples; ++k) {
+      const std::array<double, 2> local =
+          sample_local(sample_key(options.seed, id, label, k), k, options.samples);
+      const Vec2 start = local_point(partition, id, local[0], local[1]);
+      const Outcome outcome =
+          follow(partition, actuator, start, h, horizon, h * step.bisection_fraction,
+                 4 * speed * h * step.bisection_fraction + 1e-12 * partition.horizon(),
+                 step.rest_fraction * speed);
+      ++task.trajectories;
+      add_destination(task, judge(task, Check::region, id, label, k, start, outcome, horizon, {}));
+    }
+  });
+
+  // The bisimulation of observed and abstract moves; the abstract ones are read from
+  // the plant's moving states.
+  std::vector<std::array<std::vector<std::int64_t>, kNumLabels>> observed(n), predicted(n);
+  std::vector<std::array<bool, kNumLabels>> offered(n, std::array<bool, kNumLabels>{});
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [id, label] = pairs[k];
+    offered[id][static_cast<int>(label)] = true;
+    observed[id][static_cast<int>(label)] = region_tasks[k].destinations;
+    std::vector<std::int64_t>& expected = predicted[id][static_cast<int>(label)];
+    if (label == Label::C0) {
+      expected.push_back(kStay);
+      continue;
+    }
+    const des::StateId moving = abstraction.layout.moving[id][static_cast<int>(label)];
+    if (moving == des::kNoState) continue;
+    for (const des::Transition& t : abstraction.plant.transitions_from(moving)) {
+      const auto found = destination_of.find(abstraction.plant.alphabet()[t.event].name);
+      if (found != destination_of.end()) expected.push_back(found->second);
+    }
+  }
+  const des::BisimulationVerdict verdict = des::bisimilar(
+      move_automaton("observed", partition, detections, observed, offered),
+      move_automaton("abstraction", partition, detections, predicted, offered));
+  result.bisimilar = verdict.bisimilar;
+  result.bisimulation = verdict.explanation;
+  result.blocks = verdict.blocks;
+
+  // Smooth transitions (check 3): starts on each entry edge with the rotation from the
+  // label that entered in progress.
+  struct Entry {
+    RegionId from;
+    Label label;
+    Edge edge;  // of the entered region
+  };
+  std::vector<TaskResult> transition_tasks;
+  if (options.transitions && scenario.transition_time > 0) {
+    std::vector<std::vector<Entry>> entries(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const RegionId id = pairs[k].first;
+      for (Edge edge : kEdges) {
+        const std::optional<RegionId> from = partition.neighbour(id, edge);
+        if (!from) continue;
+        for (Label before : kLabels) {
+          const std::optional<Edge> exit = exit_edge(before);
+          if (exit && certification.available(*from, before) &&
+              partition.neighbour(*from, *exit) == id)
+            entries[k].push_back({*from, before, edge});
+        }
+      }
+    }
+    transition_tasks.resize(pairs.size());
+    parallel_for(pairs.size(), options.threads, [&](unsigned, std::size_t task_index) {
+      const auto [id, label] = pairs[task_index];
+      const std::vector<Entry>& from = entries[task_index];
+      if (from.empty()) return;
+      TaskResult& task = transition_tasks[task_index];
+      Actuator actuator(partition, tables, {scenario.transition_time, true});
+      for (std::size_t k = 0; k < options.samples; ++k) {
+        const Entry& entry = from[k % from.size()];
+        const std::uint64_t key = sample_key(options.seed, id, label, options.samples + k);
+        const double s = kEdgeOffset + (1 - 2 * kEdgeOffset) * unit_interval(key);
+        std::array<double, 2> local{s, s};
+        switch (entry.edge) {
+          case Edge::r_plus: local[0] = 1 - kEntryOffset; break;
+          case Edge::r_minus: local[0] = kEntryOffset; break;
+          case Edge::theta_plus: local[1] = 1 - kEntryOffset; break;
+          case Edge::theta_minus: local[1] = kEntryOffset; break;
+        }
+        const Vec2 start = local_point(partition, id, local[0], local[1]);
+        actuator.start(entry.from, entry.label, 0);
+        actuator.switch_to(id, label, 0);
+        const double speed =
+            std::max({table_speed(tables.table(id, label)),
+                      table_speed(tables.table(entry.from, entry.label)),
+                      1e-12 * scenario.vertex_speed});
+        const double h = region_size(partition, id) / speed / step.steps_per_region;
+        const double horizon = horizon_of(id, label, speed, scenario.transition_time);
+        const Outcome outcome =
+            follow(partition, actuator, start, h, horizon, h * step.bisection_fraction,
+                   4 * speed * h * step.bisection_fraction + 1e-12 * partition.horizon(),
+                   step.rest_fraction * speed);
+        ++task.trajectories;
+        judge(task, Check::transition, id, label, k, start, outcome, horizon,
+              {detections[entry.from], std::string(label_name(entry.label))});
+      }
+    });
+  }
+
+  // Closed loop (check 4). The reach bound of each start region follows the abstract
+  // path the controller takes from it, before any run.
+  std::vector<TaskResult> loop_tasks;
+  if (options.closed_loop && supervisor) {
+    Controller planner(abstraction.plant, *supervisor);
+    const Detector detector(partition, abstraction.obstacle);
+    std::vector<double> reach_bound(n, kInfinity);
+    for (RegionId start = 0; start < n; ++start) {
+      if (abstraction.forbidden[start]) continue;
+      planner.reset();
+      try {
+        std::optional<RegionId> region = start;
+        double bound = 0;
+        for (RegionId hops = 0; region && hops <= 2 * n; ++hops) {
+          for (std::string_view event : detector.events(region)) planner.observe(event);
+          const std::optional<Label> label = planner.decide();
+          if (!label) break;
+          if (*label == Label::C0) {
+            if (partition.index(*region).ring == scenario.target_ring) reach_bound[start] = bound;
+            break;
+          }
+          bound += exit_time_bound(partition, *region, *label,
+                                   certification.at(*region, *label).margin) +
+                   scenario.transition_time;
+          region = partition.neighbour(*region, *exit_edge(*label));
+        }
+      } catch (const des::ModelError&) {
+        // The supervisor does not allow this start: such runs are skipped.
+      }
+    }
+    double speed = 0;
+    for (RegionId id = 0; id < n; ++id)
+      for (Label label : kLabels) speed = std::max(speed, table_speed(tables.table(id, label)));
+    loop_tasks.resize(options.samples);
+    std::vector<std::optional<Controller>> controllers(options.threads);
+    parallel_for(options.samples, options.threads, [&](unsigned worker, std::size_t k) {
+      TaskResult& task = loop_tasks[k];
+      const std::uint64_t key = sample_key(options.seed, kClosedLoopKey, Label::C0, k);
+      const double r = partition.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);
+      const double theta = 2 * kPi * unit_interval(splitmix64(key));
+      Scenario run = scenario;
+      run.follower_start = Vec2(r * std::cos(theta), r * std::sin(theta));
+      const std::optional<RegionId> start = partition.locate(run.follower_start);
+      if (!start || !std::isfinite(reach_bound[*start])) return;
+      if (!controllers[worker]) controllers[worker].emplace(planner);
+      SimulationOptions sim = simulation_options(run);
+      sim.duration = std::max(sim.duration, reach_bound[*start] + 2 * run.transition_time + 1);
+      const SimulationResult outcome = simulate(run, *controllers[worker], sim);
+      task.ran = true;
+      task.reach_bound = reach_bound[*start];
+      std::vector<std::string> trace;
+      {
+        std::size_t e = 0;
+        for (const LabelSwitch& s : outcome.switches) {
+          while (e < outcome.events.size() && outcome.events[e].t <= s.t)
+            trace.push_back(outcome.events[e++].event);
+          trace.emplace_back(label_name(s.label));
+        }
+        for (; e < outcome.events.size(); ++e) trace.push_back(outcome.events[e].event);
+      }
+      const Label first = outcome.switches.empty() ? Label::C0 : outcome.switches.front().label;
+      const auto fail = [&](std::string reason) {
+        add_violation(task, options,
+                      {Check::closed_loop, *start, first, k, run.follower_start, trace,
+                       std::move(reason)});
+      };
+      if (outcome.status != SimulationStatus::completed) {
+        fail(std::string(status_name(outcome.status)) + " at " +
+             format_number(outcome.stop_time) + " s: " + outcome.stop_reason);
+        return;
+      }
+      double reached = kInfinity;
+      for (const LabelSwitch& s : outcome.switches)
+        if (s.label == Label::C0 && partition.index(s.region).ring == run.target_ring) {
+          reached = s.t;
+          break;
+        }
+      task.reach = std::isfinite(reached) ? reached : 0;
+      if (!(reached <= task.reach_bound * (1 + 1e-9) + 1e-9))
+        fail(std::isfinite(reached)
+                 ? "reached the target ring after " + format_number(reached) +
+                       " s, beyond the bound of " + format_number(task.reach_bound) + " s"
+                 : "never settled in the target ring (bound " +
+                       format_number(task.reach_bound) + " s)");
+      const double dt = sim.dt;
+      for (std::size_t i = 0; i < outcome.samples.size(); ++i) {
+        const Sample& s = outcome.samples[i];
+        if (s.region && abstraction.forbidden[*s.region]) {
+          fail("entered the forbidden region " + partition.region_name(*s.region) + " at " +
+               format_number(s.t) + " s");
+          break;
+        }
+        if (s.t > reached && (!s.region || partition.index(*s.region).ring != run.target_ring)) {
+          fail("left the target ring at " + format_number(s.t) + " s");
+          break;
+        }
+      }
+      if (!sim.smoothing || !(sim.transition_time > 0)) return;
+      for (std::size_t i = 0; i + 1 < outcome.samples.size(); ++i) {
+        const Sample& a = outcome.samples[i];
+        const Sample& b = outcome.samples[i + 1];
+        const double change = (b.u - a.u).norm();
+        task.largest_step = std::max(task.largest_step, change);
+        // Within one sample period |x| moves by at most speed x dt from either end.
+        const double r_low = 0.5 * (a.r + b.r - speed * dt);
+        if (!(r_low > 0)) continue;
+        const double bound =
+            dt * control_rate_bound(partition, speed, sim.transition_time, r_low);
+        task.largest_step_ratio = std::max(task.largest_step_ratio, change / bound);
+        if (change > bound) {
+          fail("control step of " + format_number(change) + " m/s at " + format_number(a.t) +
+               " s exceeds its bound of " + format_number(bound) + " m/s");
+          break;
+        }
+      }
+    });
+  }
+
+  for (Label label : kLabels) {
+    LabelSummary& summary = result.labels[static_cast<int>(label)];
+    summary.worst_margin = std::numeric_limits<double>::quiet_NaN();
+  }
+  const auto merge = [&](TaskResult& task) {
+    result.violations += task.violations;
+    for (Counterexample& example : task.examples) result.counterexamples.push_back(std::move(example));
+  };
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [id, label] = pairs[k];
+    LabelSummary& summary = result.labels[static_cast<int>(label)];
+    const double margin = certification.at(id, label).margin;
+    ++summary.regions;
+    summary.trajectories += region_tasks[k].trajectories;
+    summary.worst_margin = std::isnan(summary.worst_margin) ? margin : std::min(summary.worst_margin, margin);
+    if (label != Label::C0)
+      summary.largest_bound =
+          std::max(summary.largest_bound, exit_time_bound(partition, id, label, margin));
+    summary.largest_exit_time = std::max(summary.largest_exit_time, region_tasks[k].largest_exit_time);
+    summary.largest_bound_ratio = std::max(summary.largest_bound_ratio, region_tasks[k].largest_ratio);
+    result.region_trajectories += region_tasks[k].trajectories;
+    if (label != Label::C0) ++result.equilibria_checked;
+    merge(region_tasks[k]);
+  }
+  for (TaskResult& task : transition_tasks) {
+    result.transition_trajectories += task.trajectories;
+    merge(task);
+  }
+  for (TaskResult& task : loop_tasks) {
+    if (!task.ran) {
+      ++result.closed_loop_skipped;
+      continue;
+    }
+    ++result.closed_loop_runs;
+    result.largest_control_step = std::max(result.largest_control_step, task.largest_step);
+    result.largest_step_ratio = std::max(result.largest_step_ratio, task.largest_step_ratio);
+    result.largest_reach_time = std::max(result.largest_reach_time, task.reach);
+    result.largest_reach_bound = std::max(result.largest_reach_bound, task.reach_bound);
+    merge(task);
+  }
+  std::sort(result.counterexamples.begin(), result.counterexamples.end(),
+            [](const Counterexample& a, const Counterexample& b) {
+              return std::tie(a.check, a.region, a.label, a.index) <
+                     std::tie(b.check, b.region, b.label, b.index);
+            });
+  return result;
+}
+
+std::string verdict(const VerifyResult& result) {
+  const std::string samples = std::to_string(result.trajectories()) + " samples";
+  if (result.clean()) return "no counterexample in " + samples;
+  std::string text = std::to_string(result.violations) + " violations in " + samples;
+  if (!result.bisimilar) text += "; the observed moves are not bisimilar to the abstraction";
+  return text;
+}
+
+nlohmann::ordered_json verify_report(const Scenario& scenario, const VerifyOptions& options,
+                                     const VerifyResult& result) {
+  using nlohmann::ordered_json;
+  const auto number = [](double value) {
+    return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);
+  };
+  const PolarPartition& partition = scenario.partition;
+  ordered_json report;
+  report["scenario"] = scenario.name;
+  report["seed"] = options.seed;
+  report["samples"] = options.samples;
+  report["trajectories"] = result.trajectories();
+  report["region_trajectories"] = result.region_trajectories;
+  report["transition_trajectories"] = result.transition_trajectories;
+  report["equilibria_checked"] = result.equilibria_checked;
+  ordered_json labels = ordered_json::object();
+  for (Label label : kLabels) {
+    const LabelSummary& s = result.labels[static_cast<int>(label)];
+    labels[std::string(label_name(label))] = {
+        {"regions", s.regions},
+        {"trajectories", s.trajectories},
+        {"worst_margin", number(s.worst_margin)},
+        {"largest_exit_time_bound_s", label == Label::C0 ? ordered_json(nullptr)
+                                                         : number(s.largest_bound)},
+        {"largest_exit_time_s", s.largest_exit_time},
+        {"largest_time_over_bound", s.largest_bound_ratio}};
+  }
+  report["labels"] = labels;
+  const StepControl& step = result.step;
+  report["step_control"] = {
+      {"integrator", "RK4, fixed step"},
+      {"step", "min(ring width, middle arc) / (largest vertex speed x " +
+                   std::to_string(step.steps_per_region) + ")"},
+      {"crossing", "bisection of the sub-step length to " + format_number(step.bisection_fraction) +
+                       " of the step"},
+      {"exit_edges", "the boundary functions above -4 x speed x bracket at the crossing (both "
+                     "incident edges near a corner)"},
+      {"exit_label_cap", format_number(step.cap_factor) + " x the exit-time bound when certified, "
+                         "else " + format_number(step.uncertified_cap) +
+                         " crossing times (ring width plus outer arc over the speed); smooth "
+                         "transitions add the transition time"},
+      {"invariant_horizon", format_number(step.invariant_horizon) +
+                                " crossing times under C0, or until a step moves less than " +
+                                format_number(step.rest_fraction) + " x speed x step"},
+      {"edge_offset", kEdgeOffset},
+      {"entry_offset", kEntryOffset}};
+  report["bisimulation"] = {{"bisimilar", result.bisimilar},
+                            {"blocks", result.blocks},
+                            {"explanation", result.bisimulation}};
+  report["closed_loop"] = {{"runs", result.closed_loop_runs},
+                           {"skipped", result.closed_loop_skipped},
+                           {"largest_reach_time_s", result.largest_reach_time},
+                           {"largest_reach_bound_s", number(result.largest_reach_bound)},
+                           {"largest_control_step", result.largest_control_step},
+                           {"largest_step_over_bound", result.largest_step_ratio}};
+  report["violations"] = result.violations;
+  ordered_json examples = ordered_json::array();
+  for (const Counterexample& c : result.counterexamples)
+    examples.push_back({{"check", check_name(c.check)},
+                        {"region", partition.region_name(c.region)},
+                        {"label", label_name(c.label)},
+                        {"index", c.index},
+                        {"initial", {c.initial.x(), c.initial.y()}},
+                        {"trace", c.trace},
+                        {"reason", c.reason}});
+  report["counterexamples"] = examples;
+  report["verdict"] = verdict(result);
+  return report;
+}
+
+}  // namespace abstraction

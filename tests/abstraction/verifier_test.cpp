@@ -1,0 +1,142 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "abstraction/formation_design.h"
+#include "abstraction/scenario.h"
+#include "abstraction/verifier.h"
+
+using namespace abstraction;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Scenario load(const std::string& name) {
+  return read_scenario_file(std::string(DES_SOURCE_DIR) + "/specs/uav/" + name);
+}
+
+struct Checked {
+  FormationDesign design;
+  VerifyResult result;
+};
+
+Checked check(const Scenario& scenario, bool assume_certified, std::size_t samples,
+              unsigned threads = 2, bool closed_loop = false) {
+  DesignOptions design_options;
+  design_options.assume_certified = assume_certified;
+  Checked out{design_formation(scenario, design_options), {}};
+  VerifyOptions options;
+  options.samples = samples;
+  options.threads = threads;
+  options.seed = 7;
+  options.closed_loop = closed_loop;
+  out.result = verify(scenario, out.design.certification, out.design.abstraction,
+                      &out.design.supervisor, options);
+  return out;
+}
+
+bool reports(const VerifyResult& result, RegionId region, Label label) {
+  for (const Counterexample& c : result.counterexamples)
+    if (c.region == region && c.label == label) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("splitmix64 matches the reference sequence", "[verifier]") {
+  CHECK(splitmix64(0) == 0xE220A8397B1DCDAFull);
+  CHECK(sample_key(1, 2, Label::Cr_plus, 3) != sample_key(1, 2, Label::Cr_plus, 4));
+  CHECK(sample_key(1, 2, Label::Cr_plus, 3) != sample_key(1, 3, Label::Cr_plus, 3));
+}
+
+TEST_CASE("the certified paper partition gives no counterexample", "[verifier]") {
+  const Checked checked = check(load("paper_flight_test.json"), false, 24, 2, true);
+  const VerifyResult& result = checked.result;
+  INFO(verdict(result));
+  CHECK(result.clean());
+  CHECK(result.bisimilar);
+  CHECK(result.region_trajectories == 24 * (171 * 5 - 19));
+  CHECK(result.transition_trajectories > 0);
+  CHECK(result.closed_loop_runs > 0);
+  CHECK(verdict(result).rfind("no counterexample in ", 0) == 0);
+  for (Label label : kLabels) {
+    const LabelSummary& s = result.labels[static_cast<int>(label)];
+    CHECK(s.worst_margin > 0);
+    if (label != Label::C0) {
+      CHECK(s.largest_exit_time > 0);
+      CHECK(s.largest_bound_ratio <= 1);
+    }
+  }
+  CHECK(result.largest_reach_time <= result.largest_reach_bound);
+  CHECK(result.largest_step_ratio <= 1);
+}
+
+TEST_CASE("the verdict does not depend on the thread count", "[verifier]") {
+  const Scenario scenario = load("broken_flipped_sign.json");
+  const Checked one = check(scenario, true, 12, 1);
+  const Checked two = check(scenario, true, 12, 2);
+  CHECK(verify_report(scenario, {}, one.result).dump() ==
+        verify_report(scenario, {}, two.result).dump());
+}
+
+TEST_CASE("a flipped sign is found", "[verifier]") {
+  const Scenario scenario = load("broken_flipped_sign.json");
+  const Checked checked = check(scenario, true, 16);
+  const RegionId region = scenario.partition.id({3, 6});
+  CHECK_FALSE(checked.design.certification.at(region, Label::Cr_minus).margin > 0);
+  CHECK_FALSE(checked.result.clean());
+  CHECK_FALSE(checked.result.bisimilar);
+  CHECK(reports(checked.result, region, Label::Cr_minus));
+  // Without --assume-certified the label is not offered, and nothing is wrong.
+  CHECK(check(scenario, false, 8).result.clean());
+}
+
+TEST_CASE("a rotated vertex is found", "[verifier]") {
+  const Scenario scenario = load("broken_rotated_vertex.json");
+  const Checked checked = check(scenario, true, 64);
+  CHECK_FALSE(checked.result.clean());
+  CHECK(reports(checked.result, scenario.partition.id({4, 1}), Label::Ctheta_plus));
+}
+
+TEST_CASE("sectors too coarse make trajectories leave wrongly or stay", "[verifier]") {
+  const Scenario scenario = load("broken_coarse_sectors.json");
+  const Checked checked = check(scenario, true, 32);
+  CHECK_FALSE(checked.result.clean());
+  bool theta_label = false;
+  for (const Counterexample& c : checked.result.counterexamples)
+    theta_label |= c.label == Label::Ctheta_plus || c.label == Label::Ctheta_minus;
+  CHECK(theta_label);
+}
+
+TEST_CASE("a table failing certification marginally is no violation", "[verifier]") {
+  // u(v0) of Cr+ in R_3_5 turned 1 mrad past the tangent of the inner arc: the
+  // condition against E_r+ fails at the arc's end, yet every trajectory from inside
+  // still leaves outwards.
+  Scenario scenario = load("paper_flight_test.json");
+  const PolarPartition& partition = scenario.partition;
+  const RegionId region = partition.id({2, 4});
+  VertexTable table = scenario.tables.table(region, Label::Cr_plus);
+  const double angle = partition.angle(4) + kPi / 2 + 1e-3;
+  table[0] = scenario.vertex_speed * Vec2(std::cos(angle), std::sin(angle));
+  scenario.tables.set_table(region, Label::Cr_plus, table);
+  const Checked checked = check(scenario, true, 100);
+  const LabelCertificate& certificate = checked.design.certification.at(region, Label::Cr_plus);
+  CHECK(certificate.margin < 0);
+  CHECK(certificate.margin > -0.01);
+  INFO(verdict(checked.result));
+  CHECK(checked.result.clean());
+}
+
+TEST_CASE("bad options are refused", "[verifier]") {
+  const Scenario scenario = load("paper_flight_test.json");
+  const FormationDesign design = design_formation(scenario);
+  VerifyOptions options;
+  options.samples = 0;
+  CHECK_THROWS_AS(verify(scenario, design.certification, design.abstraction, nullptr, options),
+                  std::invalid_argument);
+  options.samples = 1;
+  options.threads = 0;
+  CHECK_THROWS_AS(verify(scenario, design.certification, design.abstraction, nullptr, options),
+                  std::invalid_argument);
+}

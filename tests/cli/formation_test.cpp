@@ -1,0 +1,120 @@
+// des abstract, des simulate and des run on the formation scenarios of specs/uav: the
+// files they write, the summary's figures against the scenario, and their exit codes.
+
+#include <cmath>
+
+#include "run_des.h"
+
+using namespace des::cli_test;
+
+namespace {
+
+std::string scenario(const std::string& name) { return DES_SOURCE_DIR "/specs/uav/" + name; }
+
+}  // namespace
+
+TEST_CASE("des abstract writes plant, specification and certification report") {
+  ScratchDir dir("abstract");
+  const Run run = run_ok({"abstract", scenario("paper_flight_test.json"), "-o", dir / "plant.json",
+                          "--spec-out", dir / "spec.json", "--report", dir / "cert.json"});
+  const nlohmann::json line = stdout_json(run);
+  CHECK(line["regions"] == 9 * 19);
+  // Every label certifies in every region except Cr- in ring 1 (structurally excluded).
+  CHECK(line["labels_available"] == 9 * 19 * 5 - 19);
+  CHECK(line["labels_failed"] == 0);
+  CHECK(line["worst_margin"].get<double>() > 0);
+  CHECK(info(dir / "plant.json")["states"] == line["plant_states"]);
+  CHECK(info(dir / "spec.json")["states"] == 3);
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir / "cert.json"));
+  CHECK(report["failures"].empty());
+  CHECK(report["margins"]["R_1_1"]["Cr-"].is_null());
+}
+
+TEST_CASE("des abstract reports the labels a coarse partition loses") {
+  ScratchDir dir("coarse");
+  nlohmann::json spec = nlohmann::json::parse(read_text(scenario("paper_flight_test.json")));
+  spec["ntheta"] = 4;  // sectors of 120 degrees: Ctheta+ and Ctheta- fail Theorem 2
+  const std::string file = dir.put("coarse.json", spec.dump());
+  const Run run = run_ok({"abstract", file, "-o", dir / "plant.json", "--report", dir / "cert.json"});
+  CHECK(stdout_json(run)["labels_failed"].get<int>() >= 2 * 9 * 3);
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir / "cert.json"));
+  std::size_t theta_failures = 0;
+  for (const nlohmann::json& failure : report["failures"]) {
+    CHECK(failure["margin"].get<double>() <= 0);
+    CHECK_FALSE(failure["reason"].get<std::string>().empty());
+    if (failure["label"] == "Ctheta+" || failure["label"] == "Ctheta-") ++theta_failures;
+  }
+  CHECK(theta_failures == 2 * 9 * 3);  // every region loses both turning labels
+}
+
+TEST_CASE("des run reaches and keeps the formation on the paper's flight test") {
+  ScratchDir dir("run");
+  const Run run = run_ok({"run", scenario("paper_flight_test.json"), "--out", dir / "out", "--no-figures"});
+  const nlohmann::json summary = nlohmann::json::parse(read_text(dir / "out/summary.json"));
+  CHECK(stdout_json(run) == summary);
+  for (const char* file : {"plant.json", "spec.json", "supervisor.json", "supervisor.dot",
+                           "certification.json", "regions.json", "run.csv", "run.json",
+                           "run_unsmoothed.csv"})
+    CHECK(fs::exists(dir / (std::string("out/") + file)));
+  REQUIRE(summary["reach_time_s"].is_number());
+  // The paper reports the first circle reached after about 17 s.
+  CHECK(summary["reach_time_s"].get<double>() > 10);
+  CHECK(summary["reach_time_s"].get<double>() < 25);
+  CHECK(summary["formation_kept"] == true);
+  CHECK(summary["entered_forbidden"] == false);
+  // Ring 1 has radius 50/9 m.
+  CHECK(summary["final_distance_m"].get<double>() < 50.0 / 9);
+  CHECK(summary["min_leader_distance_m"].get<double>() > 3);
+  CHECK(summary["labels"].back() == "C0");
+  CHECK(summary["ob_events"] == 0);
+}
+
+TEST_CASE("des run avoids a leader on the inward path, and smoothing removes the jumps") {
+  ScratchDir dir("obstacle");
+  run_ok({"run", scenario("leader_on_path.json"), "--out", dir / "out", "--no-figures"});
+  const nlohmann::json summary = nlohmann::json::parse(read_text(dir / "out/summary.json"));
+  CHECK(summary["ob_events"].get<int>() >= 1);
+  CHECK(summary["entered_forbidden"] == false);
+  CHECK(summary["min_leader_distance_m"].get<double>() > 3);
+  CHECK(summary["formation_kept"] == true);
+  const double smoothed = summary["max_control_step"], jumped = summary["max_control_step_unsmoothed"];
+  // Without smoothing the switch Cr- -> Ctheta+ moves a vertex value by a large angle at
+  // once; with it the rotation spreads over 0.5 s (50 samples).
+  CHECK(jumped > 0.5);
+  CHECK(smoothed < jumped / 10);
+}
+
+TEST_CASE("des run with the Fig. 3 supervisor also forms on the paper's flight test") {
+  ScratchDir dir("fig3");
+  const Run run = run_ok({"run", scenario("paper_flight_test.json"), "--out", dir / "out",
+                          "--fig3", "--no-figures"});
+  const nlohmann::json summary = stdout_json(run);
+  CHECK(summary["supervisor"] == "fig3");
+  CHECK(summary["formation_kept"] == true);
+}
+
+TEST_CASE("des simulate runs a supervisor written by des run, and rejects a foreign one") {
+  ScratchDir dir("simulate");
+  run_ok({"run", scenario("paper_flight_test.json"), "--out", dir / "out", "--no-figures"});
+  const Run run = run_ok({"simulate", scenario("paper_flight_test.json"), "--supervisor",
+                          dir / "out/supervisor.json", "-o", dir / "again.csv"});
+  CHECK(stdout_json(run)["status"] == "completed");
+  CHECK(read_text(dir / "again.csv") == read_text(dir / "out/run.csv"));
+  const Run foreign = run_des({"simulate", scenario("paper_flight_test.json"), "--supervisor",
+                               spec_file("small_factory/buffer.json"), "-o", dir / "bad.csv"});
+  CHECK(foreign.code == 2);
+  CHECK_FALSE(fs::exists(dir / "bad.csv"));
+}
+
+TEST_CASE("a scenario whose leader covers the target ring is refused with exit 2") {
+  ScratchDir dir("impossible");
+  nlohmann::json spec = nlohmann::json::parse(read_text(scenario("paper_flight_test.json")));
+  spec["leader"] = {0.0, 0.0};
+  spec["safety_radius_m"] = 10.0;
+  const std::string file = dir.put("impossible.json", spec.dump());
+  const Run run = run_des({"run", file, "--out", dir / "out", "--no-figures"});
+  INFO(describe(run));
+  CHECK(run.code == 2);
+  CHECK_THAT(run.err, Catch::Contains("impossible"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+}

@@ -1,0 +1,67 @@
+// des abstract: certification report, plant and formation specification of a scenario.
+
+#include <iostream>
+#include <memory>
+
+#include "abstraction/certification_report.h"
+#include "abstraction/formation_design.h"
+#include "abstraction/scenario.h"
+#include "command.h"
+#include "formation_files.h"
+
+namespace des::cli {
+
+namespace {
+struct AbstractArgs {
+  std::string scenario, plant, spec, report, names = "auto";
+  bool assume_certified = false;
+};
+
+int run_abstract(const AbstractArgs& args) {
+  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
+  abstraction::DesignOptions options;
+  options.assume_certified = args.assume_certified;
+  options.state_names = parse_naming(args.names) != StateNaming::never;
+  const abstraction::ScenarioAbstraction design = abstraction::abstract_scenario(scenario, options);
+  const abstraction::Abstraction& model = design.abstraction;
+
+  const nlohmann::ordered_json report =
+      abstraction::certification_report(scenario.partition, design.certification);
+  write_result(args.plant, model.plant);
+  if (!args.spec.empty()) write_result(args.spec, model.spec);
+  if (!args.report.empty()) write_json(args.report, report);
+
+  std::size_t forbidden = 0, obstacle = 0;
+  for (std::uint8_t f : model.forbidden) forbidden += f;
+  for (std::uint8_t o : model.obstacle) obstacle += o;
+  nlohmann::ordered_json line;
+  line["regions"] = scenario.partition.num_regions();
+  line["labels_available"] = report["labels_available"];
+  line["labels_failed"] = report["labels_failed"];
+  line["worst_margin"] = report["worst_margin"];
+  line["forbidden_regions"] = forbidden;
+  line["obstacle_regions"] = obstacle;
+  line["plant_states"] = model.plant.num_states();
+  line["plant_transitions"] = model.plant.num_transitions();
+  line["spec_states"] = model.spec.num_states();
+  std::cout << line.dump() << '\n';
+  return kSuccess;
+}
+}  // namespace
+
+Subcommand add_abstract(CLI::App& parent) {
+  auto args = std::make_shared<AbstractArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "abstract", "Certify a scenario's vertex controls and write its plant and specification");
+  app->add_option("scenario", args->scenario, "Scenario file (.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("-o,--output", args->plant, "Plant automaton (.json or .gen)")->required();
+  app->add_option("--spec-out", args->spec, "Formation specification automaton");
+  app->add_option("--report", args->report, "Certification report (.json)");
+  add_assume_certified_flag(*app, args->assume_certified);
+  add_naming_option(*app, args->names);
+  return {app, [args] { return run_abstract(*args); }};
+}
+
+}  // namespace des::cli

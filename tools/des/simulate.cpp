@@ -1,0 +1,66 @@
+// des simulate: the closed loop of a scenario under a given supervisor.
+
+#include <iostream>
+#include <memory>
+
+#include "abstraction/controller.h"
+#include "abstraction/run_summary.h"
+#include "abstraction/scenario.h"
+#include "command.h"
+#include "formation_files.h"
+
+namespace des::cli {
+
+namespace {
+struct SimulateArgs {
+  std::string scenario, supervisor, output;
+  bool no_smoothing = false, assume_certified = false;
+};
+
+int run_simulate(const SimulateArgs& args) {
+  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
+  const Automaton supervisor = read_automata({args.supervisor}).front();
+  abstraction::DesignOptions design_options;
+  design_options.assume_certified = args.assume_certified;
+  const abstraction::ScenarioAbstraction design =
+      abstraction::abstract_scenario(scenario, design_options);
+  abstraction::Controller controller(design.abstraction.plant, supervisor);
+  abstraction::SimulationOptions options = abstraction::simulation_options(scenario);
+  options.smoothing = !args.no_smoothing;
+  const abstraction::SimulationResult result = abstraction::simulate(scenario, controller, options);
+  write_simulation(args.output, scenario, result);
+
+  nlohmann::ordered_json line;
+  line["status"] = std::string(abstraction::status_name(result.status));
+  line["samples"] = result.samples.size();
+  line["events"] = result.events.size();
+  line["switches"] = result.switches.size();
+  line["max_control_step"] = abstraction::max_control_step(result);
+  std::cout << line.dump() << '\n';
+  if (result.status != abstraction::SimulationStatus::completed) {
+    std::cerr << "des: the closed loop stopped at t = " << result.stop_time << " s: "
+              << result.stop_reason << '\n';
+    return kPropertyFails;
+  }
+  return kSuccess;
+}
+}  // namespace
+
+Subcommand add_simulate(CLI::App& parent) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "simulate", "Simulate the leader-follower closed loop under a supervisor");
+  app->add_option("scenario", args->scenario, "Scenario file (.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("--supervisor", args->supervisor, "Supervisor automaton (.json or .gen)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("-o,--output", args->output, "Trajectory (.csv or .json)")->required();
+  app->add_flag("--no-smoothing", args->no_smoothing,
+                "Switch all vertex values at once (no Theorem 3 rotation)");
+  add_assume_certified_flag(*app, args->assume_certified);
+  return {app, [args] { return run_simulate(*args); }};
+}
+
+}  // namespace des::cli

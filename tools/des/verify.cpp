@@ -1,0 +1,89 @@
+// des verify: the sampled bisimulation check of a scenario's abstraction against its
+// continuous dynamics, region by region, across smooth transitions and in closed loop.
+
+#include <cstdint>
+#include <iostream>
+#include <memory>
+
+#include "abstraction/formation_design.h"
+#include "abstraction/scenario.h"
+#include "abstraction/verifier.h"
+#include "command.h"
+#include "des/error.h"
+#include "formation_files.h"
+
+namespace des::cli {
+
+namespace {
+struct VerifyArgs {
+  std::string scenario, supervisor, report;
+  std::int64_t samples = 1000, threads = 1;
+  std::uint64_t seed = 1;
+  bool assume_certified = false;
+};
+
+int run_verify(const VerifyArgs& args) {
+  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
+  abstraction::DesignOptions design_options;
+  design_options.assume_certified = args.assume_certified;
+  Automaton supervisor;
+  abstraction::ScenarioAbstraction design;
+  if (args.supervisor.empty()) {
+    abstraction::FormationDesign full = abstraction::design_formation(scenario, design_options);
+    supervisor = std::move(full.supervisor);
+    design = std::move(full);
+  } else {
+    design = abstraction::abstract_scenario(scenario, design_options);
+    supervisor = read_automata({args.supervisor}).front();
+    const Alphabet& events = supervisor.alphabet();
+    for (EventId e = 0; e < events.size(); ++e)
+      if (!design.abstraction.plant.alphabet().contains(events[e].name))
+        throw InputError(args.supervisor, "/events",
+                         "event \"" + events[e].name + "\" is not an event of the abstraction");
+  }
+  abstraction::VerifyOptions options;
+  options.samples = static_cast<std::size_t>(args.samples);
+  options.threads = static_cast<unsigned>(args.threads);
+  options.seed = args.seed;
+  const Stopwatch clock;
+  const abstraction::VerifyResult result =
+      abstraction::verify(scenario, design.certification, design.abstraction, &supervisor, options);
+  nlohmann::ordered_json report = abstraction::verify_report(scenario, options, result);
+  report["assume_certified"] = args.assume_certified;
+  report["threads"] = args.threads;
+  report["seconds"] = clock.elapsed_ms() / 1000;
+  if (!args.report.empty()) write_json(args.report, report);
+
+  std::cout << abstraction::verdict(result) << '\n';
+  for (const abstraction::Counterexample& c : result.counterexamples) {
+    std::cout << "  " << abstraction::check_name(c.check) << ' '
+              << scenario.partition.region_name(c.region) << ' '
+              << abstraction::label_name(c.label) << " #" << c.index << " from ("
+              << c.initial.x() << ", " << c.initial.y() << "): " << c.reason << '\n';
+  }
+  return result.clean() ? kSuccess : kPropertyFails;
+}
+}  // namespace
+
+Subcommand add_verify(CLI::App& parent) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "verify", "Check a scenario's abstraction against sampled trajectories (exit 1 on a "
+                "counterexample)");
+  app->add_option("scenario", args->scenario, "Scenario file (.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("--supervisor", args->supervisor,
+                  "Supervisor automaton for the closed loop (default: synthesised)")
+      ->check(CLI::ExistingFile);
+  app->add_option("--samples", args->samples,
+                  "Trajectories per region and label, and closed-loop runs")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--seed", args->seed, "Seed of the sample keys");
+  app->add_option("--threads", args->threads, "Worker threads")->check(CLI::PositiveNumber);
+  app->add_option("--report", args->report, "Report (.json)");
+  add_assume_certified_flag(*app, args->assume_certified);
+  return {app, [args] { return run_verify(*args); }};
+}
+
+}  // namespace des::cli
