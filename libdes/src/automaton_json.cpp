@@ -668,6 +668,14 @@ class Output {
     used_ = 0;
   }
 
+  /// Space for `size` more bytes (at most kSize) to be written directly; commit(end)
+  /// keeps those before `end`.
+  char* room(std::size_t size) {
+    if (kSize - used_ < size) flush();
+    return buffer_.data() + used_;
+  }
+  void commit(const char* end) { used_ = static_cast<std::size_t>(end - buffer_.data()); }
+
  private:
   static constexpr std::size_t kSize = std::size_t{1} << 20;
   std::ostream& out_;
@@ -850,19 +858,52 @@ void write_automaton_json(std::ostream& out, const Automaton& automaton,
 
   o.text(",\n \"transitions\": [");
   bool first = true;
-  for (StateId s = 0; s < automaton.num_states(); ++s) {
-    for (const Transition& t : automaton.transitions_from(s)) {
-      o.text(first ? "\n  [" : ",\n  [");
-      first = false;
-      state(s);
-      o.text(", ");
-      if (named)
+  if (named) {
+    for (StateId s = 0; s < automaton.num_states(); ++s)
+      for (const Transition& t : automaton.transitions_from(s)) {
+        o.text(first ? "\n  [" : ",\n  [");
+        first = false;
+        o.text(state_names[s]);
+        o.text(", ");
         o.text(event_names[t.event]);
-      else
-        o.number(t.event);
-      o.text(", ");
-      state(t.target);
-      o.text("]");
+        o.text(", ");
+        o.text(state_names[t.target]);
+        o.text("]");
+      }
+  } else {
+    // The compact form is the one of large automata, so it goes straight into the buffer
+    // through fixed-size copies: ",\n  [source, " once per state, "event, " once per
+    // event, then only the target is formatted per transition.
+    struct Piece {
+      char text[32];
+      std::size_t size;
+    };
+    std::vector<Piece> events(alphabet.size());
+    for (EventId e = 0; e < alphabet.size(); ++e) {
+      char* end = std::to_chars(events[e].text, events[e].text + 10, e).ptr;
+      std::memcpy(end, ", ", 2);
+      events[e].size = static_cast<std::size_t>(end + 2 - events[e].text);
+    }
+    Piece source{",\n  [", 0};
+    constexpr std::size_t kMaxTransition = 64;  // what the copies below may touch
+    for (StateId s = 0; s < automaton.num_states(); ++s) {
+      const TransitionRange row = automaton.transitions_from(s);
+      if (row.empty()) continue;
+      char* end = std::to_chars(source.text + 5, source.text + 15, s).ptr;
+      std::memcpy(end, ", ", 2);
+      source.size = static_cast<std::size_t>(end + 2 - source.text);
+      for (const Transition& t : row) {
+        const std::size_t skip = first ? 1 : 0;  // no comma before the first
+        first = false;
+        char* p = o.room(kMaxTransition);
+        std::memcpy(p, source.text + skip, sizeof source.text - 1);
+        p += source.size - skip;
+        std::memcpy(p, events[t.event].text, sizeof events[t.event].text);
+        p += events[t.event].size;
+        p = std::to_chars(p, p + 10, t.target).ptr;
+        *p++ = ']';
+        o.commit(p);
+      }
     }
   }
   o.text(first ? "]}\n" : "\n ]}\n");

@@ -19,8 +19,8 @@ Verdict is_controllable(const std::vector<const Automaton*>& plants, const Autom
                                    explore);
   explorer.run();
   Verdict verdict;
-  if (explorer.bad_list().empty()) return verdict;
-  const auto [state, event] = explorer.bad_list().front();
+  if (explorer.num_bad() == 0) return verdict;
+  const auto [state, event] = explorer.first_bad();
   verdict.holds = false;
   for (EventId e : explorer.path_to(state))
     verdict.witness.push_back(explorer.alphabet()[e].name);

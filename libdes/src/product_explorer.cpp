@@ -3,14 +3,13 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <new>
 
 #include "des/error.h"
 
 namespace des::detail {
 
 namespace {
-
-constexpr std::uint64_t kEmptySlot = ~std::uint64_t{0};  // no state has id kNoState
 
 unsigned bits_for(StateId num_states) {
   unsigned bits = 1;
@@ -126,29 +125,46 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
   }
   ranges_.resize(k);
   choice_.resize(k);
+  expansions_.resize(kAhead);
   plant_allows_.resize(event_words_);
   spec_allows_.resize(event_words_);
   local_.resize(k);
   current_key_.resize(words_);
-  target_key_.resize(words_);
   exact_tags_ = words_ == 1 && used <= 32;
-  table_.assign(1024, kEmptySlot);
+  table_ = ZeroedArray<std::uint64_t>(1024);
   table_mask_ = table_.size() - 1;
+  constexpr std::uint64_t kMaxTupleSpace = std::uint64_t{1} << 32;
+  radix_.resize(k);
+  tuple_space_ = 1;
+  for (std::size_t c = 0; c < k && tuple_space_ != 0; ++c) {
+    radix_[c] = tuple_space_;
+    const StateId n = std::max<StateId>(components_[c]->num_states(), 1);
+    tuple_space_ = tuple_space_ > kMaxTupleSpace / n ? 0 : tuple_space_ * n;
+  }
 }
 
+// Reinserting in the order of the old table writes the new one nearly front to back: a
+// slot's home in the doubled table is its old home or that plus the old size.
 void ProductExplorer::grow_table() {
-  const std::size_t size = table_.size() * 2;
-  std::vector<std::uint64_t>().swap(table_);  // rebuilt from keys_: free the old one first
-  reserve_huge(table_, size);
-  table_.assign(size, kEmptySlot);
-  table_mask_ = size - 1;
-  for (StateId id = 0; id < num_states_; ++id) {
-    const std::uint64_t* key = &keys_[std::size_t{id} * words_];
-    const std::uint64_t h = hash(key);
-    std::uint64_t slot = h & table_mask_;
-    while (table_[slot] != kEmptySlot) slot = (slot + 1) & table_mask_;
-    table_[slot] = tag(key, h) | id;
+  ZeroedArray<std::uint64_t> old(table_.size() * 2);
+  std::swap(old, table_);
+  table_mask_ = table_.size() - 1;
+  std::uint64_t exact_key = 0;
+  for (std::size_t i = 0; i < old.size(); ++i) {
+    const std::uint64_t entry = old[i];
+    if (entry == 0) continue;
+    const auto id = static_cast<StateId>(entry - 1);
+    exact_key = entry >> 32;
+    const std::uint64_t* key = exact_tags_ ? &exact_key : &keys_[std::size_t{id} * words_];
+    std::uint64_t slot = hash(key) & table_mask_;
+    while (table_[slot] != 0) slot = (slot + 1) & table_mask_;
+    table_[slot] = entry;
   }
+}
+
+void ProductExplorer::note_bad(StateId state, EventId event) {
+  if (num_bad_++ == 0) first_bad_ = {state, event};
+  if (options_.stop_at_first_bad) stopped_ = true;
 }
 
 bool ProductExplorer::forbidden(const std::uint64_t* key) const {
@@ -164,46 +180,85 @@ bool ProductExplorer::forbidden(const std::uint64_t* key) const {
   return false;
 }
 
-StateId ProductExplorer::intern(const std::uint64_t* key, StateId parent, EventId event) {
-  const std::uint64_t h = hash(key);
-  const std::uint64_t key_tag = tag(key, h);
-  std::uint64_t slot = h & table_mask_;
-  for (;; slot = (slot + 1) & table_mask_) {
-    const std::uint64_t entry = table_[slot];
-    if (entry == kEmptySlot) break;
-    if ((entry & kTagMask) != key_tag) continue;
-    const auto id = static_cast<StateId>(entry);
-    if (exact_tags_) return id;
-    const std::uint64_t* stored = &keys_[std::size_t{id} * words_];
-    std::size_t w = 0;
-    while (w < words_ && stored[w] == key[w]) ++w;
-    if (w == words_) return id;
+std::uint64_t ProductExplorer::tuple_index(const std::uint64_t* key) const {
+  std::uint64_t index = 0;
+  for (std::size_t c = 0; c < components_.size(); ++c)
+    index += ((key[word_[c]] & mask_[c]) >> shift_[c]) * radix_[c];
+  return index;
+}
+
+// From here on every state, known or new, has a slot in index_: at most 8 tuples per
+// state, 32 bytes, and less as more of the space is reached.
+void ProductExplorer::switch_to_index() {
+  index_ = ZeroedArray<std::uint32_t>(tuple_space_);
+  for (StateId id = 0; id < num_states_; ++id)
+    index_[tuple_index(&keys_[std::size_t{id} * words_])] = id + 1;
+  table_ = ZeroedArray<std::uint64_t>();
+  indexed_ = true;
+  // The tuple space now bounds what is left to explore. Reserving for all of it (the
+  // transitions at the out-degree seen so far) spares the arrays the copies of growth;
+  // it costs address space only, as pages are touched when states arrive.
+  const std::size_t states = tuple_space_, expanded = std::max<std::size_t>(offsets_.size(), 1);
+  try {
+    reserve_huge(keys_, states * words_);
+    reserve_huge(offsets_, states + 1);
+    reserve_huge(marked_, states);
+    reserve_huge(bad_, states);
+    reserve_huge(transitions_, transitions_.size() / expanded * states + states);
+  } catch (const std::bad_alloc&) {
+    // Not enough address space for the whole tuple space: growth does it step by step.
+  }
+}
+
+StateId ProductExplorer::intern(const std::uint64_t* key, std::uint64_t h, std::uint64_t index,
+                                StateId parent, EventId event) {
+  std::uint64_t key_tag = 0, slot = 0;
+  if (indexed_) {
+    if (index_[index] != 0) return index_[index] - 1;
+  } else {
+    key_tag = tag(key, h);
+    for (slot = h & table_mask_;; slot = (slot + 1) & table_mask_) {
+      const std::uint64_t entry = table_[slot];
+      if (entry == 0) break;
+      if ((entry & kTagMask) != key_tag) continue;
+      const auto id = static_cast<StateId>(entry - 1);
+      if (exact_tags_) return id;
+      const std::uint64_t* stored = &keys_[std::size_t{id} * words_];
+      std::size_t w = 0;
+      while (w < words_ && stored[w] == key[w]) ++w;
+      if (w == words_) return id;
+    }
   }
   if (options_.max_states != 0 && num_states_ >= options_.max_states)
     throw ResourceLimit("the product exceeds --max-states " +
                         std::to_string(options_.max_states));
   if (num_states_ == kNoState - 1) throw ResourceLimit("the product exceeds 2^32 states");
   const StateId id = num_states_++;
-  table_[slot] = key_tag | id;
+  if (indexed_)
+    index_[index] = id + 1;
+  else
+    table_[slot] = key_tag | (std::uint64_t{id} + 1);
   make_room(keys_, words_);
   keys_.insert(keys_.end(), key, key + words_);
   bool all_marked = true;
   for (std::size_t c = 0; c < components_.size() && all_marked; ++c)
     all_marked = components_[c]->is_marked(
         static_cast<StateId>((key[word_[c]] & mask_[c]) >> shift_[c]));
+  make_room(marked_, 1);
   marked_.push_back(all_marked ? 1 : 0);
   const bool is_forbidden = !options_.forbidden.empty() && forbidden(key);
+  make_room(bad_, 1);
   bad_.push_back(is_forbidden ? 1 : 0);
-  if (is_forbidden) {
-    bad_list_.emplace_back(id, Alphabet::kNoEvent);
-    if (options_.stop_at_first_bad) stopped_ = true;
-  }
+  if (is_forbidden) note_bad(id, Alphabet::kNoEvent);
   if (options_.record_parents) {
     parent_.push_back(parent);
     parent_event_.push_back(event);
   }
+  if (!indexed_ && tuple_space_ != 0 && std::uint64_t{num_states_} * 8 >= tuple_space_)
+    switch_to_index();
   // A load of at most 3/4 keeps probe sequences short; tags make long ones cheap.
-  if (std::size_t{num_states_} * 4 > table_.size() * 3) grow_table();
+  else if (!indexed_ && std::size_t{num_states_} * 4 > table_.size() * 3)
+    grow_table();
   return id;
 }
 
@@ -216,42 +271,52 @@ EventId ProductExplorer::bad_event(const std::uint64_t* plant_allows,
   return Alphabet::kNoEvent;
 }
 
-void ProductExplorer::expand(StateId state) {
+void ProductExplorer::prepare(StateId state, Expansion& expansion) {
+  expansion.state = state;
+  expansion.skip = bad_[state] != 0;
+  expansion.bad_event = Alphabet::kNoEvent;
+  expansion.successors.clear();
+  expansion.keys.clear();
+  if (expansion.skip) return;
   const std::size_t k = components_.size(), words = event_words_;
   std::copy_n(&keys_[std::size_t{state} * words_], words_, current_key_.data());
-  std::fill(plant_allows_.begin(), plant_allows_.end(), ~std::uint64_t{0});
-  std::fill(spec_allows_.begin(), spec_allows_.end(), ~std::uint64_t{0});
+  current_index_ = 0;
   for (std::size_t c = 0; c < k; ++c) {
-    const std::uint64_t part = current_key_[word_[c]];
-    local_[c] = static_cast<StateId>((part & mask_[c]) >> shift_[c]);
-    const std::uint64_t* allows = &allows_[c][std::size_t{local_[c]} * words];
-    std::uint64_t* into = c < num_plants_ ? plant_allows_.data() : spec_allows_.data();
-    for (std::size_t w = 0; w < words; ++w) into[w] &= allows[w];
+    local_[c] = static_cast<StateId>((current_key_[word_[c]] & mask_[c]) >> shift_[c]);
+    current_index_ += local_[c] * radix_[c];
+  }
+  // Word by word, so that the ANDs run in registers rather than through memory.
+  const std::size_t plants = std::min(num_plants_, k);
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t plant = ~std::uint64_t{0}, spec = ~std::uint64_t{0};
+    for (std::size_t c = 0; c < plants; ++c)
+      plant &= allows_[c][std::size_t{local_[c]} * words + w];
+    for (std::size_t c = plants; c < k; ++c)
+      spec &= allows_[c][std::size_t{local_[c]} * words + w];
+    plant_allows_[w] = plant;
+    spec_allows_[w] = spec;
   }
 
   // An uncontrollable event the plant allows and the specification does not.
   for (std::size_t w = 0; w < words; ++w)
     if (plant_allows_[w] & ~spec_allows_[w] & uncontrollable_[w]) {
-      bad_[state] = 1;
-      bad_list_.emplace_back(state, bad_event(plant_allows_.data(), spec_allows_.data()));
-      if (options_.stop_at_first_bad) stopped_ = true;
+      expansion.bad_event = bad_event(plant_allows_.data(), spec_allows_.data());
       return;
     }
 
-  // Successors in (event, target) order, as the CSR row must be.
   for (std::size_t w = 0; w < words; ++w) {
     std::uint64_t enabled = plant_allows_[w] & spec_allows_[w] & participating_[w];
     while (enabled != 0) {
-      const auto g = static_cast<EventId>(w * 64 + static_cast<unsigned>(__builtin_ctzll(enabled)));
+      const auto bit = static_cast<unsigned>(__builtin_ctzll(enabled));
+      collect_successors(static_cast<EventId>(w * 64 + bit), expansion);
       enabled &= enabled - 1;
-      add_successors(state, g);
     }
   }
 }
 
 // Every combination of one transition per participant, an odometer over their ranges so
 // that nondeterministic components cost only where they branch.
-void ProductExplorer::add_successors(StateId state, EventId g) {
+void ProductExplorer::collect_successors(EventId g, Expansion& expansion) {
   const Participant* parts = participant_.data() + participant_begin_[g];
   const std::size_t count = participant_begin_[g + 1] - participant_begin_[g];
   for (std::size_t i = 0; i < count; ++i) {
@@ -259,26 +324,55 @@ void ProductExplorer::add_successors(StateId state, EventId g) {
                              parts[i].local_event);
     choice_[i] = ranges_[i].first;
   }
-  const std::size_t row_start = transitions_.size();
   while (true) {
-    std::copy_n(current_key_.data(), words_, target_key_.data());
+    const std::size_t at = expansion.keys.size();
+    for (std::size_t w = 0; w < words_; ++w) expansion.keys.push_back(current_key_[w]);
+    std::uint64_t* key = &expansion.keys[at];
+    std::uint64_t index = current_index_;
     for (std::size_t i = 0; i < count; ++i) {
       const Participant& p = parts[i];
-      target_key_[p.word] =
-          (target_key_[p.word] & ~p.mask) | (std::uint64_t{choice_[i]->target} << p.shift);
+      const StateId target = choice_[i]->target;
+      key[p.word] = (key[p.word] & ~p.mask) | (std::uint64_t{target} << p.shift);
+      index += (std::uint64_t{target} - local_[p.component]) * radix_[p.component];
     }
-    const StateId target = intern(target_key_.data(), state, g);
-    make_room(transitions_, 1);
-    transitions_.push_back({g, target});
+    std::uint64_t h = 0;
+    if (indexed_) {
+      __builtin_prefetch(&index_[index]);
+    } else {
+      h = hash(key);
+      __builtin_prefetch(&table_[h & table_mask_]);
+    }
+    expansion.successors.push_back({g, h, index});
     std::size_t i = 0;
     while (i < count && ++choice_[i] == ranges_[i].last) choice_[i] = ranges_[i].first, ++i;
     if (i == count) break;
   }
-  if (transitions_.size() - row_start > 1) {
-    auto first = transitions_.begin() + static_cast<std::ptrdiff_t>(row_start);
-    std::sort(first, transitions_.end(),
-              [](const Transition& a, const Transition& b) { return a.target < b.target; });
-    transitions_.erase(std::unique(first, transitions_.end()), transitions_.end());
+}
+
+void ProductExplorer::commit(const Expansion& expansion) {
+  if (expansion.skip) return;
+  const StateId state = expansion.state;
+  if (expansion.bad_event != Alphabet::kNoEvent) {
+    bad_[state] = 1;
+    note_bad(state, expansion.bad_event);
+    return;
+  }
+  // The row in (event, target) order, as the CSR requires; events come in order already.
+  const auto& successors = expansion.successors;
+  make_room(transitions_, successors.size());
+  for (std::size_t i = 0; i < successors.size();) {
+    const EventId g = successors[i].event;
+    const std::size_t row_start = transitions_.size();
+    for (; i < successors.size() && successors[i].event == g; ++i)
+      transitions_.push_back(
+          {g, intern(&expansion.keys[i * words_], successors[i].hash, successors[i].index,
+                     state, g)});
+    if (transitions_.size() - row_start > 1) {
+      auto first = transitions_.begin() + static_cast<std::ptrdiff_t>(row_start);
+      std::sort(first, transitions_.end(),
+                [](const Transition& a, const Transition& b) { return a.target < b.target; });
+      transitions_.erase(std::unique(first, transitions_.end()), transitions_.end());
+    }
   }
 }
 
@@ -295,19 +389,29 @@ void ProductExplorer::run() {
     for (std::size_t c = 0; c < k; ++c)
       set_local(key.data(), c, components_[c]->initial_states()[pick[c]]);
     const StateId before = num_states_;
-    const StateId id = intern(key.data(), kNoState, Alphabet::kNoEvent);
+    const StateId id = intern(key.data(), hash(key.data()), tuple_index(key.data()), kNoState,
+                              Alphabet::kNoEvent);
     if (id == before) initial_.push_back(id);
     std::size_t c = 0;
     while (c < k && ++pick[c] == components_[c]->initial_states().size()) pick[c] = 0, ++c;
     if (c == k) break;
   }
+  // Main memory is hundreds of nanoseconds away and a lookup depends on nothing but the
+  // successor's tuple, so states are prepared up to kAhead - 1 ahead of being committed:
+  // enough lookups are then in flight to hide that latency.
+  const std::size_t ahead = expansions_.size();
+  StateId prepared = 0;  // states below have been prepared
   for (StateId s = 0; s < num_states_; ++s) {
-    if (!stopped_ && !bad_[s]) expand(s);
+    if (!stopped_) {
+      for (; prepared < num_states_ && prepared < s + ahead; ++prepared)
+        prepare(prepared, expansions_[prepared % ahead]);
+      commit(expansions_[s % ahead]);
+    }
     make_room(offsets_, 1);
     offsets_.push_back(transitions_.size());
   }
-  table_.clear();
-  table_.shrink_to_fit();
+  table_ = ZeroedArray<std::uint64_t>();
+  index_ = ZeroedArray<std::uint32_t>();
 }
 
 std::vector<EventId> ProductExplorer::path_to(StateId state) const {

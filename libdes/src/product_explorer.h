@@ -1,18 +1,24 @@
 #pragma once
 // Breadth-first exploration of the reachable part of a synchronous product of plant and
-// specification components, shared by the product, supcon and the checks. Tuples are
-// bit-packed into 64-bit words and interned in an open-addressing table whose slots carry
-// a 32-bit tag next to the state id (the tuple itself when it fits), so that a lookup
-// rarely leaves the table. Which events a tuple enables, and whether it is bad, is the
-// AND of one precomputed event bitset per component state. States are numbered in
-// discovery (BFS) order, which lets the forward CSR be appended as states are expanded.
-// O(m * p * log d + n * k * E / 64) time for p participants per event, out-degree d, k
-// components and E events; the bitsets take sum over components of n_c * E / 8 bytes.
+// specification components, shared by the product, supcon and the checks; states are
+// numbered in discovery order, so the forward CSR is appended as states are expanded.
+// O(m * p * log d + n * k * E / 64) time for n states, m transitions with p participants,
+// out-degree d, k components and E events.
+// A tuple's enabled and blocked events are the AND of one precomputed event bitset per
+// component state (sum over components of n_c * E / 8 bytes). Tuples are bit-packed and
+// interned in an open-addressing table whose slots carry a 32-bit tag (the tuple itself
+// when it fits), until the states fill an eighth of the tuple space (the product of the
+// components' sizes): then a direct index by the tuple's mixed-radix number takes over,
+// 4 bytes per tuple and no probing. Main memory is far, so the slots of successors are
+// prefetched several states ahead of their lookup.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <iterator>
+#include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +52,30 @@ void make_room(std::vector<T>& v, std::size_t count) {
     reserve_huge(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}));
 }
 
+/// A zero-filled array from calloc: fresh memory comes zeroed from the kernel, so even a
+/// large table costs no pass over it before use. T must be an integer type.
+template <typename T>
+class ZeroedArray {
+ public:
+  ZeroedArray() = default;
+  explicit ZeroedArray(std::size_t size)
+      : data_(static_cast<T*>(std::calloc(size, sizeof(T)))), size_(size) {
+    if (!data_ && size != 0) throw std::bad_alloc();
+    advise_huge_pages(data_.get(), size * sizeof(T));
+  }
+  T& operator[](std::size_t i) { return data_.get()[i]; }
+  const T& operator[](std::size_t i) const { return data_.get()[i]; }
+  const T* data() const { return data_.get(); }
+  std::size_t size() const { return size_; }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T[], Free> data_;
+  std::size_t size_ = 0;
+};
+
 /// A set of (component, local state) pairs; a tuple matching all of them is forbidden.
 using StatePattern = std::vector<std::pair<std::size_t, StateId>>;
 
@@ -75,9 +105,10 @@ class ProductExplorer {
   std::vector<std::uint8_t>& marked() { return marked_; }
   const std::vector<StateId>& initial() const { return initial_; }
   const std::vector<std::uint8_t>& bad() const { return bad_; }
-  /// Bad states in discovery order with the uncontrollable event that made them bad
-  /// (Alphabet::kNoEvent for a forbidden pattern).
-  const std::vector<std::pair<StateId, EventId>>& bad_list() const { return bad_list_; }
+  std::size_t num_bad() const { return num_bad_; }
+  /// The first state found bad with the uncontrollable event that made it bad
+  /// (Alphabet::kNoEvent for a forbidden pattern); kNoState when there is none.
+  std::pair<StateId, EventId> first_bad() const { return first_bad_; }
   /// Parent state and event of each state in the BFS tree (kNoState for initial ones).
   std::vector<EventId> path_to(StateId state) const;
 
@@ -93,9 +124,26 @@ class ProductExplorer {
                            StateNaming naming);
 
  private:
-  StateId intern(const std::uint64_t* key, StateId parent, EventId event);
-  void expand(StateId state);
-  void add_successors(StateId state, EventId event);
+  StateId intern(const std::uint64_t* key, std::uint64_t hash, std::uint64_t index,
+                 StateId parent, EventId event);
+  // A state's successors, collected ahead of interning: states are prepared (successor
+  // keys computed, their table slots prefetched) several states before they are
+  // committed (successors interned, the CSR row appended).
+  struct Successor {
+    EventId event;
+    std::uint64_t hash;   // for the table
+    std::uint64_t index;  // for the direct index, when the tuple space allows one
+  };
+  struct Expansion {
+    StateId state = kNoState;
+    bool skip = false;                       // forbidden, hence not expanded
+    EventId bad_event = Alphabet::kNoEvent;  // an uncontrollable event it blocks
+    std::vector<Successor> successors;       // in event order
+    std::vector<std::uint64_t> keys;         // words_ per successor
+  };
+  void prepare(StateId state, Expansion& expansion);
+  void collect_successors(EventId event, Expansion& expansion);
+  void commit(const Expansion& expansion);
   EventId bad_event(const std::uint64_t* plant_allows, const std::uint64_t* spec_allows) const;
   static constexpr std::uint64_t kTagMask = ~std::uint64_t{0} << 32;  // a slot's tag half
   // Where a component's local state lives in a tuple, and its id of one global event.
@@ -128,7 +176,10 @@ class ProductExplorer {
   }
   bool forbidden(const std::uint64_t* key) const;
   void grow_table();
+  std::uint64_t tuple_index(const std::uint64_t* key) const;
+  void switch_to_index();
   void keep_only(const std::vector<std::uint8_t>& keep);
+  void note_bad(StateId state, EventId event);
 
   std::vector<const Automaton*> components_;
   std::size_t num_plants_;
@@ -149,31 +200,42 @@ class ProductExplorer {
   // events c has there, plus those outside c's alphabet, which c does not constrain.
   std::size_t event_words_ = 1;
   std::vector<std::vector<std::uint64_t>> allows_;
-  std::vector<std::uint64_t> uncontrollable_, participating_;  // the latter: some component has it
+  std::vector<std::uint64_t> uncontrollable_;
+  std::vector<std::uint64_t> participating_;  // events some component has
   // Uncontrollable events in the order a bad state is attributed to them: led by a plant
   // component (component, then local event order), then private to the specification.
   std::vector<EventId> blame_order_;
 
   StateId num_states_ = 0;
   std::vector<std::uint64_t> keys_;  // words_ per state
-  // Linear probing; a slot is (tag << 32 | state id), or kEmptySlot.
-  std::vector<std::uint64_t> table_;
+  // Linear probing; a slot is (tag << 32 | state id + 1), or 0 when empty.
+  ZeroedArray<std::uint64_t> table_;
   std::uint64_t table_mask_ = 0;
   bool exact_tags_ = false;  // tuples fit in 32 bits and are their own tags
+  // The direct index: state id + 1 at a tuple's mixed-radix number, sum of local state
+  // times radix_[c]. tuple_space_ is 0 when the space is too large to index.
+  std::uint64_t tuple_space_ = 0;
+  std::vector<std::uint64_t> radix_;
+  ZeroedArray<std::uint32_t> index_;
+  bool indexed_ = false;
+  std::uint64_t current_index_ = 0;  // of the state being prepared
   std::vector<std::uint64_t> offsets_;
   std::vector<Transition> transitions_;
   std::vector<std::uint8_t> marked_, bad_;
-  std::vector<std::pair<StateId, EventId>> bad_list_;
+  std::size_t num_bad_ = 0;
+  std::pair<StateId, EventId> first_bad_{kNoState, Alphabet::kNoEvent};
   std::vector<StateId> initial_;
   std::vector<StateId> parent_;
   std::vector<EventId> parent_event_;
   bool stopped_ = false;
-  // Scratch space of expand(), kept to avoid allocation per state.
+  // Scratch space of prepare(), kept to avoid allocation per state.
   std::vector<StateId> local_;
   std::vector<std::uint64_t> plant_allows_, spec_allows_;
   std::vector<TransitionRange> ranges_;
   std::vector<const Transition*> choice_;
-  std::vector<std::uint64_t> current_key_, target_key_;
+  std::vector<std::uint64_t> current_key_;
+  static constexpr std::size_t kAhead = 8;
+  std::vector<Expansion> expansions_;  // a ring: state s is prepared into s % kAhead
 };
 
 }  // namespace des::detail

@@ -30,16 +30,19 @@ const std::string kXmlGen = R"(<Generator name="X">
 const std::string kJsonSyntax = R"(des: error: [^\n]*: line \d+, column \d+: syntax error[^\n]*\n)";
 const std::string kGenLine = R"(des: error: [^\n]*: line \d+: [^\n]+\n)";
 
-// Every proper prefix of `text`, saved as `name` and given to `des ARGS... FILE`, must be
-// refused with exit 2 and one message of the form `pattern`.
-void check_every_prefix(const ScratchDir& dir, const std::string& name, const std::string& text,
-                        const std::vector<std::string>& args, const std::string& pattern) {
+// Proper prefixes of `text` (the empty one, one byte short, and about twenty cuts in
+// between; the parsers' own tests try every byte), saved as `name` and given to
+// `des ARGS... FILE`, must be refused with exit 2 and one message of the form `pattern`.
+void check_prefixes(const ScratchDir& dir, const std::string& name, const std::string& text,
+                    const std::vector<std::string>& args, const std::string& pattern) {
   const std::string file = dir / name;
   write_text(file, text);
   std::vector<std::string> command(args);
   command.push_back(file);
   run_ok(command);
-  for (std::size_t length = 0; length < text.size(); ++length) {
+  std::vector<std::size_t> lengths{0, text.size() - 1};
+  for (std::size_t k = 1; k < 20; ++k) lengths.push_back(text.size() * k / 20);
+  for (std::size_t length : lengths) {
     write_text(file, text.substr(0, length));
     const Run run = run_des(command);
     INFO("prefix of " << length << " bytes: " << text.substr(0, length) << '\n' << describe(run));
@@ -69,15 +72,15 @@ void check_cases(const ScratchDir& dir, const std::string& name, const std::vect
 
 }  // namespace
 
-TEST_CASE("truncated files are refused at every length, with the line of the end") {
+TEST_CASE("truncated files are refused with the line where they end") {
   ScratchDir dir("truncated");
-  check_every_prefix(dir, "m.json", kNamed, {"info"}, kJsonSyntax);
-  check_every_prefix(dir, "c.json", kCompact, {"info"}, kJsonSyntax);
-  check_every_prefix(dir, "m.gen", kGen, {"info"}, kGenLine);
-  check_every_prefix(dir, "x.gen", kXmlGen, {"info"}, kGenLine);
+  check_prefixes(dir, "m.json", kNamed, {"info"}, kJsonSyntax);
+  check_prefixes(dir, "c.json", kCompact, {"info"}, kJsonSyntax);
+  check_prefixes(dir, "m.gen", kGen, {"info"}, kGenLine);
+  check_prefixes(dir, "x.gen", kXmlGen, {"info"}, kGenLine);
   dir.put("m1.json", kNamed);
   dir.put("spec.gen", kGen);
-  check_every_prefix(dir, "p.json",
+  check_prefixes(dir, "p.json",
                      R"({"plant": ["m1.json", {"events": ["x"], "states": 1, "initial": 0, "transitions": []}],
  "spec": ["spec.gen"], "controllable": ["go"], "options": {"closed": true}})",
                      {"synth"}, kJsonSyntax);
@@ -198,6 +201,14 @@ TEST_CASE("a failing command leaves no output file, and an old one intact") {
   ScratchDir dir("atomic");
   const std::string bad = dir.put("in/bad.json", R"({"events": ["go"], "states": ["p"], "transitions": [["p", "go", "q"]]})");
   const std::string good = dir.put("in/m.json", kNamed);
+  // Two plant components that share their events, and a spec that allows none of them:
+  // synthesis explores one state, the plant alone (for --stats) has two.
+  const std::string p1 = dir.put("in/p1.json", R"({"name": "P1", "events": [{"name": "go", "controllable": true}],
+    "states": ["a", "b"], "initial": "a", "marked": ["a"], "transitions": [["a", "go", "b"], ["b", "go", "a"]]})");
+  const std::string p2 = dir.put("in/p2.json", R"({"name": "P2", "events": ["go"],
+    "states": ["a", "b"], "initial": "a", "marked": ["a"], "transitions": [["a", "go", "b"], ["b", "go", "a"]]})");
+  const std::string none = dir.put("in/none.json", R"({"name": "NONE", "events": ["go"],
+    "states": ["s"], "initial": "s", "marked": ["s"], "transitions": []})");
   const std::string out = dir / "out";
   std::filesystem::create_directory(out);
   // A bad input: nothing appears in the output directory.
@@ -208,13 +219,17 @@ TEST_CASE("a failing command leaves no output file, and an old one intact") {
       {"project", bad, "--keep", "go", "-o", out + "/p.json"},
       {"convert", bad, out + "/c.gen"},
       {"condat", "--plant", good, "--supervisor", bad, "-o", out + "/c.json"},
-      {"synth", "--plant", good, "--max-states", "1", "-o", out + "/s.json"}};
+      {"synth", "--plant", good, "--max-states", "1", "-o", out + "/s.json"},
+      {"synth", "--plant", p1, p2, "--spec", none, "--max-states", "1", "--stats", "-o", out + "/s.json",
+       "--dot", out + "/s.dot"}};
   for (const std::vector<std::string>& args : failing) {
     const Run run = run_des(args);
     INFO(describe(run));
     CHECK(run.code != 0);
     CHECK(std::filesystem::is_empty(out));
   }
+  CHECK(run_ok({"synth", "--plant", p1, p2, "--spec", none, "--stats"}).out.find("\"plant_states\":2") !=
+        std::string::npos);
   // A write that fails part-way, or a bound that is reached, keeps the previous file.
   const std::string old_text = "previous contents\n";
   const std::string not_utf8 = dir.put("in/u.gen", "<Generator>\n<States> \"\xff\" b </States>\n"

@@ -241,7 +241,7 @@ TEST_CASE("every subcommand has --help; usage errors exit 2") {
   const std::vector<std::vector<std::string>> commands{
       {}, {"synth"}, {"compose"}, {"check"}, {"check", "controllable"}, {"check", "nonblocking"},
       {"check", "nonconflicting"}, {"check", "equivalent"}, {"minimize"}, {"project"},
-      {"convert"}, {"condat"}, {"info"}, {"bisim"}};
+      {"convert"}, {"condat"}, {"info"}, {"bisim"}, {"abstract"}, {"simulate"}, {"run"}, {"verify"}};
   for (std::vector<std::string> command : commands) {
     command.push_back("--help");
     const Run run = run_des(command);

@@ -114,35 +114,43 @@ int run_synth(const SynthArgs& args) {
     std::cerr << "des: warning: the supervisor is empty: no controllable, nonblocking behaviour "
                  "satisfies the specification\n";
 
-  if (!args.output.empty()) write_result(args.output, supervisor);
+  // Everything that can fail is done before the first output, so that a failing command
+  // writes nothing.
+  std::optional<ControlData> disabled;
   if (!args.dot.empty()) {
     // Plant events the inputs declare controllable are what condat may report disabled.
     std::vector<Automaton> controlled_plants(plants);
     for (Automaton& p : controlled_plants)
       for (EventId e = 0; e < p.alphabet().size(); ++e)
         p.alphabet()[e].control = alphabet[alphabet.find(p.alphabet()[e].name)].control;
-    const ControlData data = control_data(pointers(controlled_plants), supervisor);
-    DotOptions dot;
-    dot.disabled = &data.disabled;
-    write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, supervisor, dot); });
+    disabled = control_data(pointers(controlled_plants), supervisor);
   }
+  nlohmann::json stats;
   if (args.stats) {
     const ProductSize plant_size = product_size(plant_ptrs, max_states);
-    nlohmann::json stats = {{"plant_states", plant_size.states},
-                            {"plant_transitions", plant_size.transitions},
-                            {"product_states", result.stats.product_states},
-                            {"product_transitions", result.stats.product_transitions},
-                            {"bad_states", result.stats.bad_states},
-                            {"states", supervisor.num_states()},
-                            {"transitions", supervisor.num_transitions()},
-                            {"marked", supervisor.num_marked()},
-                            {"rounds", result.stats.rounds},
-                            {"time_ms", clock.elapsed_ms()},
-                            {"peak_rss_mib", peak_rss_mib()}};
-    std::cout << stats.dump() << '\n';
-  } else if (args.output.empty()) {
-    write_result("-", supervisor);
+    stats = {{"plant_states", plant_size.states},
+             {"plant_transitions", plant_size.transitions},
+             {"product_states", result.stats.product_states},
+             {"product_transitions", result.stats.product_transitions},
+             {"bad_states", result.stats.bad_states},
+             {"states", supervisor.num_states()},
+             {"transitions", supervisor.num_transitions()},
+             {"marked", supervisor.num_marked()},
+             {"rounds", result.stats.rounds},
+             {"time_ms", clock.elapsed_ms()},
+             {"peak_rss_mib", peak_rss_mib()}};
   }
+
+  if (!args.output.empty()) write_result(args.output, supervisor);
+  if (disabled) {
+    DotOptions dot;
+    dot.disabled = &disabled->disabled;
+    write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, supervisor, dot); });
+  }
+  if (args.stats)
+    std::cout << stats.dump() << '\n';
+  else if (args.output.empty())
+    write_result("-", supervisor);
   return kSuccess;
 }
 
