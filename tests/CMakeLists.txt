@@ -32,3 +32,6 @@ if(TARGET des_cli)
     add_dependencies(${target} des_cli)
   endforeach()
 endif()
+
+# A white-box test of the product explorer, a private part of libdes.
+target_include_directories(des_product_explorer_test PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)

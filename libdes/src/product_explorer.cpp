@@ -27,6 +27,8 @@ TransitionRange event_range(const Automaton& a, StateId state, EventId event) {
   return {first, last};
 }
 
+void set_bit(std::uint64_t* bits, EventId g) { bits[g / 64] |= std::uint64_t{1} << (g % 64); }
+
 }  // namespace
 
 void advise_huge_pages(void* data, std::size_t bytes) {
@@ -84,27 +86,11 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
     }
   }
   event_words_ = std::max<std::size_t>(1, (num_events + 63) / 64);
-  auto set_bit = [](std::uint64_t* bits, EventId g) {
-    bits[g / 64] |= std::uint64_t{1} << (g % 64);
-  };
   uncontrollable_.assign(event_words_, 0);
   participating_.assign(event_words_, 0);
   for (EventId g = 0; g < num_events; ++g) {
     if (!alphabet_[g].controllable()) set_bit(uncontrollable_.data(), g);
     if (!participants_[g].empty()) set_bit(participating_.data(), g);
-  }
-  allows_.resize(k);
-  for (std::size_t c = 0; c < k; ++c) {
-    const Automaton& a = *components_[c];
-    std::vector<std::uint64_t> outside(event_words_, ~std::uint64_t{0});
-    for (EventId g : global_event_[c]) outside[g / 64] &= ~(std::uint64_t{1} << (g % 64));
-    std::vector<std::uint64_t>& allows = allows_[c];
-    allows.resize(std::size_t{a.num_states()} * event_words_);
-    for (StateId q = 0; q < a.num_states(); ++q) {
-      std::uint64_t* bits = &allows[std::size_t{q} * event_words_];
-      std::copy(outside.begin(), outside.end(), bits);
-      for (const Transition& t : a.transitions_from(q)) set_bit(bits, global_event_[c][t.event]);
-    }
   }
   for (std::size_t c = 0; c < num_plants_ && c < k; ++c)
     for (EventId le = 0; le < global_event_[c].size(); ++le) {
@@ -123,6 +109,12 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
       participant_.push_back({c, local_event_[c][g], word_[c], shift_[c], mask_[c]});
     participant_begin_.push_back(static_cast<std::uint32_t>(participant_.size()));
   }
+  dense_ = options_.event_sets == EventSets::bitsets ||
+           (options_.event_sets == EventSets::automatic && num_events <= kBitsetEvents);
+  if (dense_)
+    build_bitsets();
+  else
+    build_drivers();
   ranges_.resize(k);
   choice_.resize(k);
   expansions_.resize(kAhead);
@@ -141,6 +133,77 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
     const StateId n = std::max<StateId>(components_[c]->num_states(), 1);
     tuple_space_ = tuple_space_ > kMaxTupleSpace / n ? 0 : tuple_space_ * n;
   }
+}
+
+void ProductExplorer::build_bitsets() {
+  const std::size_t k = components_.size();
+  allows_.resize(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const Automaton& a = *components_[c];
+    std::vector<std::uint64_t> outside(event_words_, ~std::uint64_t{0});
+    for (EventId g : global_event_[c]) outside[g / 64] &= ~(std::uint64_t{1} << (g % 64));
+    std::vector<std::uint64_t>& allows = allows_[c];
+    allows.resize(std::size_t{a.num_states()} * event_words_);
+    for (StateId q = 0; q < a.num_states(); ++q) {
+      std::uint64_t* bits = &allows[std::size_t{q} * event_words_];
+      std::copy(outside.begin(), outside.end(), bits);
+      for (const Transition& t : a.transitions_from(q)) set_bit(bits, global_event_[c][t.event]);
+    }
+  }
+}
+
+// An event's driver is the participant with the smallest share of states that have it,
+// count_c(g) / n_c, compared as cross products: it is the one whose rows offer g least
+// often, so the walks meet few events that another participant then rules out. An
+// uncontrollable event that a plant shares is driven by a plant, as a blocked one is
+// found only while the plant offers it.
+void ProductExplorer::build_drivers() {
+  const std::size_t k = components_.size(), num_events = alphabet_.size();
+  std::vector<std::vector<std::uint32_t>> offering(k);  // states of c with g, per local g
+  for (std::size_t c = 0; c < k; ++c) {
+    const Automaton& a = *components_[c];
+    offering[c].assign(a.alphabet().size(), 0);
+    for (StateId q = 0; q < a.num_states(); ++q) {
+      EventId previous = Alphabet::kNoEvent;
+      for (const Transition& t : a.transitions_from(q))
+        if (t.event != previous) ++offering[c][t.event], previous = t.event;
+    }
+  }
+  constexpr std::uint32_t kNoDriver = ~std::uint32_t{0};
+  std::vector<std::uint32_t> driver(num_events, kNoDriver);
+  for (EventId g = 0; g < num_events; ++g) {
+    const auto& parts = participants_[g];
+    const bool plant_led = !alphabet_[g].controllable() && !parts.empty() &&
+                           parts.front() < num_plants_;
+    std::uint64_t best_count = 0, best_states = 1;
+    for (std::uint32_t c : parts) {
+      if (plant_led && c >= num_plants_) break;
+      const std::uint64_t count = offering[c][local_event_[c][g]];
+      const std::uint64_t states = std::max<StateId>(components_[c]->num_states(), 1);
+      if (driver[g] == kNoDriver || count * best_states < best_count * states)
+        driver[g] = c, best_count = count, best_states = states;
+    }
+    if (!parts.empty() && parts.front() >= num_plants_ && !alphabet_[g].controllable())
+      spec_private_uncontrollable_.push_back(g);
+  }
+  driven_offsets_.resize(k);
+  driven_.resize(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const Automaton& a = *components_[c];
+    driven_offsets_[c].assign(1, 0);
+    for (StateId q = 0; q < a.num_states(); ++q) {
+      EventId previous = Alphabet::kNoEvent;
+      for (const Transition& t : a.transitions_from(q)) {
+        const EventId g = global_event_[c][t.event];
+        if (t.event != previous && driver[g] == c) driven_[c].push_back(g);
+        previous = t.event;
+      }
+      driven_offsets_[c].push_back(static_cast<std::uint32_t>(driven_[c].size()));
+    }
+  }
+  blame_rank_.assign(num_events, ~std::uint32_t{0});
+  for (std::size_t r = 0; r < blame_order_.size(); ++r)
+    blame_rank_[blame_order_[r]] = static_cast<std::uint32_t>(r);
 }
 
 // Reinserting in the order of the old table writes the new one nearly front to back: a
@@ -278,13 +341,21 @@ void ProductExplorer::prepare(StateId state, Expansion& expansion) {
   expansion.successors.clear();
   expansion.keys.clear();
   if (expansion.skip) return;
-  const std::size_t k = components_.size(), words = event_words_;
+  const std::size_t k = components_.size();
   std::copy_n(&keys_[std::size_t{state} * words_], words_, current_key_.data());
   current_index_ = 0;
   for (std::size_t c = 0; c < k; ++c) {
     local_[c] = static_cast<StateId>((current_key_[word_[c]] & mask_[c]) >> shift_[c]);
     current_index_ += local_[c] * radix_[c];
   }
+  if (dense_)
+    prepare_dense(expansion);
+  else
+    prepare_sparse(expansion);
+}
+
+void ProductExplorer::prepare_dense(Expansion& expansion) {
+  const std::size_t k = components_.size(), words = event_words_;
   // Word by word, so that the ANDs run in registers rather than through memory.
   const std::size_t plants = std::min(num_plants_, k);
   for (std::size_t w = 0; w < words; ++w) {
@@ -312,6 +383,52 @@ void ProductExplorer::prepare(StateId state, Expansion& expansion) {
       enabled &= enabled - 1;
     }
   }
+}
+
+bool ProductExplorer::has_event(std::size_t component, EventId global) const {
+  const TransitionRange range = event_range(*components_[component], local_[component],
+                                            local_event_[component][global]);
+  return range.first != range.last;
+}
+
+void ProductExplorer::prepare_sparse(Expansion& expansion) {
+  const std::size_t k = components_.size();
+  std::uint32_t blame = ~std::uint32_t{0};  // rank of the worst blocked event so far
+  enabled_.clear();
+  for (std::size_t c = 0; c < k; ++c) {
+    const std::vector<std::uint32_t>& offsets = driven_offsets_[c];
+    for (auto i = offsets[local_[c]]; i < offsets[local_[c] + 1]; ++i) {
+      const EventId g = driven_[c][i];
+      bool plant_offers = true, spec_offers = true;
+      // Participants in component order: every plant is asked before any specification.
+      for (std::uint32_t p : participants_[g]) {
+        if (p == c || has_event(p, g)) continue;
+        if (p < num_plants_) {
+          plant_offers = false;
+          break;
+        }
+        spec_offers = false;
+      }
+      if (!plant_offers) continue;
+      if (spec_offers)
+        enabled_.push_back(g);
+      else if (blame_rank_[g] < blame && participants_[g].front() < num_plants_)
+        blame = blame_rank_[g];
+    }
+  }
+  for (EventId g : spec_private_uncontrollable_)
+    if (blame_rank_[g] < blame)
+      for (std::uint32_t p : participants_[g])
+        if (!has_event(p, g)) {
+          blame = blame_rank_[g];
+          break;
+        }
+  if (blame != ~std::uint32_t{0}) {
+    expansion.bad_event = blame_order_[blame];
+    return;
+  }
+  std::sort(enabled_.begin(), enabled_.end());
+  for (EventId g : enabled_) collect_successors(g, expansion);
 }
 
 // Every combination of one transition per participant, an odometer over their ranges so

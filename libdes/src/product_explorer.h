@@ -4,8 +4,11 @@
 // numbered in discovery order, so the forward CSR is appended as states are expanded.
 // O(m * p * log d + n * k * E / 64) time for n states, m transitions with p participants,
 // out-degree d, k components and E events.
-// A tuple's enabled and blocked events are the AND of one precomputed event bitset per
-// component state (sum over components of n_c * E / 8 bytes). Tuples are bit-packed and
+// For a small alphabet a tuple's enabled and blocked events are the AND of one
+// precomputed event bitset per component state (sum over components of n_c * E / 8
+// bytes); for a large one each event is driven by the participant in whose states it is
+// rarest, which walks its rows and checks the other participants by binary search, in
+// O(m * p * log d) with no term in E. Tuples are bit-packed and
 // interned in an open-addressing table whose slots carry a 32-bit tag (the tuple itself
 // when it fits), until the states fill an eighth of the tuple space (the product of the
 // components' sizes): then a direct index by the tuple's mixed-radix number takes over,
@@ -79,8 +82,16 @@ class ZeroedArray {
 /// A set of (component, local state) pairs; a tuple matching all of them is forbidden.
 using StatePattern = std::vector<std::pair<std::size_t, StateId>>;
 
+/// How a tuple's enabled events are found: the AND of per-state event bitsets (fast for
+/// small alphabets, but n_c * E / 8 bytes per component), or by walking the component
+/// rows (memory and time independent of E). `automatic` takes bitsets for at most
+/// kBitsetEvents events.
+enum class EventSets { automatic, bitsets, sparse };
+constexpr std::size_t kBitsetEvents = 256;
+
 struct ExplorerOptions {
   std::size_t max_states = 0;
+  EventSets event_sets = EventSets::automatic;
   bool record_parents = false;     // BFS tree, for shortest witness strings
   bool stop_at_first_bad = false;  // a controllability check needs one witness only
   std::vector<StatePattern> forbidden;
@@ -144,6 +155,11 @@ class ProductExplorer {
   void prepare(StateId state, Expansion& expansion);
   void collect_successors(EventId event, Expansion& expansion);
   void commit(const Expansion& expansion);
+  void prepare_dense(Expansion& expansion);
+  void prepare_sparse(Expansion& expansion);
+  void build_bitsets();
+  void build_drivers();
+  bool has_event(std::size_t component, EventId global) const;
   EventId bad_event(const std::uint64_t* plant_allows, const std::uint64_t* spec_allows) const;
   static constexpr std::uint64_t kTagMask = ~std::uint64_t{0} << 32;  // a slot's tag half
   // Where a component's local state lives in a tuple, and its id of one global event.
@@ -200,6 +216,15 @@ class ProductExplorer {
   // events c has there, plus those outside c's alphabet, which c does not constrain.
   std::size_t event_words_ = 1;
   std::vector<std::vector<std::uint64_t>> allows_;
+  bool dense_ = true;
+  // Sparse mode: per component, CSR over local states of the global events it drives
+  // there, the uncontrollable events only specification components share (which no
+  // row walk of a plant would find blocked), and each event's rank in blame_order_.
+  std::vector<std::vector<std::uint32_t>> driven_offsets_;
+  std::vector<std::vector<EventId>> driven_;
+  std::vector<EventId> spec_private_uncontrollable_;
+  std::vector<std::uint32_t> blame_rank_;
+  std::vector<EventId> enabled_;  // scratch of prepare_sparse
   std::vector<std::uint64_t> uncontrollable_;
   std::vector<std::uint64_t> participating_;  // events some component has
   // Uncontrollable events in the order a bad state is attributed to them: led by a plant
