@@ -8,23 +8,15 @@
 #include <utility>
 
 #include "des/error.h"
+#include "hash_mix.h"
 
 namespace des {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
-
 std::uint64_t hash_subset(const StateId* first, const StateId* last) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (const StateId* p = first; p != last; ++p) h = mix(h + *p);
+  std::uint64_t h = detail::kHashSeed;
+  for (const StateId* p = first; p != last; ++p) h = detail::mix64(h + *p);
   return h;
 }
 

@@ -10,6 +10,7 @@
 
 #include "des/determinize.h"
 #include "des/error.h"
+#include "hash_mix.h"
 
 namespace des {
 
@@ -48,7 +49,7 @@ class PairIndex {
   std::pair<std::uint32_t, bool> insert(std::uint64_t key, std::uint32_t next) {
     if (2 * (count_ + 1) > keys_.size()) grow();
     const std::size_t mask = keys_.size() - 1;
-    std::size_t slot = static_cast<std::size_t>(mix(key)) & mask;
+    std::size_t slot = static_cast<std::size_t>(detail::mix64(key)) & mask;
     while (keys_[slot] != kEmpty) {
       if (keys_[slot] == key) return {values_[slot], false};
       slot = (slot + 1) & mask;
@@ -62,22 +63,13 @@ class PairIndex {
  private:
   static constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
-  static std::uint64_t mix(std::uint64_t x) {
-    x ^= x >> 33;
-    x *= 0xff51afd7ed558ccdULL;
-    x ^= x >> 33;
-    x *= 0xc4ceb9fe1a85ec53ULL;
-    x ^= x >> 33;
-    return x;
-  }
-
   void grow() {
     std::vector<std::uint64_t> keys(keys_.empty() ? 64 : 2 * keys_.size(), kEmpty);
     std::vector<std::uint32_t> values(keys.size());
     const std::size_t mask = keys.size() - 1;
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       if (keys_[i] == kEmpty) continue;
-      std::size_t slot = static_cast<std::size_t>(mix(keys_[i])) & mask;
+      std::size_t slot = static_cast<std::size_t>(detail::mix64(keys_[i])) & mask;
       while (keys[slot] != kEmpty) slot = (slot + 1) & mask;
       keys[slot] = keys_[i];
       values[slot] = values_[i];

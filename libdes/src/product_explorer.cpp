@@ -1,7 +1,5 @@
 #include "product_explorer.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <new>
 
@@ -30,20 +28,6 @@ TransitionRange event_range(const Automaton& a, StateId state, EventId event) {
 void set_bit(std::uint64_t* bits, EventId g) { bits[g / 64] |= std::uint64_t{1} << (g % 64); }
 
 }  // namespace
-
-void advise_huge_pages(void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kPage = 4096, kHugePage = std::uintptr_t{2} << 20;
-  const auto first = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
-  const auto last = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
-  // Only advice: where the kernel declines, the pages are merely small.
-  if (last >= first + kHugePage)
-    ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
                                  std::size_t num_plants, Alphabet alphabet,
@@ -109,6 +93,20 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
       participant_.push_back({c, local_event_[c][g], word_[c], shift_[c], mask_[c]});
     participant_begin_.push_back(static_cast<std::uint32_t>(participant_.size()));
   }
+  constexpr std::size_t kMaxTable = std::size_t{1} << 16;
+  next_.resize(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const Automaton& a = *components_[c];
+    const std::size_t events = a.alphabet().size();
+    if (!a.is_deterministic() || std::size_t{a.num_states()} * events > kMaxTable) continue;
+    next_[c].assign(std::size_t{a.num_states()} * events, kNoState);
+    for (StateId q = 0; q < a.num_states(); ++q)
+      for (const Transition& t : a.transitions_from(q)) next_[c][q * events + t.event] = t.target;
+  }
+  tabled_.assign(num_events, 0);
+  for (EventId g = 0; g < num_events; ++g)
+    tabled_[g] = std::all_of(participants_[g].begin(), participants_[g].end(),
+                             [&](std::uint32_t c) { return !next_[c].empty(); });
   dense_ = options_.event_sets == EventSets::bitsets ||
            (options_.event_sets == EventSets::automatic && num_events <= kBitsetEvents);
   if (dense_)
@@ -263,11 +261,11 @@ void ProductExplorer::switch_to_index() {
   // it costs address space only, as pages are touched when states arrive.
   const std::size_t states = tuple_space_, expanded = std::max<std::size_t>(offsets_.size(), 1);
   try {
-    reserve_huge(keys_, states * words_);
-    reserve_huge(offsets_, states + 1);
-    reserve_huge(marked_, states);
-    reserve_huge(bad_, states);
-    reserve_huge(transitions_, transitions_.size() / expanded * states + states);
+    reserve_large(keys_, states * words_);
+    reserve_large(offsets_, states + 1);
+    reserve_large(marked_, states);
+    reserve_large(bad_, states);
+    reserve_large(transitions_, transitions_.size() / expanded * states + states);
   } catch (const std::bad_alloc&) {
     // Not enough address space for the whole tuple space: growth does it step by step.
   }
@@ -436,6 +434,23 @@ void ProductExplorer::prepare_sparse(Expansion& expansion) {
 void ProductExplorer::collect_successors(EventId g, Expansion& expansion) {
   const Participant* parts = participant_.data() + participant_begin_[g];
   const std::size_t count = participant_begin_[g + 1] - participant_begin_[g];
+  if (tabled_[g]) {
+    const std::size_t at = expansion.keys.size();
+    expansion.keys.insert(expansion.keys.end(), current_key_.begin(), current_key_.end());
+    std::uint64_t* key = &expansion.keys[at];
+    std::uint64_t index = current_index_;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Participant& p = parts[i];
+      const StateId from = local_[p.component];
+      const StateId target =
+          next_[p.component][std::size_t{from} * components_[p.component]->alphabet().size() +
+                             p.local_event];
+      key[p.word] = (key[p.word] & ~p.mask) | (std::uint64_t{target} << p.shift);
+      index += (std::uint64_t{target} - from) * radix_[p.component];
+    }
+    add_successor(g, key, index, expansion);
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i) {
     ranges_[i] = event_range(*components_[parts[i].component], local_[parts[i].component],
                              parts[i].local_event);
@@ -452,18 +467,23 @@ void ProductExplorer::collect_successors(EventId g, Expansion& expansion) {
       key[p.word] = (key[p.word] & ~p.mask) | (std::uint64_t{target} << p.shift);
       index += (std::uint64_t{target} - local_[p.component]) * radix_[p.component];
     }
-    std::uint64_t h = 0;
-    if (indexed_) {
-      __builtin_prefetch(&index_[index]);
-    } else {
-      h = hash(key);
-      __builtin_prefetch(&table_[h & table_mask_]);
-    }
-    expansion.successors.push_back({g, h, index});
+    add_successor(g, key, index, expansion);
     std::size_t i = 0;
     while (i < count && ++choice_[i] == ranges_[i].last) choice_[i] = ranges_[i].first, ++i;
     if (i == count) break;
   }
+}
+
+void ProductExplorer::add_successor(EventId g, const std::uint64_t* key, std::uint64_t index,
+                                    Expansion& expansion) {
+  std::uint64_t h = 0;
+  if (indexed_) {
+    __builtin_prefetch(&index_[index], 1, 1);
+  } else {
+    h = hash(key);
+    __builtin_prefetch(&table_[h & table_mask_]);
+  }
+  expansion.successors.push_back({g, h, index});
 }
 
 void ProductExplorer::commit(const Expansion& expansion) {
@@ -554,7 +574,7 @@ std::string ProductExplorer::tuple_name(StateId state) const {
 // lands at or before the position being read.
 void ProductExplorer::keep_only(const std::vector<std::uint8_t>& keep) {
   std::vector<StateId> renumber;
-  reserve_huge(renumber, num_states_);
+  reserve_large(renumber, num_states_);
   renumber.assign(num_states_, kNoState);
   StateId kept = 0;
   for (StateId s = 0; s < num_states_; ++s)

@@ -27,32 +27,17 @@
 #include <vector>
 
 #include "des/automaton.h"
+#include "des/large_array.h"
 #include "des/synchronous_product.h"
+#include "hash_mix.h"
 
 namespace des::detail {
 
-/// Advises the kernel to back [data, data + bytes) with transparent huge pages. The big
-/// arrays of an exploration are written once, front to back, and with 4 KiB pages their
-/// page faults cost as much as the exploration itself.
-void advise_huge_pages(void* data, std::size_t bytes);
-
-/// std::vector::reserve into a fresh buffer advised for huge pages before it is touched.
-template <typename T>
-void reserve_huge(std::vector<T>& v, std::size_t capacity) {
-  if (capacity <= v.capacity()) return;
-  std::vector<T> bigger;
-  bigger.reserve(capacity);
-  advise_huge_pages(bigger.data(), capacity * sizeof(T));
-  bigger.insert(bigger.end(), std::make_move_iterator(v.begin()),
-                std::make_move_iterator(v.end()));
-  v.swap(bigger);
-}
-
-/// Makes room for `count` more elements, growing geometrically through reserve_huge.
+/// Makes room for `count` more elements, growing geometrically through reserve_large.
 template <typename T>
 void make_room(std::vector<T>& v, std::size_t count) {
   if (v.capacity() - v.size() < count)
-    reserve_huge(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}));
+    reserve_large(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}));
 }
 
 /// A zero-filled array from calloc: fresh memory comes zeroed from the kernel, so even a
@@ -64,7 +49,7 @@ class ZeroedArray {
   explicit ZeroedArray(std::size_t size)
       : data_(static_cast<T*>(std::calloc(size, sizeof(T)))), size_(size) {
     if (!data_ && size != 0) throw std::bad_alloc();
-    advise_huge_pages(data_.get(), size * sizeof(T));
+    advise_large_array(data_.get(), size * sizeof(T));
   }
   T& operator[](std::size_t i) { return data_.get()[i]; }
   const T& operator[](std::size_t i) const { return data_.get()[i]; }
@@ -154,6 +139,8 @@ class ProductExplorer {
   };
   void prepare(StateId state, Expansion& expansion);
   void collect_successors(EventId event, Expansion& expansion);
+  void add_successor(EventId event, const std::uint64_t* key, std::uint64_t index,
+                     Expansion& expansion);
   void commit(const Expansion& expansion);
   void prepare_dense(Expansion& expansion);
   void prepare_sparse(Expansion& expansion);
@@ -176,13 +163,8 @@ class ProductExplorer {
                             (std::uint64_t{local} << shift_[component]);
   }
   std::uint64_t hash(const std::uint64_t* key) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (std::size_t w = 0; w < words_; ++w) {  // splitmix64's finaliser per word
-      std::uint64_t x = key[w] + h;
-      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-      h = x ^ (x >> 31);
-    }
+    std::uint64_t h = kHashSeed;
+    for (std::size_t w = 0; w < words_; ++w) h = mix64(key[w] + h);
     return h;
   }
   // The slot index takes the low bits of the hash, the tag its high half, so the two are
@@ -212,6 +194,11 @@ class ProductExplorer {
   // participant_[participant_begin_[g] .. participant_begin_[g + 1]).
   std::vector<Participant> participant_;
   std::vector<std::uint32_t> participant_begin_;
+  // Successor tables next_[c][q * E_c + local event] of small deterministic components
+  // (kNoState where q lacks the event; empty for the others), and for each event
+  // whether all its participants have one: its successor is then found without search.
+  std::vector<std::vector<StateId>> next_;
+  std::vector<std::uint8_t> tabled_;
   // Event bitsets of event_words_ words. allows_[c] holds one per local state of c: the
   // events c has there, plus those outside c's alphabet, which c does not constrain.
   std::size_t event_words_ = 1;

@@ -99,14 +99,14 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
   const Predecessors pred = predecessors(n, offsets, transitions, explorer.alphabet());
   std::vector<std::uint8_t> alive(n);
   std::vector<StateId> dead;  // killed, their uncontrollable predecessors not yet
-  detail::reserve_huge(dead, n);
+  reserve_large(dead, n);
   for (StateId s = 0; s < n; ++s) {
     alive[s] = explorer.bad()[s] ? 0 : 1;
     if (!alive[s]) dead.push_back(s);
   }
   std::vector<std::uint8_t> coreachable(n);
   std::vector<StateId> queue;
-  detail::reserve_huge(queue, n);
+  reserve_large(queue, n);
   while (true) {
     ++result.stats.rounds;
     // A state with an uncontrollable edge into a removed state cannot be kept.

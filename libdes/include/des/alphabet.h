@@ -1,9 +1,13 @@
 #pragma once
-// Events and alphabets: dense event ids with one name table per alphabet.
+// Events and alphabets: dense event ids with one name table per alphabet. Names are
+// looked up through an open-addressing hash table of ids over one contiguous copy of
+// the names, so an alphabet of n events costs O(n) bytes in a few blocks, not n nodes,
+// and copying it is a handful of block copies. O(1) expected per add and find.
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace des {
@@ -25,9 +29,66 @@ struct Event {
   bool controllable() const { return control == Control::controllable; }
 };
 
+/// Name -> dense id (ids are given in insertion order, 0, 1, ...). Linear probing over a
+/// power-of-two table at most half full; each slot keeps 32 bits of the name's hash, so
+/// that a probe compares names only on a probable match and growing needs no rehashing
+/// of names. The names live in one buffer, in id order, apart from any Event, so the
+/// index answers for the names as they were added.
+class EventNameIndex {
+ public:
+  EventNameIndex() = default;
+  /// Copies into storage advised as by advise_large_array: a plant and its
+  /// specification share 10^6 event names.
+  EventNameIndex(const EventNameIndex& other);
+  EventNameIndex& operator=(const EventNameIndex& other);
+  EventNameIndex(EventNameIndex&&) noexcept = default;
+  EventNameIndex& operator=(EventNameIndex&&) noexcept = default;
+
+  /// The id of `name`, or -1 cast to EventId when absent.
+  EventId find(std::string_view name) const;
+  /// Gives `name` the next id, unless present; returns its id and whether it is new.
+  std::pair<EventId, bool> insert(std::string_view name);
+  /// Inserts the names of `events` in order; returns the position in `events` of the
+  /// first name already present, or -1 cast to EventId. Hashes them all first and probes
+  /// with the slots of later names prefetched, so that a large batch waits for memory
+  /// a few times over rather than once per name.
+  EventId insert_all(const std::vector<Event>& events);
+  /// Room for `count` names without growing the table.
+  void reserve(std::size_t count);
+  std::size_t size() const { return ends_.size(); }
+
+ private:
+  struct Slot {
+    std::uint32_t hash;
+    EventId id;  // kEmpty when the slot is free
+  };
+  static constexpr EventId kEmpty = static_cast<EventId>(-1);
+  std::string_view name_of(EventId id) const {
+    const std::size_t begin = id == 0 ? 0 : ends_[id - 1];
+    return std::string_view(names_).substr(begin, ends_[id] - begin);
+  }
+  void grow_to(std::size_t capacity);
+  std::pair<EventId, bool> insert_hashed(std::string_view name, std::uint32_t hash);
+
+  std::vector<Slot> slots_;
+  std::string names_;                // every name, in id order, back to back
+  std::vector<std::uint64_t> ends_;  // ends_[id] = end of name id in names_
+};
+
 /// An ordered set of events; ids are positions.
 class Alphabet {
  public:
+  Alphabet() = default;
+  /// The events in order, ids 0, 1, ...: the same alphabet as adding them one by one,
+  /// built faster for large alphabets. Throws ModelError naming the first name that
+  /// occurs twice.
+  explicit Alphabet(std::vector<Event> events);
+  /// Copies into storage advised as by advise_large_array.
+  Alphabet(const Alphabet& other);
+  Alphabet& operator=(const Alphabet& other);
+  Alphabet(Alphabet&&) noexcept = default;
+  Alphabet& operator=(Alphabet&&) noexcept = default;
+
   /// Adds `event`, or returns the id of the event of that name (attributes untouched).
   EventId add(Event event);
   EventId add(const std::string& name) { return add(Event{name}); }
@@ -37,7 +98,7 @@ class Alphabet {
     index_.reserve(count);
   }
   /// The id of `name`, or -1 cast to EventId when absent.
-  EventId find(const std::string& name) const;
+  EventId find(const std::string& name) const { return index_.find(name); }
   bool contains(const std::string& name) const { return find(name) != kNoEvent; }
 
   std::size_t size() const { return events_.size(); }
@@ -51,7 +112,7 @@ class Alphabet {
 
  private:
   std::vector<Event> events_;
-  std::unordered_map<std::string, EventId> index_;
+  EventNameIndex index_;
 };
 
 }  // namespace des
