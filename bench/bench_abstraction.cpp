@@ -1,8 +1,10 @@
 // des_bench_abstraction: times the continuous layer on a large partition (by default
 // nr = ntheta = 1001, 10^6 regions): building and perturbing explicit vertex tables,
-// certifying every region and label, and one actuator-like evaluation (locate, local
-// coordinates, weights, interpolation) at random points, on the large partition and on
-// the paper's (nr = 10, ntheta = 20). One JSON line per phase.
+// certifying every region and label, what `des abstract` does with them (certify, build
+// the plant and specification, write the compact plant file atomically), and one
+// actuator-like evaluation (locate, local coordinates, weights, interpolation) at random
+// points, on the large partition and on the paper's (nr = 10, ntheta = 20). One JSON
+// line per phase; every phase is linear in the regions (or the evaluations).
 //
 // usage: des_bench_abstraction [nr ntheta [evaluations [repeats]]]
 
@@ -13,18 +15,24 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "abstraction/abstraction_builder.h"
 #include "abstraction/certification.h"
 #include "abstraction/multi_affine.h"
 #include "abstraction/polar_partition.h"
 #include "abstraction/vertex_controls.h"
+#include "des/automaton_io.h"
 
 namespace {
 
@@ -41,6 +49,9 @@ struct Options {
   long evaluations = 10'000'000;
   int repeats = 3;
   double speed = 1;
+  // The leader and safety disc of specs/uav/paper_flight_test.json, target ring 1.
+  Vec2 leader = Vec2(-5, -15);
+  double safety_radius = 3;
 };
 
 double seconds_since(Clock::time_point start) {
@@ -52,6 +63,10 @@ struct Timing {
   double cpu = std::numeric_limits<double>::infinity();
 };
 
+double cpu_seconds_since(std::clock_t start) {
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
 // The best of `repeats` runs, wall clock and processor time apart: noise only adds, and
 // on a shared machine the processor time still shows the cost of the work itself.
 template <class Run>
@@ -61,7 +76,7 @@ Timing best_of(int repeats, Run&& run) {
     const Clock::time_point start = Clock::now();
     const std::clock_t cpu_start = std::clock();
     run();
-    best.cpu = std::min(best.cpu, static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+    best.cpu = std::min(best.cpu, cpu_seconds_since(cpu_start));
     best.wall = std::min(best.wall, seconds_since(start));
   }
   return best;
@@ -133,6 +148,77 @@ json bench_certify(const PolarPartition& partition, const Options& options,
           {"cpu_ns_per_label", t.cpu * 1e9 / labels}};
 }
 
+// The work of `des abstract --names never` on the explicit tables, timed as a whole and
+// part by part: certify every region and label, build plant and specification (the
+// builder always makes both), write the plant in the compact form through the atomic
+// write into a fresh directory. The file is deleted outside the timings. Each part's
+// figure is its own best over the repeats, as best_of does for a whole run.
+json bench_certify_abstract_write(const PolarPartition& partition, const Options& options,
+                                  const ControlTables& tables) {
+  namespace fs = std::filesystem;
+  const VelocityBound bound = VelocityBound::disc(options.speed);
+  const fs::path directory =
+      fs::temp_directory_path() / ("des_bench_abstraction-" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  // Removes the directory and what is left in it however the phase ends.
+  struct RemoveOnExit {
+    fs::path directory;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove_all(directory, ignored);
+    }
+  } cleanup{directory};
+  const std::string path = (directory / "plant.json").string();
+  AbstractionOptions abstraction_options;
+  abstraction_options.state_names = false;
+  des::JsonWriteOptions write_options;
+  write_options.state_names = false;
+
+  Timing total, certify_part, build_part, write_part;
+  auto keep_best = [](Timing& best, Clock::time_point wall_start, std::clock_t cpu_start) {
+    best.cpu = std::min(best.cpu, cpu_seconds_since(cpu_start));
+    best.wall = std::min(best.wall, seconds_since(wall_start));
+  };
+  std::size_t states = 0, transitions = 0, spec_states = 0, file_bytes = 0;
+  for (int k = 0; k < options.repeats; ++k) {
+    const Clock::time_point start = Clock::now();
+    const std::clock_t cpu_start = std::clock();
+    Clock::time_point part = start;
+    std::clock_t cpu_part = cpu_start;
+    auto next_part = [&](Timing& best) {
+      keep_best(best, part, cpu_part);
+      part = Clock::now();
+      cpu_part = std::clock();
+    };
+    const Certification certification = certify(partition, tables, bound);
+    next_part(certify_part);
+    const Abstraction model = build_abstraction(
+        partition, certification,
+        forbidden_regions(partition, options.leader, options.safety_radius), abstraction_options);
+    next_part(build_part);
+    des::write_automaton_file(path, model.plant, write_options);
+    next_part(write_part);
+    keep_best(total, start, cpu_start);
+    states = model.plant.num_states();
+    transitions = model.plant.num_transitions();
+    spec_states = model.spec.num_states();
+    file_bytes = static_cast<std::size_t>(fs::file_size(path));
+    fs::remove(path);
+  }
+  auto figures = [](const Timing& t) { return json{{"seconds", t.wall}, {"cpu_seconds", t.cpu}}; };
+  return {{"phase", "certify_abstract_write"},
+          {"regions", partition.num_regions()},
+          {"plant_states", states},
+          {"plant_transitions", transitions},
+          {"spec_states", spec_states},
+          {"file_bytes", file_bytes},
+          {"seconds", total.wall},
+          {"cpu_seconds", total.cpu},
+          {"certify", figures(certify_part)},
+          {"build", figures(build_part)},
+          {"write", figures(write_part)}};
+}
+
 // What the actuator does per sample: find the region, its local coordinates and the
 // weights, and blend the label's vertex values. Points are uniform over the disc and
 // drawn beforehand, so the timing holds the evaluation alone.
@@ -195,6 +281,7 @@ int main(int argc, char** argv) {
     std::cout << bench_tables(partition, options, tables).dump() << std::endl;
     Certification certification;
     std::cout << bench_certify(partition, options, tables, certification).dump() << std::endl;
+    std::cout << bench_certify_abstract_write(partition, options, tables).dump() << std::endl;
     std::cout << bench_actuator(partition, options, tables).dump() << std::endl;
     // The same evaluation on the paper's partition, whose tables stay in cache: the
     // difference to the large partition is the cost of fetching a table from memory.

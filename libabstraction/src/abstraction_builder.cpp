@@ -1,25 +1,76 @@
 // The finite abstraction of the polar partition (Karimoddini et al., Sections II-III):
 // forbidden and obstacle regions, plant, specification and the Fig. 3 supervisor.
-// O(regions): one pass sizes the plant, a second writes its CSR rows in place.
+// O(regions): one pass sizes the plant, a second writes its CSR rows in place while
+// another thread names the events.
 
 #include "abstraction/abstraction_builder.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <exception>
 #include <optional>
+#include <thread>
 
 #include "des/error.h"
+#include "des/large_array.h"
 #include "des/trim.h"
 
 namespace abstraction {
 
 namespace {
 
-// "i_j" with the paper's 1-based ring i and sector j.
-std::string region_suffix(const PolarPartition& partition, RegionId id) {
+// Writes "i_j", the paper's 1-based ring i and sector j, at `out` (room for 23 bytes) and
+// returns its end. Formatted in place: the plant names one detection event per region,
+// 10^6 and more of them.
+char* write_suffix(char* out, const PolarPartition& partition, RegionId id) {
   const RegionIndex at = partition.index(id);
-  return std::to_string(at.ring + 1) + "_" + std::to_string(at.sector + 1);
+  out = std::to_chars(out, out + 11, at.ring + 1).ptr;
+  *out++ = '_';
+  return std::to_chars(out, out + 11, at.sector + 1).ptr;
 }
+
+std::string region_suffix(const PolarPartition& partition, RegionId id) {
+  char text[24];
+  return std::string(text, write_suffix(text, partition, id));
+}
+
+// Runs `task` on its own thread when `background`, else at once; wait() rethrows what
+// it threw. Joined on destruction too, so that an exception on the caller's side does
+// not leave the thread running over the caller's locals.
+class BackgroundTask {
+ public:
+  template <class Task>
+  BackgroundTask(Task& task, bool background) {
+    auto guarded = [this, &task] {
+      try {
+        task();
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+    };
+    if (background)
+      thread_ = std::thread(guarded);
+    else
+      guarded();
+  }
+  BackgroundTask(const BackgroundTask&) = delete;
+  BackgroundTask& operator=(const BackgroundTask&) = delete;
+  ~BackgroundTask() {
+    if (thread_.joinable()) thread_.join();
+  }
+  void wait() {
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::thread thread_;
+  std::exception_ptr error_;
+};
+
+// Below this many regions the events are named faster than a thread starts.
+constexpr std::size_t kRegionsForThread = std::size_t{1} << 15;
 
 Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
@@ -42,7 +93,8 @@ double sector_distance(const Vec2& p, const PolarPoint& polar, double r0, double
 }  // namespace
 
 std::string detection_event(const PolarPartition& partition, RegionId id) {
-  return "d_" + region_suffix(partition, id);
+  char text[26] = {'d', '_'};
+  return std::string(text, write_suffix(text + 2, partition, id));
 }
 
 double region_distance(const PolarPartition& partition, RegionId id, const Vec2& point) {
@@ -111,18 +163,26 @@ Abstraction build_abstraction(const PolarPartition& partition, const Certificati
         "the leader's safety disc covers the whole target ring: formation impossible");
 
   // Event ids: the labels in kLabels order, then d_i_j by region id, then d_out and Ob, so
-  // that each row below comes out sorted by event.
-  des::Alphabet alphabet;
-  alphabet.reserve(n + kNumLabels + 2);
-  for (Label label : kLabels)
-    alphabet.add(des::Event{std::string(label_name(label)), des::Control::controllable});
+  // that each row below comes out sorted by event. The ids are known without the names,
+  // so for large partitions another thread names the events (one per region) while this
+  // one writes the rows.
   const des::EventId first_detection = kNumLabels;
-  for (RegionId id = 0; id < n; ++id)
-    alphabet.add(des::Event{detection_event(partition, id), des::Control::uncontrollable});
-  const des::EventId out_event =
-      alphabet.add(des::Event{kOutsideEvent, des::Control::uncontrollable});
-  const des::EventId ob_event =
-      alphabet.add(des::Event{kObstacleEvent, des::Control::uncontrollable});
+  const des::EventId out_event = static_cast<des::EventId>(kNumLabels + n);
+  const des::EventId ob_event = out_event + 1;
+  des::Alphabet alphabet, spec_alphabet;
+  auto make_alphabets = [&] {
+    std::vector<des::Event> events;
+    des::reserve_large(events, n + kNumLabels + 2);
+    for (Label label : kLabels)
+      events.push_back({std::string(label_name(label)), des::Control::controllable});
+    for (RegionId id = 0; id < n; ++id)
+      events.push_back({detection_event(partition, id), des::Control::uncontrollable});
+    events.push_back({kOutsideEvent, des::Control::uncontrollable});
+    events.push_back({kObstacleEvent, des::Control::uncontrollable});
+    alphabet = des::Alphabet(std::move(events));
+    spec_alphabet = alphabet;
+  };
+  BackgroundTask alphabets(make_alphabets, n >= kRegionsForThread);
   auto label_event = [](Label label) { return static_cast<des::EventId>(label); };
   auto bit = [](Label label) { return static_cast<std::uint8_t>(1u << static_cast<int>(label)); };
 
@@ -153,18 +213,26 @@ Abstraction build_abstraction(const PolarPartition& partition, const Certificati
   const std::size_t num_states = 1 + n + extra_states + leaves;
   const std::uint64_t main_transitions = from_initial + decision_transitions;
 
-  std::vector<std::uint64_t> offsets(num_states + 1, 0);
-  std::vector<des::Transition> transitions(main_transitions + extra_transitions);
-  std::vector<std::uint8_t> marked(num_states, 0);
+  std::vector<std::uint64_t> offsets;
+  std::vector<des::Transition> transitions;
+  std::vector<std::uint8_t> marked;
+  des::reserve_large(offsets, num_states + 1);
+  des::reserve_large(transitions, main_transitions + extra_transitions);
+  des::reserve_large(marked, num_states);
+  offsets.resize(num_states + 1, 0);
+  transitions.resize(main_transitions + extra_transitions);
+  marked.resize(num_states, 0);
   std::vector<std::string> names(options.state_names ? num_states : 0);
 
   PlantLayout& layout = result.layout;
   layout.initial = 0;
-  layout.decision.resize(n);
-  layout.after_ob.assign(n, des::kNoState);
-  layout.hold.assign(n, des::kNoState);
+  for (std::vector<des::StateId>* states : {&layout.decision, &layout.after_ob, &layout.hold}) {
+    des::reserve_large(*states, n);
+    states->assign(n, des::kNoState);
+  }
   std::array<des::StateId, kNumLabels> none;
   none.fill(des::kNoState);
+  des::reserve_large(layout.moving, n);
   layout.moving.assign(n, none);
   // I is state 0 and D_i_j is 1 + region, so every detection's target is known up front.
   auto decision_of = [](RegionId id) { return static_cast<des::StateId>(1 + id); };
@@ -237,7 +305,7 @@ Abstraction build_abstraction(const PolarPartition& partition, const Certificati
     }
   }
 
-  des::Alphabet spec_alphabet = alphabet;
+  alphabets.wait();
   result.plant = des::Automaton("formation_plant", std::move(alphabet),
                                 static_cast<des::StateId>(num_states), std::move(offsets),
                                 std::move(transitions), {0}, std::move(marked), std::move(names));

@@ -7,10 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
+
+#include "des/alphabet.h"
+#include "des/large_array.h"
 
 namespace abstraction {
 
@@ -18,16 +23,20 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+Vec2 unit_at(const PolarPartition& partition, int k) {
+  const double angle = partition.angle(k);
+  return {std::cos(angle), std::sin(angle)};
+}
+
 // Unit vectors at theta_j and theta_{j+1}: enough for every normal of the region, so a
-// region's trigonometry is done once for all its conditions.
+// region's trigonometry is done once for all its conditions and labels.
 struct SectorFrame {
   Vec2 low, high;
 };
 
 SectorFrame frame_of(const PolarPartition& partition, RegionId id) {
-  int sector = partition.index(id).sector;
-  double a = partition.angle(sector), b = partition.angle(sector + 1);
-  return {{std::cos(a), std::sin(a)}, {std::cos(b), std::sin(b)}};
+  const int sector = partition.index(id).sector;
+  return {unit_at(partition, sector), unit_at(partition, sector + 1)};
 }
 
 // Whether direction w lies in the closed cone from `low` counter-clockwise to `high`;
@@ -36,34 +45,39 @@ bool in_sector(const SectorFrame& f, const Vec2& w) {
   return cross(f.low, w) >= 0 && cross(w, f.high) >= 0;
 }
 
-// (cos phi, sin phi).w over phi in [theta_j, theta_{j+1}].
-NormalRange arc_range(const SectorFrame& f, const Vec2& w) {
-  double at_low = f.low.dot(w), at_high = f.high.dot(w);
-  NormalRange range{std::min(at_low, at_high), std::max(at_low, at_high)};
-  if (in_sector(f, w)) range.max = w.norm();
-  if (in_sector(f, -w)) range.min = -w.norm();
-  return range;
+// The extremes of (cos phi, sin phi).w over phi in [theta_j, theta_{j+1}]: the arc's
+// ends, or |w| (-|w|) when w (-w) points into the sector. Each bound alone, since a
+// condition needs one of them.
+double arc_min(const SectorFrame& f, const Vec2& w) {
+  if (in_sector(f, -w)) return -w.norm();
+  return std::min(f.low.dot(w), f.high.dot(w));
 }
+double arc_max(const SectorFrame& f, const Vec2& w) {
+  if (in_sector(f, w)) return w.norm();
+  return std::max(f.low.dot(w), f.high.dot(w));
+}
+
+// The outer normals of the rays: E_theta+ at theta_{j+1} + pi/2, E_theta- at theta_j - pi/2.
+Vec2 theta_plus_normal(const SectorFrame& f) { return {-f.high.y(), f.high.x()}; }
+Vec2 theta_minus_normal(const SectorFrame& f) { return {f.low.y(), -f.low.x()}; }
 
 NormalRange range_in_frame(const SectorFrame& f, Edge edge, const Vec2& w) {
   switch (edge) {
-    case Edge::r_plus: return arc_range(f, w);
-    case Edge::r_minus: return arc_range(f, -w);
+    case Edge::r_plus: return {arc_min(f, w), arc_max(f, w)};
+    case Edge::r_minus: return {arc_min(f, -w), arc_max(f, -w)};
     case Edge::theta_plus: {
-      double value = Vec2(-f.high.y(), f.high.x()).dot(w);
+      const double value = theta_plus_normal(f).dot(w);
       return {value, value};
     }
     case Edge::theta_minus: {
-      double value = Vec2(f.low.y(), -f.low.x()).dot(w);
+      const double value = theta_minus_normal(f).dot(w);
       return {value, value};
     }
   }
   throw std::invalid_argument("normal_range: not an edge");
 }
 
-bool structurally_excluded(const PolarPartition& partition, RegionId id, Label label) {
-  return label == Label::Cr_minus && partition.index(id).ring == 0;
-}
+bool structurally_excluded(int ring, Label label) { return label == Label::Cr_minus && ring == 0; }
 
 std::string number(double value) {
   char text[32];
@@ -73,66 +87,107 @@ std::string number(double value) {
 
 std::string vertex_name(std::size_t m) { return "u(v" + std::to_string(m) + ")"; }
 
-LabelCertificate certify_in_frame(const PolarPartition& partition, RegionId id,
-                                  const SectorFrame& frame, Label label,
-                                  const VertexTable& table, const VelocityBound& bound) {
-  LabelCertificate certificate;
-  if (structurally_excluded(partition, id, label)) {
-    certificate.margin = std::numeric_limits<double>::quiet_NaN();
-    certificate.failure = "Cr- in ring 1: its exit edge E_r- is the origin";
-    return certificate;
+// The condition that sets a label's margin: the least slack, the first in the order of
+// kEdges and, within an edge, of the vertices, when several tie.
+struct WorstCondition {
+  double slack = std::numeric_limits<double>::infinity();
+  std::size_t vertex = 0;
+  Edge edge = Edge::r_plus;
+  bool must_exit = false;
+  double extreme = 0;
+
+  void offer(double value, std::size_t m, Edge e, bool exit) {
+    const double candidate = exit ? value : -value;
+    if (candidate < slack) {
+      slack = candidate;
+      vertex = m;
+      edge = e;
+      must_exit = exit;
+      extreme = value;
+    }
+  }
+};
+
+// Theorem 2 (an exit label: every vertex "> 0" against the exit edge, the two vertices of
+// each other edge "< 0") and Corollary 2 (C0: no exit edge), in the order of kEdges,
+// each condition evaluating only the extreme it needs.
+WorstCondition worst_condition(const SectorFrame& f, Label label, const VertexTable& u) {
+  const std::optional<Edge> exit = exit_edge(label);
+  WorstCondition worst;
+  if (exit == Edge::r_plus) {
+    for (std::size_t m = 0; m < 4; ++m) worst.offer(arc_min(f, u[m]), m, Edge::r_plus, true);
+  } else {
+    worst.offer(arc_max(f, u[1]), 1, Edge::r_plus, false);
+    worst.offer(arc_max(f, u[3]), 3, Edge::r_plus, false);
+  }
+  if (exit == Edge::r_minus) {
+    for (std::size_t m = 0; m < 4; ++m) worst.offer(arc_min(f, -u[m]), m, Edge::r_minus, true);
+  } else {
+    worst.offer(arc_max(f, -u[0]), 0, Edge::r_minus, false);
+    worst.offer(arc_max(f, -u[2]), 2, Edge::r_minus, false);
+  }
+  const Vec2 plus = theta_plus_normal(f);
+  if (exit == Edge::theta_plus) {
+    for (std::size_t m = 0; m < 4; ++m) worst.offer(plus.dot(u[m]), m, Edge::theta_plus, true);
+  } else {
+    worst.offer(plus.dot(u[2]), 2, Edge::theta_plus, false);
+    worst.offer(plus.dot(u[3]), 3, Edge::theta_plus, false);
+  }
+  const Vec2 minus = theta_minus_normal(f);
+  if (exit == Edge::theta_minus) {
+    for (std::size_t m = 0; m < 4; ++m) worst.offer(minus.dot(u[m]), m, Edge::theta_minus, true);
+  } else {
+    worst.offer(minus.dot(u[0]), 0, Edge::theta_minus, false);
+    worst.offer(minus.dot(u[1]), 1, Edge::theta_minus, false);
+  }
+  return worst;
+}
+
+// The margin, and the failure text unless the label is available. The checks come in
+// the order structural exclusion, finite values, U, geometry, so the text names the
+// first that fails; the geometry's text names the worst condition, the one that sets the
+// margin, so that margin and text always speak of the same vertex and edge.
+struct Verdict {
+  double margin = 0;
+  bool available = false;
+  std::string failure;
+};
+
+Verdict judge(int ring, const SectorFrame& frame, Label label, const VertexTable& table,
+              const VelocityBound& bound) {
+  Verdict verdict;
+  if (structurally_excluded(ring, label)) {
+    verdict.margin = std::numeric_limits<double>::quiet_NaN();
+    verdict.failure = "Cr- in ring 1: its exit edge E_r- is the origin";
+    return verdict;
   }
   for (std::size_t m = 0; m < 4; ++m)
     if (!table[m].allFinite()) {
-      certificate.margin = std::numeric_limits<double>::quiet_NaN();
-      certificate.failure = vertex_name(m) + " is not finite";
-      return certificate;
+      verdict.margin = std::numeric_limits<double>::quiet_NaN();
+      verdict.failure = vertex_name(m) + " is not finite";
+      return verdict;
     }
-
-  // The failure reports the worst condition, the one that sets the margin, so that the
-  // margin and the text always speak of the same vertex and edge.
-  const std::optional<Edge> exit = exit_edge(label);
-  double worst = std::numeric_limits<double>::infinity();
-  std::size_t worst_vertex = 0;
-  Edge worst_edge = Edge::r_plus;
-  bool worst_must_exit = false;
-  double worst_extreme = 0;
-  auto check = [&](std::size_t m, Edge edge, bool must_exit) {
-    NormalRange range = range_in_frame(frame, edge, table[m]);
-    double slack = must_exit ? range.min : -range.max;
-    if (slack < worst) {
-      worst = slack;
-      worst_vertex = m;
-      worst_edge = edge;
-      worst_must_exit = must_exit;
-      worst_extreme = must_exit ? range.min : range.max;
-    }
-  };
-  for (Edge edge : kEdges) {
-    if (edge == exit) {
-      for (std::size_t m = 0; m < 4; ++m) check(m, edge, true);
-    } else {
-      for (int m : edge_vertices(edge)) check(static_cast<std::size_t>(m), edge, false);
-    }
-  }
-  certificate.margin = worst;
-
+  const WorstCondition worst = worst_condition(frame, label, table);
+  verdict.margin = worst.slack;
   for (std::size_t m = 0; m < 4; ++m)
     if (!bound.contains(table[m])) {
-      certificate.failure = vertex_name(m) + " = (" + number(table[m].x()) + ", " +
-                            number(table[m].y()) + ") m/s lies outside U";
-      return certificate;
+      verdict.failure = vertex_name(m) + " = (" + number(table[m].x()) + ", " +
+                        number(table[m].y()) + ") m/s lies outside U";
+      return verdict;
     }
-  if (!(worst > 0)) {
-    certificate.failure = vertex_name(worst_vertex) + " against " + edge_name(worst_edge) +
-                          (worst_must_exit ? ": min n.u = " : ": max n.u = ") +
-                          number(worst_extreme) +
-                          (worst_must_exit ? " m/s, must be > 0" : " m/s, must be < 0");
-    return certificate;
+  if (!(worst.slack > 0)) {
+    verdict.failure = vertex_name(worst.vertex) + " against " + edge_name(worst.edge) +
+                      (worst.must_exit ? ": min n.u = " : ": max n.u = ") +
+                      number(worst.extreme) +
+                      (worst.must_exit ? " m/s, must be > 0" : " m/s, must be < 0");
+    return verdict;
   }
-  certificate.available = true;
-  return certificate;
+  verdict.available = true;
+  return verdict;
 }
+
+// Below this many regions per thread, starting a thread costs more than it saves.
+constexpr std::size_t kRegionsPerThread = std::size_t{1} << 15;
 
 }  // namespace
 
@@ -142,28 +197,91 @@ NormalRange normal_range(const PolarPartition& partition, RegionId id, Edge edge
 
 LabelCertificate certify_label(const PolarPartition& partition, RegionId id, Label label,
                                const VertexTable& table, const VelocityBound& bound) {
-  return certify_in_frame(partition, id, frame_of(partition, id), label, table, bound);
+  Verdict verdict =
+      judge(partition.index(id).ring, frame_of(partition, id), label, table, bound);
+  LabelCertificate certificate;
+  certificate.available = verdict.available;
+  certificate.margin = verdict.margin;
+  certificate.failure = std::move(verdict.failure);
+  return certificate;
+}
+
+LabelCertificate Certification::at(RegionId id, Label label) const {
+  const std::size_t k = index(id, label);
+  LabelCertificate certificate;
+  certificate.available = available_[k] != 0;
+  certificate.margin = margins_[k];
+  const auto failure = std::lower_bound(
+      failures_.begin(), failures_.end(), k,
+      [](const std::pair<std::size_t, std::string>& f, std::size_t key) { return f.first < key; });
+  if (failure != failures_.end() && failure->first == k) certificate.failure = failure->second;
+  return certificate;
 }
 
 void Certification::assume_certified(const PolarPartition& partition) {
   for (RegionId id = 0; id < num_regions(); ++id)
     for (Label label : kLabels)
-      if (!structurally_excluded(partition, id, label)) at(id, label).available = true;
+      if (!structurally_excluded(partition.index(id).ring, label))
+        available_[index(id, label)] = 1;
 }
 
 Certification certify(const PolarPartition& partition, const ControlTables& tables,
-                      const VelocityBound& bound) {
+                      const VelocityBound& bound, unsigned threads) {
   if (tables.num_regions() != partition.num_regions())
     throw std::invalid_argument("certify: the control tables cover " +
                                 std::to_string(tables.num_regions()) + " regions, the partition " +
                                 std::to_string(partition.num_regions()));
-  Certification certification(partition.num_regions());
-  for (RegionId id = 0; id < partition.num_regions(); ++id) {
-    const SectorFrame frame = frame_of(partition, id);
-    for (Label label : kLabels)
-      certification.at(id, label) =
-          certify_in_frame(partition, id, frame, label, tables.table(id, label), bound);
+  const std::size_t n = partition.num_regions();
+  const std::size_t sectors = static_cast<std::size_t>(partition.num_sectors());
+  Certification certification;
+  des::reserve_large(certification.margins_, n * kNumLabels);
+  des::reserve_large(certification.available_, n * kNumLabels);
+  certification.margins_.resize(n * kNumLabels);
+  certification.available_.resize(n * kNumLabels);
+  // The same unit vectors frame_of gives, computed once per sector boundary.
+  std::vector<Vec2> units(sectors + 1);
+  for (std::size_t k = 0; k <= sectors; ++k) units[k] = unit_at(partition, static_cast<int>(k));
+
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers =
+      std::max<std::size_t>(1, std::min<std::size_t>(threads, n / kRegionsPerThread));
+  // Worker w certifies the regions [n w / workers, n (w+1) / workers) and keeps its
+  // failures apart; appended in worker order they are in index order, as one thread
+  // would have found them.
+  std::vector<std::vector<std::pair<std::size_t, std::string>>> failures(workers);
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](std::size_t w) {
+    try {
+      for (std::size_t id = n * w / workers, last = n * (w + 1) / workers; id < last; ++id) {
+        const std::size_t sector = id % sectors;
+        const int ring = static_cast<int>(id / sectors);
+        const SectorFrame frame{units[sector], units[sector + 1]};
+        for (Label label : kLabels) {
+          const std::size_t k = id * kNumLabels + static_cast<std::size_t>(label);
+          Verdict verdict = judge(ring, frame, label,
+                                  tables.table(static_cast<RegionId>(id), label), bound);
+          certification.margins_[k] = verdict.margin;
+          certification.available_[k] = verdict.available;
+          if (!verdict.failure.empty()) failures[w].emplace_back(k, std::move(verdict.failure));
+        }
+      }
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  } catch (...) {
+    for (std::thread& thread : pool) thread.join();
+    throw;
   }
+  work(0);
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+  for (auto& part : failures)
+    for (auto& failure : part) certification.failures_.push_back(std::move(failure));
   return certification;
 }
 

@@ -3,7 +3,7 @@
 // moving and hold states per region, detection events), the formation specification,
 // and the leader's forbidden regions (Karimoddini et al., Sections II-III).
 // O(regions) states and transitions, built in two linear passes (sizes, then the rows in
-// place).
+// place), the event names meanwhile on a second thread for large partitions.
 
 #include <array>
 #include <cstdint>

@@ -4,7 +4,9 @@
 // region), decided exactly over whole arcs by the extremes of cos on an interval, and
 // membership of every vertex value in U. O(1) per region and label.
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "abstraction/control_label.h"
@@ -45,31 +47,40 @@ NormalRange normal_range(const PolarPartition& partition, RegionId id, Edge edge
 LabelCertificate certify_label(const PolarPartition& partition, RegionId id, Label label,
                                const VertexTable& table, const VelocityBound& bound);
 
+/// The certificates of every region and label. Stored for 10^6 regions and more: a margin
+/// and a flag per label, and the failure texts apart, for the labels that have one.
 class Certification {
  public:
   Certification() = default;
+  /// Every label unavailable, margin 0, no failure text.
   explicit Certification(std::size_t num_regions)
-      : certificates_(num_regions * kNumLabels) {}
+      : margins_(num_regions * kNumLabels, 0.0), available_(num_regions * kNumLabels, 0) {}
 
-  const LabelCertificate& at(RegionId id, Label label) const {
-    return certificates_[index(id, label)];
-  }
-  LabelCertificate& at(RegionId id, Label label) { return certificates_[index(id, label)]; }
-  bool available(RegionId id, Label label) const { return at(id, label).available; }
-  std::size_t num_regions() const { return certificates_.size() / kNumLabels; }
+  /// The certificate of `label` in region `id`. O(log failures) for the failure text.
+  LabelCertificate at(RegionId id, Label label) const;
+  bool available(RegionId id, Label label) const { return available_[index(id, label)] != 0; }
+  double margin(RegionId id, Label label) const { return margins_[index(id, label)]; }
+  std::size_t num_regions() const { return available_.size() / kNumLabels; }
   /// Makes every label available everywhere except where structurally excluded (Cr- in
   /// ring 1), keeping margins and failures for the report (--assume-certified).
   void assume_certified(const PolarPartition& partition);
 
  private:
+  friend Certification certify(const PolarPartition& partition, const ControlTables& tables,
+                               const VelocityBound& bound, unsigned threads);
   static std::size_t index(RegionId id, Label label) {
     return static_cast<std::size_t>(id) * kNumLabels + static_cast<std::size_t>(label);
   }
-  std::vector<LabelCertificate> certificates_;
+  std::vector<double> margins_;
+  std::vector<std::uint8_t> available_;
+  /// (index, text) of the labels that fail, by increasing index.
+  std::vector<std::pair<std::size_t, std::string>> failures_;
 };
 
-/// Every region and label of `tables`.
+/// Every region and label of `tables`, each as certify_label would certify it. Regions are
+/// independent, so large partitions are split among `threads` threads (0: one per
+/// hardware thread); the result does not depend on the number of threads.
 Certification certify(const PolarPartition& partition, const ControlTables& tables,
-                      const VelocityBound& bound);
+                      const VelocityBound& bound, unsigned threads = 0);
 
 }  // namespace abstraction
