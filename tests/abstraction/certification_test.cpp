@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -230,4 +231,76 @@ TEST_CASE("assume_certified offers every label but the structural exclusion") {
   PolarPartition other(50, 10, 20);
   CHECK_THROWS_AS(certify(other, ControlTables(p, 1), VelocityBound::disc(1)),
                   std::invalid_argument);
+}
+
+namespace {
+
+// The margin by the definition, condition by condition through normal_range: every
+// vertex "> 0" against the exit edge, each other edge's two vertices "< 0".
+double margin_by_definition(const PolarPartition& p, RegionId id, Label label,
+                            const VertexTable& table) {
+  double worst = INFINITY;
+  for (Edge e : kEdges) {
+    if (exit_edge(label) == e) {
+      for (const Vec2& u : table) worst = std::min(worst, normal_range(p, id, e, u).min);
+    } else {
+      for (int m : edge_vertices(e))
+        worst = std::min(worst, -normal_range(p, id, e, table[static_cast<std::size_t>(m)]).max);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("certify agrees with certify_label and the definition on any number of threads") {
+  PolarPartition p(50, 315, 315);  // 98596 regions: three threads' worth
+  ControlTables tables(p, 1);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<RegionId> region(0, static_cast<RegionId>(p.num_regions() - 1));
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  // Tables turned at random (the geometry fails), stretched out of U, or not finite.
+  for (int k = 0; k < 3000; ++k) {
+    const RegionId id = region(rng);
+    const Label label = kLabels[static_cast<std::size_t>(k) % kLabels.size()];
+    VertexTable table = tables.table(id, label);
+    const std::size_t m = static_cast<std::size_t>(k / 5) % 4;
+    if (k % 3 == 0) {
+      const double angle = turn(rng);
+      const double c = std::cos(angle), s = std::sin(angle);
+      table[m] = Vec2(c * table[m].x() - s * table[m].y(), s * table[m].x() + c * table[m].y());
+    } else if (k % 3 == 1) {
+      table[m] *= 1.5;
+    } else {
+      table[m].y() = NAN;
+    }
+    tables.set_table(id, label, table);
+  }
+  const VelocityBound bound = VelocityBound::disc(1);
+  const Certification one = certify(p, tables, bound, 1);
+  std::size_t failures = 0;
+  for (RegionId id = 0; id < p.num_regions(); ++id)
+    for (Label label : kLabels) {
+      const LabelCertificate got = one.at(id, label);
+      const LabelCertificate want = certify_label(p, id, label, tables.table(id, label), bound);
+      INFO(p.region_name(id) << " " << label_name(label));
+      REQUIRE(got.available == want.available);
+      REQUIRE(got.failure == want.failure);
+      REQUIRE((got.margin == want.margin || (std::isnan(got.margin) && std::isnan(want.margin))));
+      if (!std::isnan(got.margin))
+        REQUIRE(got.margin == margin_by_definition(p, id, label, tables.table(id, label)));
+      failures += !got.failure.empty();
+    }
+  CHECK(failures > 2000);
+  for (unsigned threads : {2u, 3u, 0u}) {
+    const Certification many = certify(p, tables, bound, threads);
+    INFO(threads << " threads");
+    for (RegionId id = 0; id < p.num_regions(); ++id)
+      for (Label label : kLabels) {
+        const LabelCertificate a = one.at(id, label), b = many.at(id, label);
+        REQUIRE(a.available == b.available);
+        REQUIRE(a.failure == b.failure);
+        REQUIRE((a.margin == b.margin || (std::isnan(a.margin) && std::isnan(b.margin))));
+      }
+  }
 }
