@@ -25,6 +25,7 @@ endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # Boost.Graph is header-only
+find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(libdes)

@@ -4,7 +4,7 @@ add_library(des::des ALIAS des)
 target_include_directories(des PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Boost::boost
+target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Boost::boost Threads::Threads
                           PRIVATE $<BUILD_INTERFACE:des_warnings>)
 set_target_properties(des PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS des EXPORT desTargets

@@ -7,14 +7,18 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <ostream>
 #include <streambuf>
+#include <thread>
 #include <vector>
 
 #include "des/error.h"
@@ -25,17 +29,30 @@ namespace {
 
 std::string system_error(const std::string& what) { return what + ": " + std::strerror(errno); }
 
-// An output buffer straight onto a file descriptor, which it owns.
+// An output buffer onto a file descriptor, which it owns. Past the first buffer's worth a
+// second thread makes the write calls, so that copying into the page cache overlaps
+// with producing the next buffer; writes stay in order, one buffer in flight at a time.
 class FileBuffer : public std::streambuf {
  public:
-  explicit FileBuffer(int fd) : fd_(fd), buffer_(kSize) { setp(buffer_.data(), buffer_.data() + kSize); }
+  explicit FileBuffer(int fd) : fd_(fd) {
+    for (auto& buffer : buffers_) buffer.resize(kSize);
+    setp(buffers_[0].data(), buffers_[0].data() + kSize);
+  }
   FileBuffer(const FileBuffer&) = delete;
   FileBuffer& operator=(const FileBuffer&) = delete;
-  ~FileBuffer() override { ::close(fd_); }
+  ~FileBuffer() override {
+    stop_writer();
+    ::close(fd_);
+  }
 
   int fd() const { return fd_; }
-  /// errno of the first failed write, 0 if none.
-  int error() const { return error_; }
+  /// Writes out everything buffered and waits for it; errno of the first failed write,
+  /// or 0.
+  int finish() {
+    drain();
+    stop_writer();
+    return error_;
+  }
 
  protected:
   int_type overflow(int_type ch) override {
@@ -47,31 +64,88 @@ class FileBuffer : public std::streambuf {
     return traits_type::not_eof(ch);
   }
   std::streamsize xsputn(const char* data, std::streamsize size) override {
-    if (size <= epptr() - pptr()) {
-      std::memcpy(pptr(), data, static_cast<std::size_t>(size));
-      pbump(static_cast<int>(size));
-      return size;
+    std::streamsize done = 0;
+    while (done < size) {
+      if (pptr() == epptr() && !drain()) return done;
+      const std::streamsize piece = std::min<std::streamsize>(size - done, epptr() - pptr());
+      std::memcpy(pptr(), data + done, static_cast<std::size_t>(piece));
+      pbump(static_cast<int>(piece));
+      done += piece;
     }
-    if (!drain() || !write_all(data, static_cast<std::size_t>(size))) return 0;
     return size;
   }
-  int sync() override { return drain() ? 0 : -1; }
+  int sync() override { return finish() == 0 ? 0 : -1; }
 
  private:
-  static constexpr std::size_t kSize = std::size_t{1} << 20;
+  static constexpr std::size_t kSize = std::size_t{4} << 20;
   static constexpr off_t kWritebackStep = off_t{64} << 20;
 
+  // Hands the filled buffer over (or writes it here while the file is small) and
+  // continues in the other one.
   bool drain() {
     const auto used = static_cast<std::size_t>(pptr() - pbase());
-    setp(buffer_.data(), buffer_.data() + kSize);
-    return write_all(buffer_.data(), used);
+    if (used == 0) return error() == 0;
+    if (!writer_.joinable() && written_ == 0 && !large_) {
+      large_ = true;  // a second full buffer makes the file worth a thread
+      if (!write_all(buffers_[current_].data(), used)) return false;
+      setp(buffers_[current_].data(), buffers_[current_].data() + kSize);
+      return true;
+    }
+    if (!writer_.joinable()) writer_ = std::thread([this] { write_in_background(); });
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return pending_ == 0; });
+      if (error_ != 0) return false;
+      pending_ = used;
+      pending_buffer_ = current_;
+    }
+    changed_.notify_all();
+    current_ = 1 - current_;
+    setp(buffers_[current_].data(), buffers_[current_].data() + kSize);
+    return true;
   }
+
+  void write_in_background() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      changed_.wait(lock, [this] { return pending_ != 0 || stopping_; });
+      if (pending_ == 0) return;
+      const std::size_t size = pending_;
+      const char* data = buffers_[pending_buffer_].data();
+      lock.unlock();
+      write_all(data, size);
+      lock.lock();
+      pending_ = 0;
+      changed_.notify_all();
+    }
+  }
+
+  void stop_writer() {
+    if (!writer_.joinable()) return;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return pending_ == 0; });
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    writer_.join();
+    stopping_ = false;  // a later buffer may start another writer
+  }
+
+  int error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+  // Runs on one thread at a time: here before the writer starts, there afterwards.
   bool write_all(const char* data, std::size_t size) {
-    while (size > 0 && error_ == 0) {
+    int failure = 0;
+    while (size > 0) {
       const ssize_t done = ::write(fd_, data, size);
       if (done < 0) {
-        if (errno != EINTR) error_ = errno;
-        continue;
+        if (errno == EINTR) continue;
+        failure = errno;
+        break;
       }
       data += done;
       size -= static_cast<std::size_t>(done);
@@ -84,13 +158,23 @@ class FileBuffer : public std::streambuf {
       started_ = written_;
     }
 #endif
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (failure != 0 && error_ == 0) error_ = failure;
     return error_ == 0;
   }
 
   int fd_;
-  std::vector<char> buffer_;
-  int error_ = 0;
+  std::vector<char> buffers_[2];
+  int current_ = 0;
+  bool large_ = false;
   off_t written_ = 0, started_ = 0;
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::size_t pending_ = 0;  // bytes of buffers_[pending_buffer_] the writer is to write
+  int pending_buffer_ = 0;
+  bool stopping_ = false;
+  int error_ = 0;
 };
 
 // Removes the temporary file unless the rename succeeded.
@@ -126,8 +210,8 @@ class TemporaryFile {
   FileBuffer& buffer() { return *buffer_; }
 
   void commit() {
-    if (buffer_->pubsync() != 0 || buffer_->error() != 0) {
-      errno = buffer_->error();
+    if (const int error = buffer_->finish(); error != 0) {
+      errno = error;
       throw InputError(target_, "", system_error("cannot write file"));
     }
     // Without fsync a crash right after the rename could leave an empty target.
