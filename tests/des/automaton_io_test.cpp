@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "des/automaton.h"
+#include "des/atomic_write.h"
 #include "des/automaton_io.h"
 #include "des/error.h"
 #include "automaton_equality.h"
@@ -128,6 +130,39 @@ TEST_CASE("a failed write leaves no file and no temporary behind") {
   std::vector<std::string> entries = dir.entries();
   std::sort(entries.begin(), entries.end());
   CHECK(entries == std::vector<std::string>{"d.json", "m.json"});
+}
+
+// Tens of megabytes go through the background writer: every byte lands, in order, across
+// flushes in mid-stream; a writer that fails late still leaves nothing behind.
+TEST_CASE("large atomic writes arrive whole and in order") {
+  ScratchDir dir("large");
+  std::string expected;
+  const auto write = [&](std::ostream& out) {
+    for (int line = 0; line < 1500000; ++line) {
+      const std::string text = std::to_string(std::uint64_t{7919} * line) + " transition line\n";
+      out << text;
+      expected += text;
+      if (line % 400000 == 0) out.flush();
+      if (line == 900000) {
+        const std::string block(9 << 20, static_cast<char>('a' + line % 26));
+        out.write(block.data(), static_cast<std::streamsize>(block.size()));
+        expected += block;
+      }
+    }
+  };
+  write_file_atomically(dir / "big.txt", write);
+  REQUIRE(expected.size() > 40u << 20);
+  CHECK(contents(dir / "big.txt") == expected);
+  CHECK(dir.entries() == std::vector<std::string>{"big.txt"});
+
+  struct Late {};
+  CHECK_THROWS_AS(write_file_atomically(dir / "late.txt",
+                                        [&](std::ostream& out) {
+                                          out << expected;
+                                          throw Late{};
+                                        }),
+                  Late);
+  CHECK(dir.entries() == std::vector<std::string>{"big.txt"});
 }
 
 TEST_CASE("a successful write replaces the previous file") {
