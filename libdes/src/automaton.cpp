@@ -1,3 +1,6 @@
+// Automata in CSR form and their builder (see des/automaton.h): sorting and merging of
+// transitions is O(m log m) at build time; queries are O(log d) per (state, event).
+
 #include "des/automaton.h"
 
 #include <algorithm>

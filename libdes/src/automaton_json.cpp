@@ -871,9 +871,10 @@ void write_automaton_json(std::ostream& out, const Automaton& automaton,
         o.text("]");
       }
   } else {
-    // The compact form is the one of large automata, so it goes straight into the buffer
-    // through fixed-size copies: ",\n  [source, " once per state, "event, " once per
-    // event, then only the target is formatted per transition.
+    // The compact form is the one of large automata: one transition per line without
+    // spaces, since its size bounds the time of writing, and straight into the buffer
+    // through fixed-size copies: ",\n[source," once per state, "event," once per event,
+    // then only the target is formatted per transition.
     struct Piece {
       char text[32];
       std::size_t size;
@@ -881,17 +882,17 @@ void write_automaton_json(std::ostream& out, const Automaton& automaton,
     std::vector<Piece> events(alphabet.size());
     for (EventId e = 0; e < alphabet.size(); ++e) {
       char* end = std::to_chars(events[e].text, events[e].text + 10, e).ptr;
-      std::memcpy(end, ", ", 2);
-      events[e].size = static_cast<std::size_t>(end + 2 - events[e].text);
+      *end++ = ',';
+      events[e].size = static_cast<std::size_t>(end - events[e].text);
     }
-    Piece source{",\n  [", 0};
+    Piece source{",\n[", 0};
     constexpr std::size_t kMaxTransition = 64;  // what the copies below may touch
     for (StateId s = 0; s < automaton.num_states(); ++s) {
       const TransitionRange row = automaton.transitions_from(s);
       if (row.empty()) continue;
-      char* end = std::to_chars(source.text + 5, source.text + 15, s).ptr;
-      std::memcpy(end, ", ", 2);
-      source.size = static_cast<std::size_t>(end + 2 - source.text);
+      char* end = std::to_chars(source.text + 3, source.text + 13, s).ptr;
+      *end++ = ',';
+      source.size = static_cast<std::size_t>(end - source.text);
       for (const Transition& t : row) {
         const std::size_t skip = first ? 1 : 0;  // no comma before the first
         first = false;

@@ -1,3 +1,6 @@
+// Control data (TCT's condat), see des/control_data.h: for each supervisor state, the
+// controllable plant events it disables, by one walk of plant x supervisor.
+
 #include "des/control_data.h"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// Controllability check with a shortest counterexample (Ramadge & Wonham 1987), see
+// des/controllability.h: the product explorer stops at the first bad state.
+
 #include "des/controllability.h"
 
 #include "product_explorer.h"

@@ -1,3 +1,5 @@
+// Message formatting of libdes's exception types (see des/error.h).
+
 #include "des/error.h"
 
 namespace des {

@@ -1,3 +1,6 @@
+// Nonblocking and nonconflicting checks with a shortest witness (Wonham 3.4), see
+// des/nonblocking.h: product exploration, then one backward sweep, O(n + m).
+
 #include "des/nonblocking.h"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// Breadth-first exploration of plant x spec tuples (see product_explorer.h):
+// O(m * p * log d) plus, with event bitsets, O(n * k * E / 64).
+
 #include "product_explorer.h"
 
 #include <algorithm>

@@ -1,3 +1,7 @@
+// Supremal controllable and nonblocking sublanguage (Wonham & Ramadge 1987), see
+// des/supcon.h: explored plant x spec, then backward sweeps to a fixpoint over a
+// predecessor CSR, O(n + m) per round.
+
 #include "des/supcon.h"
 
 #include "des/error.h"
@@ -13,7 +17,7 @@ constexpr StateId kUncontrollableEdge = StateId{1} << 31;
 /// Predecessor lists with the edge's controllability in the top bit, so that both
 /// sweeps of a round read 4 bytes per edge.
 struct Predecessors {
-  detail::ZeroedArray<std::uint64_t> offsets;
+  detail::ZeroedArray<std::uint32_t> offsets;  // supcon bounds the transitions to 2^32
   detail::ZeroedArray<StateId> entries;
 };
 
@@ -25,13 +29,13 @@ Predecessors predecessors(StateId n, const std::vector<std::uint64_t>& offsets,
                           const std::vector<Transition>& transitions, const Alphabet& alphabet) {
   constexpr std::size_t kAhead = 16;
   const std::size_t m = transitions.size();
-  Predecessors pred{detail::ZeroedArray<std::uint64_t>(std::size_t{n} + 1),
+  Predecessors pred{detail::ZeroedArray<std::uint32_t>(std::size_t{n} + 1),
                     detail::ZeroedArray<StateId>(m)};
   for (std::size_t i = 0; i < m; ++i) {
     if (i + kAhead < m) __builtin_prefetch(&pred.offsets[transitions[i + kAhead].target]);
     ++pred.offsets[transitions[i].target];
   }
-  std::uint64_t end = 0;
+  std::uint32_t end = 0;
   for (std::size_t s = 0; s <= n; ++s) end = pred.offsets[s] += end;
   std::vector<std::uint8_t> uncontrollable(alphabet.size());
   for (EventId e = 0; e < alphabet.size(); ++e) uncontrollable[e] = !alphabet[e].controllable();
@@ -89,6 +93,8 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
 
   const StateId n = explorer.num_states();
   if (n >= kUncontrollableEdge) throw ResourceLimit("supcon handles at most 2^31 states");
+  if (explorer.transitions().size() >= (std::uint64_t{1} << 32))
+    throw ResourceLimit("supcon handles at most 2^32 transitions");
   SupconResult result;
   result.stats.product_states = n;
   result.stats.product_transitions = explorer.transitions().size();

@@ -1,3 +1,6 @@
+// Synchronous product over reachable tuples (Cassandras & Lafortune 2.3.2), see
+// des/synchronous_product.h; the exploration itself is the product explorer's.
+
 #include "des/synchronous_product.h"
 
 #include <unordered_set>

@@ -1,3 +1,6 @@
+// Accessible, coaccessible and trim parts (Cassandras & Lafortune 2.3.1), see
+// des/trim.h: worklist reachability forward and over a reverse CSR, O(n + m).
+
 #include "des/trim.h"
 
 namespace des {

@@ -353,7 +353,8 @@ TEST_CASE("written automata read back equal, in both forms") {
     std::size_t transition_lines = 0;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)
-      if (line.rfind("  [", 0) == 0) ++transition_lines;
+      if (const auto at = line.find_first_not_of(' '); at != std::string::npos && line[at] == '[')
+        ++transition_lines;
     CHECK(transition_lines == a.num_transitions());
     require_equal(parse(text), a);
 
