@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
 
 #include "des/error.h"
 
 namespace des {
 
-ControlData control_data(const std::vector<const Automaton*>& plants, const Automaton& supervisor) {
+ControlData control_data(const std::vector<const Automaton*>& plants, const Automaton& supervisor,
+                         std::size_t max_states) {
   for (const Automaton* p : plants) require_deterministic(*p, "condat");
   require_deterministic(supervisor, "condat");
   const Alphabet& sup_events = supervisor.alphabet();
@@ -62,7 +64,11 @@ ControlData control_data(const std::vector<const Automaton*>& plants, const Auto
                          sup_events[t.event].name + "' in state '" + supervisor.state_label(s) +
                          "' where the plant cannot");
       next[0] = t.target;
-      if (seen.emplace(next, true).second) stack.push_back(next);
+      if (!seen.emplace(next, true).second) continue;
+      if (max_states != 0 && seen.size() > max_states)
+        throw ResourceLimit("condat visits more than --max-states " + std::to_string(max_states) +
+                            " pairs of supervisor and plant states");
+      stack.push_back(next);
     }
   }
   for (auto& events : data.disabled) {

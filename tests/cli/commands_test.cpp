@@ -197,6 +197,14 @@ TEST_CASE("condat: per supervisor state the controllable events it disables") {
       {"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup, "--controllable", "a1,m1,m2"}));
   CHECK(only_a1["disabled"].size() == 3);
   for (const auto& [state, events] : only_a1["disabled"].items()) CHECK(events == json{"a1"});
+  // The walk visits one plant state per supervisor state here: 12 pairs.
+  CHECK(run_des({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup, "--max-states",
+                 "12"}).code == 0);
+  const Run limited = run_des({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup,
+                               "--max-states", "11", "-o", dir / "limited.json"});
+  CHECK(limited.code == 3);
+  CHECK_THAT(limited.err, Catch::Contains("--max-states 11"));
+  CHECK_FALSE(std::filesystem::exists(dir / "limited.json"));
   // A supervisor that executes what the plant cannot is refused.
   const Run refused = run_des({"condat", "--plant", kMachine1, "--supervisor", kBuffer});
   CHECK(refused.code == 2);

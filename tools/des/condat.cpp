@@ -13,6 +13,7 @@ namespace {
 struct CondatArgs {
   std::vector<std::string> plants, controllable;
   std::string supervisor, output = "-";
+  std::size_t max_states = 0;
 };
 }  // namespace
 
@@ -26,6 +27,8 @@ Subcommand add_condat(CLI::App& parent) {
                   "Exactly these events are controllable (comma-separated)")
       ->delimiter(',');
   app->add_option("-o,--output", args->output, "JSON result (- for stdout)")->capture_default_str();
+  add_max_states_option(*app, args->max_states,
+                        "Stop (exit 3) beyond this many supervisor x plant state pairs");
   return {app, [args] {
             std::vector<Automaton> plants = read_automata(args->plants);
             Automaton supervisor = read_automata({args->supervisor}).front();
@@ -36,7 +39,7 @@ Subcommand add_condat(CLI::App& parent) {
             for (EventId e = 0; e < supervisor.alphabet().size(); ++e)
               supervisor.alphabet()[e].control =
                   alphabet[alphabet.find(supervisor.alphabet()[e].name)].control;
-            const ControlData data = control_data(pointers(plants), supervisor);
+            const ControlData data = control_data(pointers(plants), supervisor, args->max_states);
             nlohmann::json disabled = nlohmann::json::object();
             for (StateId s = 0; s < supervisor.num_states(); ++s) {
               if (data.disabled[s].empty()) continue;

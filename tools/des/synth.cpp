@@ -123,7 +123,7 @@ int run_synth(const SynthArgs& args) {
     for (Automaton& p : controlled_plants)
       for (EventId e = 0; e < p.alphabet().size(); ++e)
         p.alphabet()[e].control = alphabet[alphabet.find(p.alphabet()[e].name)].control;
-    disabled = control_data(pointers(controlled_plants), supervisor);
+    disabled = control_data(pointers(controlled_plants), supervisor, max_states);
   }
   nlohmann::json stats;
   if (args.stats) {
