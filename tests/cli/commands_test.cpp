@@ -5,11 +5,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kMachine1 = spec_file("small_factory/machine1.json");
-const std::string kMachine2 = spec_file("small_factory/machine2.json");
-const std::string kBuffer = spec_file("small_factory/buffer.json");
-const std::string kProblem = spec_file("small_factory/problem.json");
-
 // Each alone is nonblocking; together neither can move, and the start is not marked.
 const std::string kOnlyA = R"({"name": "A", "events": ["a", "b"], "states": ["0", "1"],
   "initial": "0", "marked": ["1"], "transitions": [["0", "a", "1"]]})";

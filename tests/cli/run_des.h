@@ -149,6 +149,12 @@ inline std::string spec_file(const std::string& relative) {
   return DES_SOURCE_DIR "/specs/des/" + relative;
 }
 
+/// Wonham's small factory, the textbook case most command tests run on.
+inline const std::string kMachine1 = spec_file("small_factory/machine1.json");
+inline const std::string kMachine2 = spec_file("small_factory/machine2.json");
+inline const std::string kBuffer = spec_file("small_factory/buffer.json");
+inline const std::string kProblem = spec_file("small_factory/problem.json");
+
 /// The single JSON value des printed on stdout (one line or one document).
 inline nlohmann::json stdout_json(const Run& run) {
   INFO(describe(run));

@@ -5,11 +5,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kMachine1 = spec_file("small_factory/machine1.json");
-const std::string kMachine2 = spec_file("small_factory/machine2.json");
-const std::string kBuffer = spec_file("small_factory/buffer.json");
-const std::string kProblem = spec_file("small_factory/problem.json");
-
 // A plant whose events declare no controllability, and a spec that forbids them all.
 const std::string kShuttle = R"({"name": "P", "events": ["go", "back"],
   "states": ["rest", "away"], "initial": "rest", "marked": ["rest"],

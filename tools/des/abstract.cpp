@@ -53,9 +53,7 @@ Subcommand add_abstract(CLI::App& parent) {
   auto args = std::make_shared<AbstractArgs>();
   CLI::App* app = parent.add_subcommand(
       "abstract", "Certify a scenario's vertex controls and write its plant and specification");
-  app->add_option("scenario", args->scenario, "Scenario file (.json)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_scenario_argument(*app, args->scenario);
   app->add_option("-o,--output", args->plant, "Plant automaton (.json or .gen)")->required();
   app->add_option("--spec-out", args->spec, "Formation specification automaton");
   app->add_option("--report", args->report, "Certification report (.json)");

@@ -9,6 +9,10 @@
 
 namespace des::cli {
 
+void add_scenario_argument(CLI::App& app, std::string& path) {
+  app.add_option("scenario", path, "Scenario file (.json)")->required()->check(CLI::ExistingFile);
+}
+
 void add_assume_certified_flag(CLI::App& app, bool& value) {
   app.add_flag("--assume-certified", value,
                "Offer every label in every region, even where certification fails");

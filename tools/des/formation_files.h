@@ -9,6 +9,9 @@
 
 namespace des::cli {
 
+/// The required positional scenario file of the formation subcommands.
+void add_scenario_argument(CLI::App& app, std::string& path);
+
 /// --assume-certified
 void add_assume_certified_flag(CLI::App& app, bool& value);
 

@@ -159,9 +159,7 @@ Subcommand add_run(CLI::App& parent) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* app = parent.add_subcommand(
       "run", "End to end: certify, abstract, synthesise, simulate, export and plot a scenario");
-  app->add_option("scenario", args->scenario, "Scenario file (.json)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_scenario_argument(*app, args->scenario);
   app->add_option("--out", args->out, "Output directory (created if missing)")->required();
   app->add_flag("--fig3", args->fig3, "Use the paper's Fig. 3 supervisor instead of synthesis");
   app->add_flag("--no-figures", args->no_figures, "Do not run the plotting script");

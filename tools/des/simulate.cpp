@@ -50,9 +50,7 @@ Subcommand add_simulate(CLI::App& parent) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* app = parent.add_subcommand(
       "simulate", "Simulate the leader-follower closed loop under a supervisor");
-  app->add_option("scenario", args->scenario, "Scenario file (.json)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_scenario_argument(*app, args->scenario);
   app->add_option("--supervisor", args->supervisor, "Supervisor automaton (.json or .gen)")
       ->required()
       ->check(CLI::ExistingFile);

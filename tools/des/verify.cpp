@@ -70,9 +70,7 @@ Subcommand add_verify(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "verify", "Check a scenario's abstraction against sampled trajectories (exit 1 on a "
                 "counterexample)");
-  app->add_option("scenario", args->scenario, "Scenario file (.json)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_scenario_argument(*app, args->scenario);
   app->add_option("--supervisor", args->supervisor,
                   "Supervisor automaton for the closed loop (default: synthesised)")
       ->check(CLI::ExistingFile);
