@@ -19,3 +19,6 @@ des_add_bench(des_bench_abstraction bench_abstraction.cpp des::abstraction)
 # The region-level sampled check of the paper's partition, 1000 trajectories per region
 # and label.
 des_add_bench(des_bench_verify bench_verify.cpp des::abstraction)
+
+# Writing a supervisor of transfer-line 9 3's size atomically: format, write, fsync.
+des_add_bench(des_bench_write bench_write.cpp des::des)

@@ -1,6 +1,8 @@
 // Atomic file output by write-to-temporary, fsync and rename (see des/atomic_write.h).
-// Writeback of each 64 MiB written is started at once, so that the disk works while the
-// rest is produced and the final fsync waits for little more than the last stretch.
+// A large file goes to disk by direct I/O where the file system allows it: copying into
+// the page cache costs more CPU than the disk takes to write, and the fsync before the
+// rename would wait for the disk anyway. Otherwise writeback of each 64 MiB written is
+// started at once, so that the final fsync waits for little more than the last stretch.
 
 #include "des/atomic_write.h"
 
@@ -12,14 +14,15 @@
 #include <cerrno>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <ostream>
 #include <streambuf>
 #include <thread>
-#include <vector>
 
 #include "des/error.h"
 
@@ -30,13 +33,18 @@ namespace {
 std::string system_error(const std::string& what) { return what + ": " + std::strerror(errno); }
 
 // An output buffer onto a file descriptor, which it owns. Past the first buffer's worth a
-// second thread makes the write calls, so that copying into the page cache overlaps
-// with producing the next buffer; writes stay in order, one buffer in flight at a time.
+// second thread makes the write calls, so that the write overlaps with producing the
+// next buffer; writes stay in order, one buffer in flight at a time. That thread writes
+// full buffers at aligned offsets with O_DIRECT, and anything else through the page
+// cache (after which the offset stays unaligned, so the rest goes that way too).
 class FileBuffer : public std::streambuf {
  public:
   explicit FileBuffer(int fd) : fd_(fd) {
-    for (auto& buffer : buffers_) buffer.resize(kSize);
-    setp(buffers_[0].data(), buffers_[0].data() + kSize);
+    for (auto& buffer : buffers_) {
+      buffer.reset(static_cast<char*>(std::aligned_alloc(kAlignment, kSize)));
+      if (!buffer) throw std::bad_alloc();
+    }
+    setp(buffers_[0].get(), buffers_[0].get() + kSize);
   }
   FileBuffer(const FileBuffer&) = delete;
   FileBuffer& operator=(const FileBuffer&) = delete;
@@ -78,6 +86,9 @@ class FileBuffer : public std::streambuf {
 
  private:
   static constexpr std::size_t kSize = std::size_t{4} << 20;
+  // Direct I/O wants offsets, sizes and memory aligned to the logical block size;
+  // 4 KiB is a multiple of every common one.
+  static constexpr std::size_t kAlignment = 4096;
   static constexpr off_t kWritebackStep = off_t{64} << 20;
 
   // Hands the filled buffer over (or writes it here while the file is small) and
@@ -87,11 +98,14 @@ class FileBuffer : public std::streambuf {
     if (used == 0) return error() == 0;
     if (!writer_.joinable() && written_ == 0 && !large_) {
       large_ = true;  // a second full buffer makes the file worth a thread
-      if (!write_all(buffers_[current_].data(), used)) return false;
-      setp(buffers_[current_].data(), buffers_[current_].data() + kSize);
+      if (!write_all(buffers_[current_].get(), used)) return false;
+      setp(buffers_[current_].get(), buffers_[current_].get() + kSize);
       return true;
     }
-    if (!writer_.joinable()) writer_ = std::thread([this] { write_in_background(); });
+    if (!writer_.joinable()) {
+      if (!direct_tried_) direct_ = direct_tried_ = set_direct(true);
+      writer_ = std::thread([this] { write_in_background(); });
+    }
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [this] { return pending_ == 0; });
@@ -101,7 +115,7 @@ class FileBuffer : public std::streambuf {
     }
     changed_.notify_all();
     current_ = 1 - current_;
-    setp(buffers_[current_].data(), buffers_[current_].data() + kSize);
+    setp(buffers_[current_].get(), buffers_[current_].get() + kSize);
     return true;
   }
 
@@ -111,7 +125,7 @@ class FileBuffer : public std::streambuf {
       changed_.wait(lock, [this] { return pending_ != 0 || stopping_; });
       if (pending_ == 0) return;
       const std::size_t size = pending_;
-      const char* data = buffers_[pending_buffer_].data();
+      const char* data = buffers_[pending_buffer_].get();
       lock.unlock();
       write_all(data, size);
       lock.lock();
@@ -137,13 +151,32 @@ class FileBuffer : public std::streambuf {
     return error_;
   }
 
+  bool set_direct(bool on) {
+#ifdef O_DIRECT
+    const int flags = ::fcntl(fd_, F_GETFL);
+    return flags != -1 && ::fcntl(fd_, F_SETFL, on ? flags | O_DIRECT : flags & ~O_DIRECT) == 0;
+#else
+    (void)on;
+    return false;
+#endif
+  }
+
   // Runs on one thread at a time: here before the writer starts, there afterwards.
   bool write_all(const char* data, std::size_t size) {
     int failure = 0;
     while (size > 0) {
+      if (direct_ && (written_ % kAlignment != 0 || size % kAlignment != 0)) {
+        direct_ = false;
+        set_direct(false);
+      }
       const ssize_t done = ::write(fd_, data, size);
       if (done < 0) {
         if (errno == EINTR) continue;
+        if (errno == EINVAL && direct_) {
+          // The file system accepted the flag but not this write: the page cache takes it.
+          direct_ = false;
+          if (set_direct(false)) continue;
+        }
         failure = errno;
         break;
       }
@@ -153,7 +186,7 @@ class FileBuffer : public std::streambuf {
     }
 #ifdef SYNC_FILE_RANGE_WRITE
     // Only a hint: where the file system declines, fsync does all the work.
-    if (written_ - started_ >= kWritebackStep) {
+    if (!direct_ && written_ - started_ >= kWritebackStep) {
       ::sync_file_range(fd_, started_, written_ - started_, SYNC_FILE_RANGE_WRITE);
       started_ = written_;
     }
@@ -163,10 +196,14 @@ class FileBuffer : public std::streambuf {
     return error_ == 0;
   }
 
+  struct Free {
+    void operator()(char* p) const { std::free(p); }
+  };
   int fd_;
-  std::vector<char> buffers_[2];
+  std::unique_ptr<char[], Free> buffers_[2];
   int current_ = 0;
   bool large_ = false;
+  bool direct_tried_ = false, direct_ = false;
   off_t written_ = 0, started_ = 0;
   std::thread writer_;
   std::mutex mutex_;

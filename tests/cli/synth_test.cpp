@@ -73,11 +73,13 @@ TEST_CASE("synth --stats prints one line with sizes, rounds, time and memory") {
   CHECK(s["transitions"] == 25);
   CHECK(s["marked"] == 1);
   CHECK(s["rounds"] == 1);
+  REQUIRE(s["synthesis_ms"].is_number());
   REQUIRE(s["time_ms"].is_number());
-  CHECK(s["time_ms"].get<double>() >= 0.0);
+  CHECK(s["synthesis_ms"].get<double>() >= 0.0);
+  CHECK(s["time_ms"].get<double>() >= s["synthesis_ms"].get<double>());  // writing included
   REQUIRE(s["peak_rss_mib"].is_number());
   CHECK(s["peak_rss_mib"].get<double>() > 0.0);
-  CHECK(s.size() == 11);
+  CHECK(s.size() == 12);
 }
 
 TEST_CASE("synth -o writes the supervisor by extension; --dot adds a drawing with disabled events") {

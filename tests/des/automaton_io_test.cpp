@@ -132,8 +132,9 @@ TEST_CASE("a failed write leaves no file and no temporary behind") {
   CHECK(entries == std::vector<std::string>{"d.json", "m.json"});
 }
 
-// Tens of megabytes go through the background writer: every byte lands, in order, across
-// flushes in mid-stream; a writer that fails late still leaves nothing behind.
+// Tens of megabytes go through the background writer: every byte lands, in order, both
+// while full buffers go out by direct I/O and after a flush in mid-stream has left the
+// offset unaligned; a writer that fails late still leaves nothing behind.
 TEST_CASE("large atomic writes arrive whole and in order") {
   ScratchDir dir("large");
   std::string expected;
@@ -142,7 +143,7 @@ TEST_CASE("large atomic writes arrive whole and in order") {
       const std::string text = std::to_string(std::uint64_t{7919} * line) + " transition line\n";
       out << text;
       expected += text;
-      if (line % 400000 == 0) out.flush();
+      if (line % 400000 == 399999) out.flush();  // the first after 10 MB
       if (line == 900000) {
         const std::string block(9 << 20, static_cast<char>('a' + line % 26));
         out.write(block.data(), static_cast<std::streamsize>(block.size()));

@@ -136,9 +136,8 @@ int run_synth(const SynthArgs& args) {
              {"states", supervisor.num_states()},
              {"transitions", supervisor.num_transitions()},
              {"marked", supervisor.num_marked()},
-             {"rounds", result.stats.rounds},
-             {"time_ms", clock.elapsed_ms()},
-             {"peak_rss_mib", peak_rss_mib()}};
+             {"rounds", result.stats.rounds}};
+    stats["synthesis_ms"] = clock.elapsed_ms();
   }
 
   if (!args.output.empty()) write_result(args.output, supervisor);
@@ -147,8 +146,11 @@ int run_synth(const SynthArgs& args) {
     dot.disabled = &disabled->disabled;
     write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, supervisor, dot); });
   }
-  if (args.stats)
+  if (args.stats) {
+    stats["time_ms"] = clock.elapsed_ms();
+    stats["peak_rss_mib"] = peak_rss_mib();
     std::cout << stats.dump() << '\n';
+  }
   else if (args.output.empty())
     write_result("-", supervisor);
   return kSuccess;
