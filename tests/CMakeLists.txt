@@ -33,5 +33,6 @@ if(TARGET des_cli)
   endforeach()
 endif()
 
-# A white-box test of the product explorer, a private part of libdes.
+# White-box tests of private parts of libdes: the product explorer, background paging.
 target_include_directories(des_product_explorer_test PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
+target_include_directories(des_fault_ahead_test PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)

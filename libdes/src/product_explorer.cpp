@@ -251,8 +251,10 @@ std::uint64_t ProductExplorer::tuple_index(const std::uint64_t* key) const {
   return index;
 }
 
-// From here on every state, known or new, has a slot in index_: at most 8 tuples per
-// state, 32 bytes, and less as more of the space is reached.
+// From here on every state, known or new, has a slot in index_: at most 128 tuples per
+// state, 512 bytes, and less as more of the space is reached. Switching that early
+// pays: probing the table and growing it cost 2-3 times as much per state as the index
+// (transfer-line 8 3 synthesises in 0.67 s, and in 0.78 s when switching at 8).
 void ProductExplorer::switch_to_index() {
   index_ = ZeroedArray<std::uint32_t>(tuple_space_);
   for (StateId id = 0; id < num_states_; ++id)
@@ -264,11 +266,11 @@ void ProductExplorer::switch_to_index() {
   // it costs address space only, as pages are touched when states arrive.
   const std::size_t states = tuple_space_, expanded = std::max<std::size_t>(offsets_.size(), 1);
   try {
-    reserve_large(keys_, states * words_);
-    reserve_large(offsets_, states + 1);
-    reserve_large(marked_, states);
-    reserve_large(bad_, states);
-    reserve_large(transitions_, transitions_.size() / expanded * states + states);
+    reserve(keys_, states * words_, kKeys);
+    reserve(offsets_, states + 1, kOffsets);
+    reserve(marked_, states, kMarked);
+    reserve(bad_, states, kBad);
+    reserve(transitions_, transitions_.size() / expanded * states + states, kTransitions);
   } catch (const std::bad_alloc&) {
     // Not enough address space for the whole tuple space: growth does it step by step.
   }
@@ -302,23 +304,23 @@ StateId ProductExplorer::intern(const std::uint64_t* key, std::uint64_t h, std::
     index_[index] = id + 1;
   else
     table_[slot] = key_tag | (std::uint64_t{id} + 1);
-  make_room(keys_, words_);
+  make_room(keys_, words_, kKeys);
   keys_.insert(keys_.end(), key, key + words_);
   bool all_marked = true;
   for (std::size_t c = 0; c < components_.size() && all_marked; ++c)
     all_marked = components_[c]->is_marked(
         static_cast<StateId>((key[word_[c]] & mask_[c]) >> shift_[c]));
-  make_room(marked_, 1);
+  make_room(marked_, 1, kMarked);
   marked_.push_back(all_marked ? 1 : 0);
   const bool is_forbidden = !options_.forbidden.empty() && forbidden(key);
-  make_room(bad_, 1);
+  make_room(bad_, 1, kBad);
   bad_.push_back(is_forbidden ? 1 : 0);
   if (is_forbidden) note_bad(id, Alphabet::kNoEvent);
   if (options_.record_parents) {
     parent_.push_back(parent);
     parent_event_.push_back(event);
   }
-  if (!indexed_ && tuple_space_ != 0 && std::uint64_t{num_states_} * 8 >= tuple_space_)
+  if (!indexed_ && tuple_space_ != 0 && std::uint64_t{num_states_} * 128 >= tuple_space_)
     switch_to_index();
   // A load of at most 3/4 keeps probe sequences short; tags make long ones cheap.
   else if (!indexed_ && std::size_t{num_states_} * 4 > table_.size() * 3)
@@ -499,7 +501,7 @@ void ProductExplorer::commit(const Expansion& expansion) {
   }
   // The row in (event, target) order, as the CSR requires; events come in order already.
   const auto& successors = expansion.successors;
-  make_room(transitions_, successors.size());
+  make_room(transitions_, successors.size(), kTransitions);
   for (std::size_t i = 0; i < successors.size();) {
     const EventId g = successors[i].event;
     const std::size_t row_start = transitions_.size();
@@ -547,9 +549,10 @@ void ProductExplorer::run() {
         prepare(prepared, expansions_[prepared % ahead]);
       commit(expansions_[s % ahead]);
     }
-    make_room(offsets_, 1);
+    make_room(offsets_, 1, kOffsets);
     offsets_.push_back(transitions_.size());
   }
+  fault_ahead_.stop();
   table_ = ZeroedArray<std::uint64_t>();
   index_ = ZeroedArray<std::uint32_t>();
 }
@@ -576,9 +579,7 @@ std::string ProductExplorer::tuple_name(StateId state) const {
 // restrict_to without a copy: kept states keep their relative order, so every write
 // lands at or before the position being read.
 void ProductExplorer::keep_only(const std::vector<std::uint8_t>& keep) {
-  std::vector<StateId> renumber;
-  reserve_large(renumber, num_states_);
-  renumber.assign(num_states_, kNoState);
+  std::vector<StateId> renumber = large_vector(num_states_, kNoState);
   StateId kept = 0;
   for (StateId s = 0; s < num_states_; ++s)
     if (keep[s]) renumber[s] = kept++;

@@ -10,10 +10,11 @@
 // rarest, which walks its rows and checks the other participants by binary search, in
 // O(m * p * log d) with no term in E. Tuples are bit-packed and
 // interned in an open-addressing table whose slots carry a 32-bit tag (the tuple itself
-// when it fits), until the states fill an eighth of the tuple space (the product of the
-// components' sizes): then a direct index by the tuple's mixed-radix number takes over,
-// 4 bytes per tuple and no probing. Main memory is far, so the slots of successors are
-// prefetched several states ahead of their lookup.
+// when it fits), until there is a state for every 128 tuples of the tuple space (the
+// product of the components' sizes): then a direct index by the tuple's mixed-radix
+// number takes over, 4 bytes per tuple and no probing. Main memory is far, so the slots
+// of successors are prefetched several states ahead of their lookup, and the pages of
+// the growing arrays are faulted in ahead of their filling by a second thread.
 
 #include <algorithm>
 #include <cstddef>
@@ -29,16 +30,10 @@
 #include "des/automaton.h"
 #include "des/large_array.h"
 #include "des/synchronous_product.h"
+#include "fault_ahead.h"
 #include "hash_mix.h"
 
 namespace des::detail {
-
-/// Makes room for `count` more elements, growing geometrically through reserve_large.
-template <typename T>
-void make_room(std::vector<T>& v, std::size_t count) {
-  if (v.capacity() - v.size() < count)
-    reserve_large(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}));
-}
 
 /// A zero-filled array from calloc: fresh memory comes zeroed from the kernel, so even a
 /// large table costs no pass over it before use. T must be an integer type.
@@ -177,6 +172,21 @@ class ProductExplorer {
   std::uint64_t tuple_index(const std::uint64_t* key) const;
   void switch_to_index();
   void keep_only(const std::vector<std::uint8_t>& keep);
+  // The arrays filled as states are found, each followed by fault_ahead_.
+  enum Array : std::size_t { kKeys, kOffsets, kMarked, kBad, kTransitions, kArrays };
+  template <typename T>
+  void reserve(std::vector<T>& v, std::size_t count, Array array) {
+    fault_ahead_.forget(array);
+    reserve_large(v, count);
+    fault_ahead_.track(array, v.data(), v.capacity() * sizeof(T), v.size() * sizeof(T));
+  }
+  /// Makes room for `count` more elements, growing geometrically.
+  template <typename T>
+  void make_room(std::vector<T>& v, std::size_t count, Array array) {
+    if (v.capacity() - v.size() < count)
+      reserve(v, std::max({std::size_t{1024}, v.size() + count, 2 * v.capacity()}), array);
+    fault_ahead_.filled(array, (v.size() + count) * sizeof(T));
+  }
   void note_bad(StateId state, EventId event);
 
   std::vector<const Automaton*> components_;
@@ -248,6 +258,7 @@ class ProductExplorer {
   std::vector<std::uint64_t> current_key_;
   static constexpr std::size_t kAhead = 8;
   std::vector<Expansion> expansions_;  // a ring: state s is prepared into s % kAhead
+  FaultAhead fault_ahead_{kArrays};
 };
 
 }  // namespace des::detail

@@ -6,6 +6,7 @@
 
 #include "des/error.h"
 #include "des/trim.h"
+#include "fault_ahead.h"
 #include "product_explorer.h"
 
 namespace des {
@@ -31,6 +32,11 @@ Predecessors predecessors(StateId n, const std::vector<std::uint64_t>& offsets,
   const std::size_t m = transitions.size();
   Predecessors pred{detail::ZeroedArray<std::uint32_t>(std::size_t{n} + 1),
                     detail::ZeroedArray<StateId>(m)};
+  // The fill writes the entries in random order, but only after the count: meanwhile
+  // another thread backs them with memory.
+  detail::FaultAhead fault_ahead(1);
+  fault_ahead.track(0, pred.entries.data(), m * sizeof(StateId), 0);
+  fault_ahead.populate_whole(0);
   for (std::size_t i = 0; i < m; ++i) {
     if (i + kAhead < m) __builtin_prefetch(&pred.offsets[transitions[i + kAhead].target]);
     ++pred.offsets[transitions[i].target];
@@ -102,15 +108,15 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
 
   const auto& offsets = explorer.offsets();
   const auto& transitions = explorer.transitions();
-  const Predecessors pred = predecessors(n, offsets, transitions, explorer.alphabet());
-  std::vector<std::uint8_t> alive(n);
+  Predecessors pred = predecessors(n, offsets, transitions, explorer.alphabet());
+  std::vector<std::uint8_t> alive = large_vector<std::uint8_t>(n);
   std::vector<StateId> dead;  // killed, their uncontrollable predecessors not yet
   reserve_large(dead, n);
   for (StateId s = 0; s < n; ++s) {
     alive[s] = explorer.bad()[s] ? 0 : 1;
     if (!alive[s]) dead.push_back(s);
   }
-  std::vector<std::uint8_t> coreachable(n);
+  std::vector<std::uint8_t> coreachable = large_vector<std::uint8_t>(n);
   std::vector<StateId> queue;
   reserve_large(queue, n);
   while (true) {
@@ -137,12 +143,16 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
       if (alive[s] && !coreachable[s]) alive[s] = 0, dead.push_back(s);
     if (dead.empty()) break;
   }
+  // Freed now, the predecessor lists lower the peak, and the arrays below reuse pages
+  // the process just gave back, which on a virtual machine fault in several times
+  // faster than memory it never had.
+  pred = Predecessors{};
 
   // The survivors reachable from the initial state through survivors. States are
   // numbered breadth-first, so nearly every edge that first reaches a state leads to a
   // higher id: a sweep in id order finds those reading the CSR front to back, and only
   // states first reached by an edge back to a lower id need a depth-first search.
-  std::vector<std::uint8_t> keep(n, 0);
+  std::vector<std::uint8_t> keep = large_vector<std::uint8_t>(n);
   for (StateId s : explorer.initial())
     if (alive[s]) keep[s] = 1;
   std::vector<StateId>& stack = queue;

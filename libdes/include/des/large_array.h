@@ -27,4 +27,13 @@ void reserve_large(std::vector<T>& vector, std::size_t count) {
   vector.swap(bigger);
 }
 
+/// `std::vector<T>(count, value)` in storage advised as by advise_large_array.
+template <class T>
+std::vector<T> large_vector(std::size_t count, const T& value = T()) {
+  std::vector<T> vector;
+  reserve_large(vector, count);
+  vector.assign(count, value);
+  return vector;
+}
+
 }  // namespace des
