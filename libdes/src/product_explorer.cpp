@@ -251,10 +251,20 @@ std::uint64_t ProductExplorer::tuple_index(const std::uint64_t* key) const {
   return index;
 }
 
-// From here on every state, known or new, has a slot in index_: at most 128 tuples per
-// state, 512 bytes, and less as more of the space is reached. Switching that early
-// pays: probing the table and growing it cost 2-3 times as much per state as the index
-// (transfer-line 8 3 synthesises in 0.67 s, and in 0.78 s when switching at 8).
+// The index costs 4 bytes per tuple. It is taken once it costs at most 32 bytes per
+// state found, as much as the table would soon; and earlier, at 512 bytes per state,
+// while it stays within 128 MiB, because probing and growing the table cost 2-3 times
+// as much per state as the index (transfer-line 8 3 synthesises in 0.67 s instead of
+// 0.78 s, 9 3 saves 1-2 s), and no more than a bounded amount of memory is at stake.
+bool ProductExplorer::index_pays() const {
+  constexpr std::uint64_t kEarlyIndexTuples = std::uint64_t{32} << 20;  // 128 MiB
+  const std::uint64_t states = num_states_;
+  return tuple_space_ != 0 &&
+         (states * 8 >= tuple_space_ ||
+          (tuple_space_ <= kEarlyIndexTuples && states * 128 >= tuple_space_));
+}
+
+// From here on every state, known or new, has a slot in index_.
 void ProductExplorer::switch_to_index() {
   index_ = ZeroedArray<std::uint32_t>(tuple_space_);
   for (StateId id = 0; id < num_states_; ++id)
@@ -320,7 +330,7 @@ StateId ProductExplorer::intern(const std::uint64_t* key, std::uint64_t h, std::
     parent_.push_back(parent);
     parent_event_.push_back(event);
   }
-  if (!indexed_ && tuple_space_ != 0 && std::uint64_t{num_states_} * 128 >= tuple_space_)
+  if (!indexed_ && index_pays())
     switch_to_index();
   // A load of at most 3/4 keeps probe sequences short; tags make long ones cheap.
   else if (!indexed_ && std::size_t{num_states_} * 4 > table_.size() * 3)

@@ -10,9 +10,10 @@
 // rarest, which walks its rows and checks the other participants by binary search, in
 // O(m * p * log d) with no term in E. Tuples are bit-packed and
 // interned in an open-addressing table whose slots carry a 32-bit tag (the tuple itself
-// when it fits), until there is a state for every 128 tuples of the tuple space (the
-// product of the components' sizes): then a direct index by the tuple's mixed-radix
-// number takes over, 4 bytes per tuple and no probing. Main memory is far, so the slots
+// when it fits), until there is a state for every 8 tuples of the tuple space (the
+// product of the components' sizes), or for every 128 in a space of at most 2^25
+// tuples: then a direct index by the tuple's mixed-radix number takes over, 4 bytes
+// per tuple and no probing. Main memory is far, so the slots
 // of successors are prefetched several states ahead of their lookup, and the pages of
 // the growing arrays are faulted in ahead of their filling by a second thread.
 
@@ -170,6 +171,7 @@ class ProductExplorer {
   bool forbidden(const std::uint64_t* key) const;
   void grow_table();
   std::uint64_t tuple_index(const std::uint64_t* key) const;
+  bool index_pays() const;
   void switch_to_index();
   void keep_only(const std::vector<std::uint8_t>& keep);
   // The arrays filled as states are found, each followed by fault_ahead_.
