@@ -13,9 +13,9 @@
 // when it fits), until there is a state for every 8 tuples of the tuple space (the
 // product of the components' sizes), or for every 128 in a space of at most 2^25
 // tuples: then a direct index by the tuple's mixed-radix number takes over, 4 bytes
-// per tuple and no probing. Main memory is far, so the slots
-// of successors are prefetched several states ahead of their lookup, and the pages of
-// the growing arrays are faulted in ahead of their filling by a second thread.
+// per tuple and no probing. Main memory is far, so the slots of successors are
+// prefetched several states ahead of their lookup, and the pages of the growing arrays
+// are faulted in ahead of their filling by a second thread.
 
 #include <algorithm>
 #include <cstddef>
