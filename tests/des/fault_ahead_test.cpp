@@ -73,7 +73,7 @@ TEST_CASE("pages ahead of the fill are populated, and only a window ahead") {
   fault_ahead.track(0, array.data(), array.capacity(), 0);
   fault_ahead.filled(0, 16 * kMiB);
   const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-  // The first 32 MiB beyond the fill (the window) are populated; nothing was written.
+  // The first half of the 32 MiB window beyond the fill is populated; nothing was written.
   CHECK(eventually([&] {
     return resident_pages(array.data() + 16 * kMiB, 16 * kMiB) >= 16 * kMiB / page - 1;
   }));
