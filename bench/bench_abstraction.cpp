@@ -27,7 +27,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
+#include "abstraction/leader_geometry.h"
+#include "abstraction/plant_builder.h"
 #include "abstraction/certification.h"
 #include "abstraction/multi_affine.h"
 #include "abstraction/polar_partition.h"

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/actuator.h"
 #include "abstraction/certification.h"
 #include "abstraction/controller.h"
@@ -79,14 +79,8 @@ int main(int argc, char** argv) try {
   const double read_ms = reading.wall_ms(), read_cpu_ms = reading.cpu_ms();
 
   const Timer synthesis;
-  const abstraction::Certification certification =
-      abstraction::certify(scenario.partition, scenario.tables, scenario.bound);
-  abstraction::AbstractionOptions options;
-  options.target_ring = scenario.target_ring;
-  const abstraction::Abstraction abs = abstraction::build_abstraction(
-      scenario.partition, certification,
-      abstraction::forbidden_regions(scenario.partition, scenario.leader, scenario.safety_radius),
-      options);
+  const abstraction::FormationModel model(scenario);
+  const abstraction::Abstraction& abs = model.abstraction();
   const des::Automaton supervisor = des::supcon(abs.plant, abs.spec);
   abstraction::Controller controller(abs.plant, supervisor);
   const double synthesis_ms = synthesis.wall_ms(), synthesis_cpu_ms = synthesis.cpu_ms();
@@ -96,7 +90,7 @@ int main(int argc, char** argv) try {
   abstraction::SimulationResult result;
   for (int k = 0; k < 21; ++k) {
     const Timer run;
-    result = abstraction::simulate(scenario, controller, sim);
+    result = abstraction::simulate(model, controller, scenario.follower_start, sim);
     wall.push_back(run.wall_ms());
     cpu.push_back(run.cpu_ms());
   }

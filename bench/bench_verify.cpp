@@ -10,8 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/verifier.h"
 
 int main(int argc, char** argv) try {
@@ -19,11 +18,9 @@ int main(int argc, char** argv) try {
   const unsigned threads = argc > 2 ? static_cast<unsigned>(std::stoul(argv[2])) : 2;
   const std::string file =
       argc > 3 ? argv[3] : std::string(DES_SOURCE_DIR) + "/specs/uav/paper_flight_test.json";
-  const abstraction::Scenario scenario = abstraction::read_scenario_file(file);
-  abstraction::DesignOptions design_options;
-  design_options.assume_certified = true;
-  const abstraction::ScenarioAbstraction design =
-      abstraction::abstract_scenario(scenario, design_options);
+  abstraction::ModelOptions model_options;
+  model_options.assume_certified = true;
+  const abstraction::FormationModel model(abstraction::read_scenario_file(file), model_options);
   abstraction::VerifyOptions options;
   options.samples = samples;
   options.threads = threads;
@@ -31,11 +28,11 @@ int main(int argc, char** argv) try {
   options.closed_loop = false;
   const auto start = std::chrono::steady_clock::now();
   const abstraction::VerifyResult result =
-      abstraction::verify(scenario, design.certification, design.abstraction, nullptr, options);
+      abstraction::verify(model, nullptr, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::ordered_json line;
-  line["scenario"] = scenario.name;
+  line["scenario"] = model.scenario().name;
   line["samples_per_region_and_label"] = samples;
   line["threads"] = threads;
   line["trajectories"] = result.region_trajectories;

@@ -21,7 +21,7 @@ constexpr std::array<int, kNumLabels> kTiePlace = {0, 4, 1, 2, 3};
 
 }  // namespace
 
-Controller::Controller(const des::Automaton& plant, const des::Automaton& supervisor) {
+ControlPolicy::ControlPolicy(const des::Automaton& plant, const des::Automaton& supervisor) {
   for (const des::Event& event : supervisor.alphabet())
     if (!plant.alphabet().contains(event.name))
       throw des::ModelError("supervisor '" + supervisor.name() + "' uses event '" + event.name +
@@ -34,6 +34,13 @@ Controller::Controller(const des::Automaton& plant, const des::Automaton& superv
   label_of_event_.resize(events.size());
   for (des::EventId e = 0; e < events.size(); ++e)
     if (events[e].controllable()) label_of_event_[e] = parse_label(events[e].name);
+  const des::Alphabet& plant_events = plant.alphabet();
+  loop_event_.resize(plant_events.size());
+  plant_event_names_.resize(plant_events.size());
+  for (des::EventId e = 0; e < plant_events.size(); ++e) {
+    loop_event_[e] = events.find(plant_events[e].name);
+    plant_event_names_[e] = plant_events[e].name;
+  }
 
   // pending[s]: uncontrollable transitions of s whose target has no rank yet.
   const des::StateId n = closed_loop_.num_states();
@@ -67,50 +74,62 @@ Controller::Controller(const des::Automaton& plant, const des::Automaton& superv
       queue.push_back(p);
     }
   }
+}
+
+Controller::Controller(std::shared_ptr<const ControlPolicy> policy) : policy_(std::move(policy)) {
   reset();
 }
 
-void Controller::reset() { state_ = closed_loop_.initial_state(); }
+Controller::Controller(const des::Automaton& plant, const des::Automaton& supervisor)
+    : Controller(std::make_shared<const ControlPolicy>(plant, supervisor)) {}
 
-void Controller::observe(std::string_view event) {
-  const std::string name(event);
-  const des::EventId e = closed_loop_.alphabet().find(name);
+void Controller::reset() { state_ = policy_->closed_loop().initial_state(); }
+
+void Controller::observe(des::EventId plant_event) {
+  const des::Automaton& loop = policy_->closed_loop();
+  if (plant_event >= policy_->num_plant_events())
+    throw des::ModelError("controller: event id " + std::to_string(plant_event) +
+                          " is not an event of the plant");
+  const std::string& name = policy_->plant_event_name(plant_event);
+  const des::EventId e = policy_->loop_event(plant_event);
   if (e == des::Alphabet::kNoEvent)
     throw des::ModelError("controller: '" + name + "' is not an event of the closed loop");
-  if (closed_loop_.alphabet()[e].controllable())
+  if (loop.alphabet()[e].controllable())
     throw des::ModelError("controller: '" + name +
                           "' is controllable; the controller issues it through decide()");
-  const des::StateId next =
-      state_ == des::kNoState ? des::kNoState : closed_loop_.successor(state_, e);
+  const des::StateId next = state_ == des::kNoState ? des::kNoState : loop.successor(state_, e);
   if (next == des::kNoState)
     throw des::ModelError("controller: the closed loop does not allow '" + name + "' in state " +
                           (state_ == des::kNoState ? std::string("(none: the closed loop is empty)")
-                                                   : closed_loop_.state_label(state_)));
+                                                   : loop.state_label(state_)));
   state_ = next;
 }
 
 std::optional<Label> Controller::decide() {
   if (state_ == des::kNoState) return std::nullopt;
-  const des::Alphabet& events = closed_loop_.alphabet();
+  const des::Automaton& loop = policy_->closed_loop();
+  const std::vector<std::size_t>& ranks = policy_->ranks();
+  const des::Alphabet& events = loop.alphabet();
   const des::Transition* best = nullptr;
-  for (const des::Transition& t : closed_loop_.transitions_from(state_)) {
+  for (const des::Transition& t : loop.transitions_from(state_)) {
     if (!events[t.event].controllable()) return std::nullopt;
-    const std::optional<Label> label = label_of_event_[t.event];
-    if (!label || ranks_[t.target] == kNoRank) continue;
-    if (best == nullptr || ranks_[t.target] < ranks_[best->target] ||
-        (ranks_[t.target] == ranks_[best->target] &&
+    const std::optional<Label> label = policy_->label(t.event);
+    if (!label || ranks[t.target] == kNoRank) continue;
+    if (best == nullptr || ranks[t.target] < ranks[best->target] ||
+        (ranks[t.target] == ranks[best->target] &&
          kTiePlace[static_cast<int>(*label)] <
-             kTiePlace[static_cast<int>(*label_of_event_[best->event])]))
+             kTiePlace[static_cast<int>(*policy_->label(best->event))]))
       best = &t;
   }
   if (best == nullptr) return std::nullopt;
   state_ = best->target;
-  return label_of_event_[best->event];
+  return policy_->label(best->event);
 }
 
 std::optional<std::size_t> Controller::rank() const {
-  if (state_ == des::kNoState || ranks_[state_] == kNoRank) return std::nullopt;
-  return ranks_[state_];
+  const std::vector<std::size_t>& ranks = policy_->ranks();
+  if (state_ == des::kNoState || ranks[state_] == kNoRank) return std::nullopt;
+  return ranks[state_];
 }
 
 }  // namespace abstraction

@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
 
 namespace abstraction {
 
@@ -18,29 +17,43 @@ double max_control_step(const SimulationResult& result) {
   return step;
 }
 
-RunSummary summarize_run(const Scenario& scenario, const std::vector<std::uint8_t>& forbidden,
-                         const SimulationResult& smoothed, const SimulationResult& unsmoothed) {
-  const PolarPartition& partition = scenario.partition;
+FormationReach formation_reach(const FormationModel& model, const SimulationResult& run) {
+  FormationReach reach;
+  for (const LabelSwitch& change : run.switches)
+    if (change.label == Label::C0 && model.in_target(change.region)) {
+      reach.time = change.t;
+      break;
+    }
+  if (!reach.time) return reach;
+  for (const Sample& sample : run.samples)
+    if (sample.t > *reach.time && !(sample.region && model.in_target(*sample.region))) {
+      reach.left_at = sample.t;
+      break;
+    }
+  return reach;
+}
+
+RunSummary summarize_run(const FormationModel& model, const SimulationResult& smoothed,
+                         const SimulationResult& unsmoothed) {
+  const PolarPartition& partition = model.partition();
+  const Vec2& leader = model.scenario().leader;
   RunSummary summary;
   summary.status = std::string(status_name(smoothed.status));
+  const FormationReach reach = formation_reach(model, smoothed);
+  summary.reach_time = reach.time;
+  summary.formation_kept = reach.kept();
   summary.min_leader_distance = std::numeric_limits<double>::infinity();
   for (const Sample& sample : smoothed.samples) {
-    const bool in_target =
-        sample.region && partition.index(*sample.region).ring == scenario.target_ring;
-    if (in_target && !summary.reach_time) {
-      summary.reach_time = sample.t;
-      summary.formation_kept = true;
-    }
-    if (summary.reach_time && !in_target) summary.formation_kept = false;
-    if (sample.region && forbidden[*sample.region]) summary.entered_forbidden = true;
+    if (sample.region && model.forbidden(*sample.region)) summary.entered_forbidden = true;
     summary.min_leader_distance =
-        std::min(summary.min_leader_distance, (sample.relative - scenario.leader).norm());
+        std::min(summary.min_leader_distance, (sample.relative - leader).norm());
   }
   if (!smoothed.samples.empty()) summary.final_distance = smoothed.samples.back().relative.norm();
   summary.max_control_step = max_control_step(smoothed);
   summary.max_control_step_unsmoothed = max_control_step(unsmoothed);
+  const des::EventId ob = model.events().obstacle();
   for (const TimedEvent& event : smoothed.events)
-    if (event.event == kObstacleEvent) ++summary.ob_events;
+    if (event.event == ob) ++summary.ob_events;
   for (const LabelSwitch& change : smoothed.switches) {
     summary.regions.push_back(partition.region_name(change.region));
     summary.labels.emplace_back(label_name(change.label));

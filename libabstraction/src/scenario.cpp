@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
+#include "abstraction/leader_geometry.h"
 #include "abstraction/control_label.h"
 #include "des/automaton_json.h"
 #include "des/error.h"
@@ -272,9 +272,10 @@ class ScenarioReader {
 
   void check_target_reachable(const PolarPartition& partition, const Vec2& leader, double safety,
                               int ring) const {
-    const std::vector<std::uint8_t> forbidden = forbidden_regions(partition, leader, safety);
+    // Only the target ring matters here; the formation model locates every forbidden
+    // region once, with the same distance.
     for (int sector = 0; sector < partition.num_sectors(); ++sector)
-      if (!forbidden[partition.id({ring, sector})]) return;
+      if (region_distance(partition, partition.id({ring, sector}), leader) > safety) return;
     fail("/leader", "the safety disc of radius " + number_text(safety) + " m about the leader at " +
                         point_text(leader) + " touches every region of target ring " +
                         std::to_string(ring + 1) + ": the formation is impossible");

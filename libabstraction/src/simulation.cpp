@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
 #include "abstraction/detector.h"
 #include "des/error.h"
 
@@ -31,18 +30,16 @@ Vec2 rk4(const Actuator& actuator, const Vec2& x, double t, double h) {
 
 class Run {
  public:
-  Run(const Scenario& scenario, Controller& controller, const SimulationOptions& options)
-      : scenario_(scenario),
+  Run(const FormationModel& model, Controller& controller, const SimulationOptions& options)
+      : model_(model),
+        scenario_(model.scenario()),
         controller_(controller),
         options_(options),
-        detector_(scenario.partition,
-                  obstacle_regions(scenario.partition,
-                                   forbidden_regions(scenario.partition, scenario.leader,
-                                                     scenario.safety_radius))),
-        actuator_(scenario.partition, scenario.tables,
+        detector_(model),
+        actuator_(scenario_.partition, scenario_.tables,
                   {options.transition_time, options.smoothing}) {}
 
-  SimulationResult run() {
+  SimulationResult run(const Vec2& start) {
     controller_.reset();
     if (!controller_.rank()) {
       const des::Automaton& loop = controller_.closed_loop();
@@ -53,7 +50,7 @@ class Run {
                      " has no rank: the supervisor cannot force the formation from it");
       return std::move(result_);
     }
-    Vec2 x = scenario_.follower_start;
+    Vec2 x = start;
     if (!enter(detector_.locate(x), 0, true)) return std::move(result_);
     const long long steps = std::llround(options_.duration / options_.dt);
     result_.samples.reserve(static_cast<std::size_t>(steps) + 1);
@@ -78,12 +75,12 @@ class Run {
   // Feeds the events of entering `region` to the controller and applies its label;
   // false when the run stops here.
   bool enter(std::optional<RegionId> region, double t, bool first) {
-    for (std::string_view event : detector_.events(region)) {
-      result_.events.push_back({t, std::string(event)});
+    for (const des::EventId event : detector_.events(region)) {
+      result_.events.push_back({t, event});
       try {
         controller_.observe(event);
       } catch (const des::ModelError& error) {
-        stop(SimulationStatus::event_rejected, t, std::string(event), error.what());
+        stop(SimulationStatus::event_rejected, t, model_.event_name(event), error.what());
         return false;
       }
     }
@@ -126,6 +123,7 @@ class Run {
     return s;
   }
 
+  const FormationModel& model_;
   const Scenario& scenario_;
   Controller& controller_;
   const SimulationOptions& options_;
@@ -189,7 +187,7 @@ std::string_view status_name(SimulationStatus status) {
   throw std::invalid_argument("status_name: not a status");
 }
 
-SimulationResult simulate(const Scenario& scenario, Controller& controller,
+SimulationResult simulate(const FormationModel& model, Controller& controller, const Vec2& start,
                           const SimulationOptions& options) {
   if (!(options.duration > 0) || !std::isfinite(options.duration))
     throw std::invalid_argument("simulate: the duration must be positive and finite");
@@ -197,7 +195,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller,
     throw std::invalid_argument("simulate: the time step must be positive and finite");
   if (!(options.crossing_tolerance > 0))
     throw std::invalid_argument("simulate: the crossing tolerance must be positive");
-  return Run(scenario, controller, options).run();
+  return Run(model, controller, options).run(start);
 }
 
 void write_simulation_csv(std::ostream& out, const PolarPartition& partition,
@@ -227,9 +225,10 @@ void write_simulation_csv(std::ostream& out, const PolarPartition& partition,
   }
 }
 
-void write_simulation_json(std::ostream& out, const PolarPartition& partition,
+void write_simulation_json(std::ostream& out, const FormationModel& model,
                            const SimulationResult& result) {
   using json = nlohmann::ordered_json;
+  const PolarPartition& partition = model.partition();
   json root;
   root["status"] = std::string(status_name(result.status));
   if (result.status == SimulationStatus::completed) {
@@ -257,7 +256,8 @@ void write_simulation_json(std::ostream& out, const PolarPartition& partition,
                        {"vf_y", s.follower_velocity.y()}});
   root["samples"] = std::move(samples);
   json events = json::array();
-  for (const TimedEvent& e : result.events) events.push_back({{"t", e.t}, {"event", e.event}});
+  for (const TimedEvent& e : result.events)
+    events.push_back({{"t", e.t}, {"event", model.event_name(e.event)}});
   root["events"] = std::move(events);
   json switches = json::array();
   for (const LabelSwitch& s : result.switches)

@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <thread>
 #include <tuple>
-#include <unordered_map>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +26,7 @@
 #include "abstraction/controller.h"
 #include "abstraction/detector.h"
 #include "abstraction/exit_analysis.h"
+#include "abstraction/run_summary.h"
 #include "abstraction/simulation.h"
 #include "des/bisimulation.h"
 #include "des/error.h"
@@ -296,52 +297,70 @@ std::string_view check_name(Check check) {
   throw std::invalid_argument("check_name: not a check");
 }
 
-VerifyResult verify(const Scenario& scenario, const Certification& certification,
-                    const Abstraction& abstraction, const des::Automaton* supervisor,
-                    const VerifyOptions& options) {
-  if (options.samples == 0) throw std::invalid_argument("verify: samples must be positive");
-  if (options.threads == 0) throw std::invalid_argument("verify: threads must be positive");
-  const PolarPartition& partition = scenario.partition;
-  const ControlTables& tables = scenario.tables;
-  const RegionId n = static_cast<RegionId>(partition.num_regions());
-  VerifyResult result;
-  StepControl& step = result.step;
-  step.bisection_fraction = 0x1.0p-12;
+namespace {
 
-  std::vector<std::string> detections;
-  std::unordered_map<std::string, std::int64_t> destination_of;
-  for (RegionId id = 0; id < n; ++id) {
-    detections.push_back(detection_event(partition, id));
-    destination_of.emplace(detections.back(), id);
+// The checks of verify(), one member function each, over the tasks they share.
+class Verifier {
+ public:
+  Verifier(const FormationModel& model, const VerifyOptions& options)
+      : model_(model),
+        partition_(model.partition()),
+        tables_(model.scenario().tables),
+        certification_(model.certification()),
+        options_(options),
+        n_(static_cast<RegionId>(partition_.num_regions())) {
+    step_.bisection_fraction = 0x1.0p-12;
+    for (RegionId id = 0; id < n_; ++id) detections_.push_back(detection_event(partition_, id));
+    for (RegionId id = 0; id < n_; ++id)
+      for (Label label : kLabels)
+        if (certification_.available(id, label)) pairs_.emplace_back(id, label);
   }
-  destination_of.emplace(kOutsideEvent, kOut);
-  const auto destination_across = [&](RegionId id, Edge edge) -> std::int64_t {
-    const std::optional<RegionId> next = partition.neighbour(id, edge);
-    return next ? static_cast<std::int64_t>(*next) : kOut;
-  };
 
+  VerifyResult run(const des::Automaton* supervisor) {
+    VerifyResult result;
+    check_regions();
+    check_bisimulation(result);
+    if (options_.transitions && model_.scenario().transition_time > 0) check_transitions();
+    if (options_.closed_loop && supervisor) check_closed_loop(*supervisor);
+    collect(result);
+    return result;
+  }
+
+ private:
   // What a trajectory of `label` from region `id` must do, and how long to follow it.
-  const auto horizon_of = [&](RegionId id, Label label, double speed, double extra) {
-    const double crossing = region_extent(partition, id) / speed;
-    if (label == Label::C0) return step.invariant_horizon * crossing;
+  double horizon_of(RegionId id, Label label, double speed, double extra) const {
+    const double crossing = region_extent(partition_, id) / speed;
+    if (label == Label::C0) return step_.invariant_horizon * crossing;
     const double bound =
-        exit_time_bound(partition, id, label, certification.at(id, label).margin);
-    return std::isfinite(bound) ? step.cap_factor * bound + extra
-                                : step.uncertified_cap * crossing + extra;
-  };
+        exit_time_bound(partition_, id, label, certification_.at(id, label).margin);
+    return std::isfinite(bound) ? step_.cap_factor * bound + extra
+                                : step_.uncertified_cap * crossing + extra;
+  }
+
+  std::int64_t destination_across(RegionId id, Edge edge) const {
+    const std::optional<RegionId> next = partition_.neighbour(id, edge);
+    return next ? static_cast<std::int64_t>(*next) : kOut;
+  }
+
+  Outcome follow_from(const Actuator& actuator, const Vec2& start, double h, double horizon,
+                      double speed) const {
+    return follow(partition_, actuator, start, h, horizon, h * step_.bisection_fraction,
+                  4 * speed * h * step_.bisection_fraction + 1e-12 * partition_.horizon(),
+                  step_.rest_fraction * speed);
+  }
 
   // Judges one trajectory; returns the destination it witnesses.
-  const auto judge = [&](TaskResult& task, Check check, RegionId id, Label label,
-                         std::uint64_t index, const Vec2& start, const Outcome& outcome,
-                         double horizon, std::vector<std::string> prefix) -> std::int64_t {
+  std::int64_t judge(TaskResult& task, Check check, RegionId id, Label label, std::uint64_t index,
+                     const Vec2& start, const Outcome& outcome, double horizon,
+                     std::vector<std::string> prefix) const {
     std::vector<std::string> trace = std::move(prefix);
-    trace.push_back(detections[id]);
+    trace.push_back(detections_[id]);
     trace.emplace_back(label_name(label));
     const std::optional<Edge> exit = exit_edge(label);
     const auto fail = [&](std::string reason) {
       if (outcome.left)
-        trace.push_back(outcome.beyond ? detections[*outcome.beyond] : kOutsideEvent);
-      add_violation(task, options,
+        trace.push_back(outcome.beyond ? detections_[*outcome.beyond] : kOutsideEvent);
+      add_violation(task, options_,
                     {check, id, label, index, start, std::move(trace), std::move(reason)});
     };
     if (!exit) {
@@ -358,109 +377,112 @@ VerifyResult verify(const Scenario& scenario, const Certification& certification
       return kStay;
     }
     task.largest_exit_time = std::max(task.largest_exit_time, outcome.time);
-    const double bound = exit_time_bound(partition, id, label, certification.at(id, label).margin);
+    const double bound =
+        exit_time_bound(partition_, id, label, certification_.at(id, label).margin);
     if (std::isfinite(bound)) task.largest_ratio = std::max(task.largest_ratio, outcome.time / bound);
     if (outcome.edges[static_cast<std::size_t>(*exit)]) return destination_across(id, *exit);
     fail("left through " + edge_list(outcome.edges) + " instead of " + edge_name(*exit));
     return outcome.beyond ? static_cast<std::int64_t>(*outcome.beyond) : kOut;
-  };
+  }
 
   // Region level (check 1) and finite exit (check 2), one task per region and label.
-  std::vector<std::pair<RegionId, Label>> pairs;
-  for (RegionId id = 0; id < n; ++id)
-    for (Label label : kLabels)
-      if (certification.available(id, label)) pairs.emplace_back(id, label);
-  std::vector<TaskResult> region_tasks(pairs.size());
-  parallel_for(pairs.size(), options.threads, [&](unsigned, std::size_t task_index) {
-    const auto [id, label] = pairs[task_index];
-    TaskResult& task = region_tasks[task_index];
-    const VertexTable& table = tables.table(id, label);
-    if (label != Label::C0) {
-      for (const Equilibrium& e : equilibria(partition, id, table))
-        add_violation(task, options,
-                      {Check::finite_exit, id, label, 0, e.point,
-                       {detections[id], std::string(label_name(label))},
-                       "equilibrium at lambda = (" + format_number(e.lambda_r) + ", " +
-                           format_number(e.lambda_theta) + "): trajectories from it never leave"});
-    }
-    const double speed = std::max(table_speed(table), 1e-12 * scenario.vertex_speed);
-    const double h = region_size(partition, id) / speed / step.steps_per_region;
-    const double horizon = horizon_of(id, label, speed, 0);
-    Actuator actuator(partition, tables, {0, false});
-    actuator.start(id, label, 0);
-    for (std::size_t k = 0; k < options.samples; ++k) {
-      const std::array<double, 2> local =
-          sample_local(sample_key(options.seed, id, label, k), k, options.samples);
-      const Vec2 start = local_point(partition, id, local[0], local[1]);
-      const Outcome outcome =
-          follow(partition, actuator, start, h, horizon, h * step.bisection_fraction,
-                 4 * speed * h * step.bisection_fraction + 1e-12 * partition.horizon(),
-                 step.rest_fraction * speed);
-      ++task.trajectories;
-      add_destination(task, judge(task, Check::region, id, label, k, start, outcome, horizon, {}));
-    }
-  });
+  void check_regions() {
+    region_tasks_.resize(pairs_.size());
+    parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+      const auto [id, label] = pairs_[task_index];
+      TaskResult& task = region_tasks_[task_index];
+      const VertexTable& table = tables_.table(id, label);
+      if (label != Label::C0) {
+        for (const Equilibrium& e : equilibria(partition_, id, table))
+          add_violation(task, options_,
+                        {Check::finite_exit, id, label, 0, e.point,
+                         {detections_[id], std::string(label_name(label))},
+                         "equilibrium at lambda = (" + format_number(e.lambda_r) + ", " +
+                             format_number(e.lambda_theta) + "): trajectories from it never leave"});
+      }
+      const double speed = std::max(table_speed(table), 1e-12 * model_.scenario().vertex_speed);
+      const double h = region_size(partition_, id) / speed / step_.steps_per_region;
+      const double horizon = horizon_of(id, label, speed, 0);
+      Actuator actuator(partition_, tables_, {0, false});
+      actuator.start(id, label, 0);
+      for (std::size_t k = 0; k < options_.samples; ++k) {
+        const std::array<double, 2> local =
+            sample_local(sample_key(options_.seed, id, label, k), k, options_.samples);
+        const Vec2 start = local_point(partition_, id, local[0], local[1]);
+        const Outcome outcome = follow_from(actuator, start, h, horizon, speed);
+        ++task.trajectories;
+        add_destination(task,
+                        judge(task, Check::region, id, label, k, start, outcome, horizon, {}));
+      }
+    });
+  }
 
   // The bisimulation of observed and abstract moves; the abstract ones are read from
   // the plant's moving states.
-  std::vector<std::array<std::vector<std::int64_t>, kNumLabels>> observed(n), predicted(n);
-  std::vector<std::array<bool, kNumLabels>> offered(n, std::array<bool, kNumLabels>{});
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const auto [id, label] = pairs[k];
-    offered[id][static_cast<int>(label)] = true;
-    observed[id][static_cast<int>(label)] = region_tasks[k].destinations;
-    std::vector<std::int64_t>& expected = predicted[id][static_cast<int>(label)];
-    if (label == Label::C0) {
-      expected.push_back(kStay);
-      continue;
+  void check_bisimulation(VerifyResult& result) const {
+    const Abstraction& abstraction = model_.abstraction();
+    const FormationEvents& events = model_.events();
+    std::vector<std::array<std::vector<std::int64_t>, kNumLabels>> observed(n_), predicted(n_);
+    std::vector<std::array<bool, kNumLabels>> offered(n_, std::array<bool, kNumLabels>{});
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const auto [id, label] = pairs_[k];
+      offered[id][static_cast<int>(label)] = true;
+      observed[id][static_cast<int>(label)] = region_tasks_[k].destinations;
+      std::vector<std::int64_t>& expected = predicted[id][static_cast<int>(label)];
+      if (label == Label::C0) {
+        expected.push_back(kStay);
+        continue;
+      }
+      const des::StateId moving = abstraction.layout.moving[id][static_cast<int>(label)];
+      if (moving == des::kNoState) continue;
+      for (const des::Transition& t : abstraction.plant.transitions_from(moving)) {
+        if (const std::optional<RegionId> to = events.region_of(t.event))
+          expected.push_back(*to);
+        else if (t.event == events.outside())
+          expected.push_back(kOut);
+      }
     }
-    const des::StateId moving = abstraction.layout.moving[id][static_cast<int>(label)];
-    if (moving == des::kNoState) continue;
-    for (const des::Transition& t : abstraction.plant.transitions_from(moving)) {
-      const auto found = destination_of.find(abstraction.plant.alphabet()[t.event].name);
-      if (found != destination_of.end()) expected.push_back(found->second);
-    }
+    const des::BisimulationVerdict verdict = des::bisimilar(
+        move_automaton("observed", partition_, detections_, observed, offered),
+        move_automaton("abstraction", partition_, detections_, predicted, offered));
+    result.bisimilar = verdict.bisimilar;
+    result.bisimulation = verdict.explanation;
+    result.blocks = verdict.blocks;
   }
-  const des::BisimulationVerdict verdict = des::bisimilar(
-      move_automaton("observed", partition, detections, observed, offered),
-      move_automaton("abstraction", partition, detections, predicted, offered));
-  result.bisimilar = verdict.bisimilar;
-  result.bisimulation = verdict.explanation;
-  result.blocks = verdict.blocks;
 
   // Smooth transitions (check 3): starts on each entry edge with the rotation from the
   // label that entered in progress.
-  struct Entry {
-    RegionId from;
-    Label label;
-    Edge edge;  // of the entered region
-  };
-  std::vector<TaskResult> transition_tasks;
-  if (options.transitions && scenario.transition_time > 0) {
-    std::vector<std::vector<Entry>> entries(pairs.size());
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const RegionId id = pairs[k].first;
+  void check_transitions() {
+    struct Entry {
+      RegionId from;
+      Label label;
+      Edge edge;  // of the entered region
+    };
+    const double transition_time = model_.scenario().transition_time;
+    std::vector<std::vector<Entry>> entries(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const RegionId id = pairs_[k].first;
       for (Edge edge : kEdges) {
-        const std::optional<RegionId> from = partition.neighbour(id, edge);
+        const std::optional<RegionId> from = partition_.neighbour(id, edge);
         if (!from) continue;
         for (Label before : kLabels) {
           const std::optional<Edge> exit = exit_edge(before);
-          if (exit && certification.available(*from, before) &&
-              partition.neighbour(*from, *exit) == id)
+          if (exit && certification_.available(*from, before) &&
+              partition_.neighbour(*from, *exit) == id)
             entries[k].push_back({*from, before, edge});
         }
       }
     }
-    transition_tasks.resize(pairs.size());
-    parallel_for(pairs.size(), options.threads, [&](unsigned, std::size_t task_index) {
-      const auto [id, label] = pairs[task_index];
+    transition_tasks_.resize(pairs_.size());
+    parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+      const auto [id, label] = pairs_[task_index];
       const std::vector<Entry>& from = entries[task_index];
       if (from.empty()) return;
-      TaskResult& task = transition_tasks[task_index];
-      Actuator actuator(partition, tables, {scenario.transition_time, true});
-      for (std::size_t k = 0; k < options.samples; ++k) {
+      TaskResult& task = transition_tasks_[task_index];
+      Actuator actuator(partition_, tables_, {transition_time, true});
+      for (std::size_t k = 0; k < options_.samples; ++k) {
         const Entry& entry = from[k % from.size()];
-        const std::uint64_t key = sample_key(options.seed, id, label, options.samples + k);
+        const std::uint64_t key = sample_key(options_.seed, id, label, options_.samples + k);
         const double s = kEdgeOffset + (1 - 2 * kEdgeOffset) * unit_interval(key);
         std::array<double, 2> local{s, s};
         switch (entry.edge) {
@@ -469,190 +491,218 @@ VerifyResult verify(const Scenario& scenario, const Certification& certification
           case Edge::theta_plus: local[1] = 1 - kEntryOffset; break;
           case Edge::theta_minus: local[1] = kEntryOffset; break;
         }
-        const Vec2 start = local_point(partition, id, local[0], local[1]);
+        const Vec2 start = local_point(partition_, id, local[0], local[1]);
         actuator.start(entry.from, entry.label, 0);
         actuator.switch_to(id, label, 0);
         const double speed =
-            std::max({table_speed(tables.table(id, label)),
-                      table_speed(tables.table(entry.from, entry.label)),
-                      1e-12 * scenario.vertex_speed});
-        const double h = region_size(partition, id) / speed / step.steps_per_region;
-        const double horizon = horizon_of(id, label, speed, scenario.transition_time);
-        const Outcome outcome =
-            follow(partition, actuator, start, h, horizon, h * step.bisection_fraction,
-                   4 * speed * h * step.bisection_fraction + 1e-12 * partition.horizon(),
-                   step.rest_fraction * speed);
+            std::max({table_speed(tables_.table(id, label)),
+                      table_speed(tables_.table(entry.from, entry.label)),
+                      1e-12 * model_.scenario().vertex_speed});
+        const double h = region_size(partition_, id) / speed / step_.steps_per_region;
+        const double horizon = horizon_of(id, label, speed, transition_time);
+        const Outcome outcome = follow_from(actuator, start, h, horizon, speed);
         ++task.trajectories;
         judge(task, Check::transition, id, label, k, start, outcome, horizon,
-              {detections[entry.from], std::string(label_name(entry.label))});
+              {detections_[entry.from], std::string(label_name(entry.label))});
       }
     });
   }
 
-  // Closed loop (check 4). The reach bound of each start region follows the abstract
-  // path the controller takes from it, before any run.
-  std::vector<TaskResult> loop_tasks;
-  if (options.closed_loop && supervisor) {
-    Controller planner(abstraction.plant, *supervisor);
-    const Detector detector(partition, abstraction.obstacle);
-    std::vector<double> reach_bound(n, kInfinity);
-    for (RegionId start = 0; start < n; ++start) {
-      if (abstraction.forbidden[start]) continue;
+  // The reach bound of each start region, from the abstract path the controller takes
+  // from it, fixed before any run: the exit-time bounds and transition times of its
+  // moves until C0 in the target ring; infinite where that path does not form.
+  std::vector<double> reach_bounds(Controller& planner) const {
+    const Detector detector(model_);
+    std::vector<double> bounds(n_, kInfinity);
+    for (RegionId start = 0; start < n_; ++start) {
+      if (model_.forbidden(start)) continue;
       planner.reset();
       try {
         std::optional<RegionId> region = start;
         double bound = 0;
-        for (RegionId hops = 0; region && hops <= 2 * n; ++hops) {
-          for (std::string_view event : detector.events(region)) planner.observe(event);
+        for (RegionId hops = 0; region && hops <= 2 * n_; ++hops) {
+          for (const des::EventId event : detector.events(region)) planner.observe(event);
           const std::optional<Label> label = planner.decide();
           if (!label) break;
           if (*label == Label::C0) {
-            if (partition.index(*region).ring == scenario.target_ring) reach_bound[start] = bound;
+            if (model_.in_target(*region)) bounds[start] = bound;
             break;
           }
-          bound += exit_time_bound(partition, *region, *label,
-                                   certification.at(*region, *label).margin) +
-                   scenario.transition_time;
-          region = partition.neighbour(*region, *exit_edge(*label));
+          bound += exit_time_bound(partition_, *region, *label,
+                                   certification_.at(*region, *label).margin) +
+                   model_.scenario().transition_time;
+          region = partition_.neighbour(*region, *exit_edge(*label));
         }
       } catch (const des::ModelError&) {
         // The supervisor does not allow this start: such runs are skipped.
       }
     }
+    return bounds;
+  }
+
+  // The events and labels of a run, interleaved in time.
+  std::vector<std::string> run_trace(const SimulationResult& outcome) const {
+    std::vector<std::string> trace;
+    std::size_t e = 0;
+    for (const LabelSwitch& s : outcome.switches) {
+      while (e < outcome.events.size() && outcome.events[e].t <= s.t)
+        trace.push_back(model_.event_name(outcome.events[e++].event));
+      trace.emplace_back(label_name(s.label));
+    }
+    for (; e < outcome.events.size(); ++e) trace.push_back(model_.event_name(outcome.events[e].event));
+    return trace;
+  }
+
+  // Closed loop (check 4): keyed starts over the whole horizon disc, each run against
+  // its reach bound, the forbidden regions, the formation and the control-rate bound.
+  void check_closed_loop(const des::Automaton& supervisor) {
+    const auto policy = std::make_shared<const ControlPolicy>(model_.plant(), supervisor);
+    Controller planner(policy);
+    const std::vector<double> reach_bound = reach_bounds(planner);
     double speed = 0;
-    for (RegionId id = 0; id < n; ++id)
-      for (Label label : kLabels) speed = std::max(speed, table_speed(tables.table(id, label)));
-    loop_tasks.resize(options.samples);
-    std::vector<std::optional<Controller>> controllers(options.threads);
-    parallel_for(options.samples, options.threads, [&](unsigned worker, std::size_t k) {
-      TaskResult& task = loop_tasks[k];
-      const std::uint64_t key = sample_key(options.seed, kClosedLoopKey, Label::C0, k);
-      const double r = partition.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);
+    for (RegionId id = 0; id < n_; ++id)
+      for (Label label : kLabels) speed = std::max(speed, table_speed(tables_.table(id, label)));
+    const SimulationOptions base = simulation_options(model_.scenario());
+    loop_tasks_.resize(options_.samples);
+    std::vector<std::optional<Controller>> controllers(options_.threads);
+    parallel_for(options_.samples, options_.threads, [&](unsigned worker, std::size_t k) {
+      TaskResult& task = loop_tasks_[k];
+      const std::uint64_t key = sample_key(options_.seed, kClosedLoopKey, Label::C0, k);
+      const double r = partition_.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);
       const double theta = 2 * kPi * unit_interval(splitmix64(key));
-      Scenario run = scenario;
-      run.follower_start = Vec2(r * std::cos(theta), r * std::sin(theta));
-      const std::optional<RegionId> start = partition.locate(run.follower_start);
+      const Vec2 initial(r * std::cos(theta), r * std::sin(theta));
+      const std::optional<RegionId> start = partition_.locate(initial);
       if (!start || !std::isfinite(reach_bound[*start])) return;
-      if (!controllers[worker]) controllers[worker].emplace(planner);
-      SimulationOptions sim = simulation_options(run);
-      sim.duration = std::max(sim.duration, reach_bound[*start] + 2 * run.transition_time + 1);
-      const SimulationResult outcome = simulate(run, *controllers[worker], sim);
+      if (!controllers[worker]) controllers[worker].emplace(policy);
+      SimulationOptions sim = base;
+      sim.duration = std::max(sim.duration, reach_bound[*start] + 2 * sim.transition_time + 1);
+      const SimulationResult outcome = simulate(model_, *controllers[worker], initial, sim);
       task.ran = true;
       task.reach_bound = reach_bound[*start];
-      std::vector<std::string> trace;
-      {
-        std::size_t e = 0;
-        for (const LabelSwitch& s : outcome.switches) {
-          while (e < outcome.events.size() && outcome.events[e].t <= s.t)
-            trace.push_back(outcome.events[e++].event);
-          trace.emplace_back(label_name(s.label));
-        }
-        for (; e < outcome.events.size(); ++e) trace.push_back(outcome.events[e].event);
-      }
-      const Label first = outcome.switches.empty() ? Label::C0 : outcome.switches.front().label;
-      const auto fail = [&](std::string reason) {
-        add_violation(task, options,
-                      {Check::closed_loop, *start, first, k, run.follower_start, trace,
-                       std::move(reason)});
-      };
-      if (outcome.status != SimulationStatus::completed) {
-        fail(std::string(status_name(outcome.status)) + " at " +
-             format_number(outcome.stop_time) + " s: " + outcome.stop_reason);
-        return;
-      }
-      double reached = kInfinity;
-      for (const LabelSwitch& s : outcome.switches)
-        if (s.label == Label::C0 && partition.index(s.region).ring == run.target_ring) {
-          reached = s.t;
-          break;
-        }
-      task.reach = std::isfinite(reached) ? reached : 0;
-      if (!(reached <= task.reach_bound * (1 + 1e-9) + 1e-9))
-        fail(std::isfinite(reached)
-                 ? "reached the target ring after " + format_number(reached) +
-                       " s, beyond the bound of " + format_number(task.reach_bound) + " s"
-                 : "never settled in the target ring (bound " +
-                       format_number(task.reach_bound) + " s)");
-      const double dt = sim.dt;
-      for (std::size_t i = 0; i < outcome.samples.size(); ++i) {
-        const Sample& s = outcome.samples[i];
-        if (s.region && abstraction.forbidden[*s.region]) {
-          fail("entered the forbidden region " + partition.region_name(*s.region) + " at " +
-               format_number(s.t) + " s");
-          break;
-        }
-        if (s.t > reached && (!s.region || partition.index(*s.region).ring != run.target_ring)) {
-          fail("left the target ring at " + format_number(s.t) + " s");
-          break;
-        }
-      }
-      if (!sim.smoothing || !(sim.transition_time > 0)) return;
-      for (std::size_t i = 0; i + 1 < outcome.samples.size(); ++i) {
-        const Sample& a = outcome.samples[i];
-        const Sample& b = outcome.samples[i + 1];
-        const double change = (b.u - a.u).norm();
-        task.largest_step = std::max(task.largest_step, change);
-        // Within one sample period |x| moves by at most speed x dt from either end.
-        const double r_low = 0.5 * (a.r + b.r - speed * dt);
-        if (!(r_low > 0)) continue;
-        const double bound =
-            dt * control_rate_bound(partition, speed, sim.transition_time, r_low);
-        task.largest_step_ratio = std::max(task.largest_step_ratio, change / bound);
-        if (change > bound) {
-          fail("control step of " + format_number(change) + " m/s at " + format_number(a.t) +
-               " s exceeds its bound of " + format_number(bound) + " m/s");
-          break;
-        }
-      }
+      judge_run(task, k, *start, initial, outcome, sim, speed);
     });
   }
 
-  for (Label label : kLabels) {
-    LabelSummary& summary = result.labels[static_cast<int>(label)];
-    summary.worst_margin = std::numeric_limits<double>::quiet_NaN();
-  }
-  const auto merge = [&](TaskResult& task) {
-    result.violations += task.violations;
-    for (Counterexample& example : task.examples) result.counterexamples.push_back(std::move(example));
-  };
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const auto [id, label] = pairs[k];
-    LabelSummary& summary = result.labels[static_cast<int>(label)];
-    const double margin = certification.at(id, label).margin;
-    ++summary.regions;
-    summary.trajectories += region_tasks[k].trajectories;
-    summary.worst_margin = std::isnan(summary.worst_margin) ? margin : std::min(summary.worst_margin, margin);
-    if (label != Label::C0)
-      summary.largest_bound =
-          std::max(summary.largest_bound, exit_time_bound(partition, id, label, margin));
-    summary.largest_exit_time = std::max(summary.largest_exit_time, region_tasks[k].largest_exit_time);
-    summary.largest_bound_ratio = std::max(summary.largest_bound_ratio, region_tasks[k].largest_ratio);
-    result.region_trajectories += region_tasks[k].trajectories;
-    if (label != Label::C0) ++result.equilibria_checked;
-    merge(region_tasks[k]);
-  }
-  for (TaskResult& task : transition_tasks) {
-    result.transition_trajectories += task.trajectories;
-    merge(task);
-  }
-  for (TaskResult& task : loop_tasks) {
-    if (!task.ran) {
-      ++result.closed_loop_skipped;
-      continue;
+  void judge_run(TaskResult& task, std::size_t k, RegionId start, const Vec2& initial,
+                 const SimulationResult& outcome, const SimulationOptions& sim,
+                 double speed) const {
+    const Label first = outcome.switches.empty() ? Label::C0 : outcome.switches.front().label;
+    const auto fail = [&](std::string reason) {
+      add_violation(task, options_,
+                    {Check::closed_loop, start, first, k, initial, run_trace(outcome),
+                     std::move(reason)});
+    };
+    if (outcome.status != SimulationStatus::completed) {
+      fail(std::string(status_name(outcome.status)) + " at " + format_number(outcome.stop_time) +
+           " s: " + outcome.stop_reason);
+      return;
     }
-    ++result.closed_loop_runs;
-    result.largest_control_step = std::max(result.largest_control_step, task.largest_step);
-    result.largest_step_ratio = std::max(result.largest_step_ratio, task.largest_step_ratio);
-    result.largest_reach_time = std::max(result.largest_reach_time, task.reach);
-    result.largest_reach_bound = std::max(result.largest_reach_bound, task.reach_bound);
-    merge(task);
+    const FormationReach reach = formation_reach(model_, outcome);
+    task.reach = reach.time.value_or(0);
+    if (!(reach.time && *reach.time <= task.reach_bound * (1 + 1e-9) + 1e-9))
+      fail(reach.time ? "reached the target ring after " + format_number(*reach.time) +
+                            " s, beyond the bound of " + format_number(task.reach_bound) + " s"
+                      : "never settled in the target ring (bound " +
+                            format_number(task.reach_bound) + " s)");
+    for (const Sample& s : outcome.samples)
+      if (s.region && model_.forbidden(*s.region)) {
+        fail("entered the forbidden region " + partition_.region_name(*s.region) + " at " +
+             format_number(s.t) + " s");
+        break;
+      }
+    if (reach.left_at) fail("left the target ring at " + format_number(*reach.left_at) + " s");
+    if (!sim.smoothing || !(sim.transition_time > 0)) return;
+    for (std::size_t i = 0; i + 1 < outcome.samples.size(); ++i) {
+      const Sample& a = outcome.samples[i];
+      const Sample& b = outcome.samples[i + 1];
+      const double change = (b.u - a.u).norm();
+      task.largest_step = std::max(task.largest_step, change);
+      // Within one sample period |x| moves by at most speed x dt from either end.
+      const double r_low = 0.5 * (a.r + b.r - speed * sim.dt);
+      if (!(r_low > 0)) continue;
+      const double bound =
+          sim.dt * control_rate_bound(partition_, speed, sim.transition_time, r_low);
+      task.largest_step_ratio = std::max(task.largest_step_ratio, change / bound);
+      if (change > bound) {
+        fail("control step of " + format_number(change) + " m/s at " + format_number(a.t) +
+             " s exceeds its bound of " + format_number(bound) + " m/s");
+        break;
+      }
+    }
   }
-  std::sort(result.counterexamples.begin(), result.counterexamples.end(),
-            [](const Counterexample& a, const Counterexample& b) {
-              return std::tie(a.check, a.region, a.label, a.index) <
-                     std::tie(b.check, b.region, b.label, b.index);
-            });
-  return result;
+
+  // The per-label summaries, totals and counterexamples of every task, in a fixed order.
+  void collect(VerifyResult& result) {
+    result.step = step_;
+    for (Label label : kLabels)
+      result.labels[static_cast<int>(label)].worst_margin =
+          std::numeric_limits<double>::quiet_NaN();
+    const auto merge = [&](TaskResult& task) {
+      result.violations += task.violations;
+      for (Counterexample& example : task.examples)
+        result.counterexamples.push_back(std::move(example));
+    };
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const auto [id, label] = pairs_[k];
+      LabelSummary& summary = result.labels[static_cast<int>(label)];
+      const double margin = certification_.at(id, label).margin;
+      ++summary.regions;
+      summary.trajectories += region_tasks_[k].trajectories;
+      summary.worst_margin =
+          std::isnan(summary.worst_margin) ? margin : std::min(summary.worst_margin, margin);
+      if (label != Label::C0)
+        summary.largest_bound =
+            std::max(summary.largest_bound, exit_time_bound(partition_, id, label, margin));
+      summary.largest_exit_time =
+          std::max(summary.largest_exit_time, region_tasks_[k].largest_exit_time);
+      summary.largest_bound_ratio =
+          std::max(summary.largest_bound_ratio, region_tasks_[k].largest_ratio);
+      result.region_trajectories += region_tasks_[k].trajectories;
+      if (label != Label::C0) ++result.equilibria_checked;
+      merge(region_tasks_[k]);
+    }
+    for (TaskResult& task : transition_tasks_) {
+      result.transition_trajectories += task.trajectories;
+      merge(task);
+    }
+    for (TaskResult& task : loop_tasks_) {
+      if (!task.ran) {
+        ++result.closed_loop_skipped;
+        continue;
+      }
+      ++result.closed_loop_runs;
+      result.largest_control_step = std::max(result.largest_control_step, task.largest_step);
+      result.largest_step_ratio = std::max(result.largest_step_ratio, task.largest_step_ratio);
+      result.largest_reach_time = std::max(result.largest_reach_time, task.reach);
+      result.largest_reach_bound = std::max(result.largest_reach_bound, task.reach_bound);
+      merge(task);
+    }
+    std::sort(result.counterexamples.begin(), result.counterexamples.end(),
+              [](const Counterexample& a, const Counterexample& b) {
+                return std::tie(a.check, a.region, a.label, a.index) <
+                       std::tie(b.check, b.region, b.label, b.index);
+              });
+  }
+
+  const FormationModel& model_;
+  const PolarPartition& partition_;
+  const ControlTables& tables_;
+  const Certification& certification_;
+  const VerifyOptions& options_;
+  const RegionId n_;
+  StepControl step_;
+  std::vector<std::string> detections_;
+  std::vector<std::pair<RegionId, Label>> pairs_;
+  std::vector<TaskResult> region_tasks_, transition_tasks_, loop_tasks_;
+};
+
+}  // namespace
+
+VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
+                    const VerifyOptions& options) {
+  if (options.samples == 0) throw std::invalid_argument("verify: samples must be positive");
+  if (options.threads == 0) throw std::invalid_argument("verify: threads must be positive");
+  return Verifier(model, options).run(supervisor);
 }
 
 std::string verdict(const VerifyResult& result) {
@@ -663,8 +713,9 @@ std::string verdict(const VerifyResult& result) {
   return text;
 }
 
-nlohmann::ordered_json verify_report(const Scenario& scenario, const VerifyOptions& options,
+nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOptions& options,
                                      const VerifyResult& result) {
+  const Scenario& scenario = model.scenario();
   using nlohmann::ordered_json;
   const auto number = [](double value) {
     return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);

@@ -13,6 +13,16 @@ Automaton::Automaton(std::string name, Alphabet alphabet, StateId num_states,
                      std::vector<std::uint64_t> offsets, std::vector<Transition> transitions,
                      std::vector<StateId> initial, std::vector<std::uint8_t> marked,
                      std::vector<std::string> state_names)
+    : Automaton(Checked{}, std::move(name), std::move(alphabet), num_states, std::move(offsets),
+                std::move(transitions), std::move(initial), std::move(marked),
+                std::move(state_names)) {
+  check();
+}
+
+Automaton::Automaton(Checked, std::string name, Alphabet alphabet, StateId num_states,
+                     std::vector<std::uint64_t> offsets, std::vector<Transition> transitions,
+                     std::vector<StateId> initial, std::vector<std::uint8_t> marked,
+                     std::vector<std::string> state_names)
     : name_(std::move(name)),
       alphabet_(std::move(alphabet)),
       num_states_(num_states),
@@ -20,11 +30,36 @@ Automaton::Automaton(std::string name, Alphabet alphabet, StateId num_states,
       transitions_(std::move(transitions)),
       initial_(std::move(initial)),
       marked_(std::move(marked)),
-      state_names_(std::move(state_names)) {
-  if (offsets_.size() != static_cast<std::size_t>(num_states_) + 1 ||
+      state_names_(std::move(state_names)) {}
+
+void Automaton::check() const {
+  const auto fail = [this](const std::string& what) {
+    throw ModelError("automaton '" + name_ + "': " + what);
+  };
+  if (offsets_.size() != static_cast<std::size_t>(num_states_) + 1 || offsets_.front() != 0 ||
       offsets_.back() != transitions_.size() || marked_.size() != num_states_ ||
       (!state_names_.empty() && state_names_.size() != num_states_))
-    throw ModelError("automaton '" + name_ + "': inconsistent CSR arrays");
+    fail("inconsistent CSR arrays");
+  for (std::size_t k = 0; k < initial_.size(); ++k)
+    if (initial_[k] >= num_states_ || (k > 0 && initial_[k] <= initial_[k - 1]))
+      fail("initial states out of range or not sorted and distinct");
+  for (std::uint8_t m : marked_)
+    if (m > 1) fail("marking flags other than 0 and 1");
+  const EventId num_events = static_cast<EventId>(alphabet_.size());
+  for (StateId s = 0; s < num_states_; ++s) {
+    if (offsets_[s] > offsets_[s + 1] || offsets_[s + 1] > transitions_.size())
+      fail("offsets decrease or overrun at state " + std::to_string(s));
+    const Transition* previous = nullptr;
+    for (const Transition& t : transitions_from(s)) {
+      if (t.event >= num_events || t.target >= num_states_)
+        fail("a transition of state " + std::to_string(s) + " is out of range");
+      if (previous && !(previous->event < t.event ||
+                        (previous->event == t.event && previous->target < t.target)))
+        fail("the transitions of state " + std::to_string(s) +
+             " are not sorted by (event, target) without duplicates");
+      previous = &t;
+    }
+  }
 }
 
 std::size_t Automaton::num_marked() const {
@@ -119,9 +154,65 @@ Automaton AutomatonBuilder::build() && {
   transitions.resize(write);
   std::sort(initial_.begin(), initial_.end());
   initial_.erase(std::unique(initial_.begin(), initial_.end()), initial_.end());
-  return Automaton(std::move(name_), std::move(alphabet_), num_states_, std::move(compact),
+  return Automaton(Automaton::Checked{}, std::move(name_), std::move(alphabet_), num_states_,
+                   std::move(compact),
                    std::move(transitions), std::move(initial_), std::move(marked_),
                    any_named_ ? std::move(state_names_) : std::vector<std::string>{});
+}
+
+RowBuilder::RowBuilder(std::string name, std::size_t num_events, StateId num_states,
+                       std::uint64_t expected_transitions)
+    : name_(std::move(name)),
+      num_states_(num_states),
+      num_events_(static_cast<EventId>(num_events)),
+      offsets_(static_cast<std::size_t>(num_states) + 1, 0),
+      marked_(num_states, 0) {
+  transitions_.reserve(expected_transitions);
+}
+
+void RowBuilder::start_row(StateId source, EventId event, StateId target) {
+  const auto fail = [&](const std::string& what) {
+    throw ModelError("automaton '" + name_ + "': transition " + std::to_string(source) + " -" +
+                     std::to_string(event) + "-> " + std::to_string(target) + " " + what);
+  };
+  if (source >= num_states_ || target >= num_states_ || event >= num_events_)
+    fail("is out of range");
+  if (row_ != kNoState && source <= row_) fail("is out of (source, event, target) order");
+  // Rows between the last source and this one are empty.
+  const std::size_t first = row_ == kNoState ? 0 : static_cast<std::size_t>(row_) + 1;
+  for (std::size_t s = first; s <= source; ++s) offsets_[s] = transitions_.size();
+  row_ = source;
+}
+
+void RowBuilder::add_initial(StateId state) {
+  if (state >= num_states_ || (!initial_.empty() && state <= initial_.back()))
+    throw ModelError("automaton '" + name_ + "': initial state " + std::to_string(state) +
+                     " out of range or order");
+  initial_.push_back(state);
+}
+
+void RowBuilder::set_marked(StateId state, bool marked) {
+  if (state >= num_states_)
+    throw ModelError("automaton '" + name_ + "': marked state " + std::to_string(state) +
+                     " out of range");
+  marked_[state] = marked ? 1 : 0;
+}
+
+void RowBuilder::set_state_names(std::vector<std::string> names) {
+  if (!names.empty() && names.size() != num_states_)
+    throw ModelError("automaton '" + name_ + "': one name per state expected");
+  state_names_ = std::move(names);
+}
+
+Automaton RowBuilder::build(Alphabet alphabet) && {
+  if (alphabet.size() != num_events_)
+    throw ModelError("automaton '" + name_ + "': " + std::to_string(alphabet.size()) +
+                     " events where the rows use " + std::to_string(num_events_));
+  const std::size_t first = row_ == kNoState ? 0 : static_cast<std::size_t>(row_) + 1;
+  for (std::size_t s = first; s < offsets_.size(); ++s) offsets_[s] = transitions_.size();
+  return Automaton(Automaton::Checked{}, std::move(name_), std::move(alphabet), num_states_,
+                   std::move(offsets_), std::move(transitions_), std::move(initial_),
+                   std::move(marked_), std::move(state_names_));
 }
 
 ReverseIndex reverse_index(const Automaton& automaton) {

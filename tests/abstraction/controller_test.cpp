@@ -7,7 +7,9 @@
 #include <tuple>
 #include <vector>
 
-#include "abstraction/abstraction_builder.h"
+#include "abstraction/fig3_supervisor.h"
+#include "abstraction/leader_geometry.h"
+#include "abstraction/plant_builder.h"
 #include "abstraction/certification.h"
 #include "abstraction/controller.h"
 #include "abstraction/vertex_controls.h"
@@ -33,12 +35,18 @@ Abstraction paper_abstraction(const Vec2& leader) {
 const Vec2 kPaperLeader{-5, -15};
 const Vec2 kLeaderOnPath{11.5 * std::cos(147.4 * kPi / 180), 11.5 * std::sin(147.4 * kPi / 180)};
 
+// Passes the plant's event `name` (an id beyond its events when it has no such event).
+void observe(Controller& controller, const des::Automaton& plant, const std::string& name) {
+  controller.observe(plant.alphabet().find(name));
+}
+
 // Runs the closed loop from the detection `start` until no event is left: labels from
 // decide(), and the one uncontrollable event each moving or obstacle state has. Checks
 // that every step lowers the rank, and returns the events taken.
-std::vector<std::string> run(Controller& controller, const std::string& start) {
+std::vector<std::string> run(Controller& controller, const des::Automaton& plant,
+                             const std::string& start) {
   controller.reset();
-  controller.observe(start);
+  observe(controller, plant, start);
   std::vector<std::string> trace{start};
   const des::Automaton& loop = controller.closed_loop();
   while (true) {
@@ -51,7 +59,7 @@ std::vector<std::string> run(Controller& controller, const std::string& start) {
       if (row.empty()) break;
       REQUIRE(row.size() == 1);
       trace.push_back(loop.alphabet()[row.begin()->event].name);
-      controller.observe(trace.back());
+      observe(controller, plant, trace.back());
     }
     REQUIRE(controller.rank().has_value());
     CHECK(*controller.rank() < *before);
@@ -82,14 +90,14 @@ TEST_CASE("ranks: the worst uncontrollable successor, the best controllable one"
   Controller controller(plant, plant);
   CHECK(controller.rank() == 4u);
   CHECK_FALSE(controller.decide().has_value());  // waits for u1 or u2
-  controller.observe("u2");
+  observe(controller, plant, "u2");
   CHECK(controller.rank() == 3u);
   CHECK(controller.decide() == Label::Cr_plus);
   CHECK(controller.rank() == 2u);
-  CHECK_THROWS_AS(controller.observe("u1"), des::ModelError);
-  CHECK_THROWS_AS(controller.observe("Cr+"), des::ModelError);
-  CHECK_THROWS_AS(controller.observe("nothing"), des::ModelError);
-  controller.observe("u3");
+  CHECK_THROWS_AS(observe(controller, plant, "u1"), des::ModelError);
+  CHECK_THROWS_AS(observe(controller, plant, "Cr+"), des::ModelError);
+  CHECK_THROWS_AS(observe(controller, plant, "nothing"), des::ModelError);
+  observe(controller, plant, "u3");
   CHECK(controller.rank() == 1u);
   CHECK(controller.decide() == Label::C0);
   CHECK(controller.rank() == 0u);
@@ -142,11 +150,11 @@ TEST_CASE("the controller on supcon's supervisor forms from every allowed start"
     for (const des::Transition& t : plant.transitions_from(a.layout.initial)) {
       const std::string start = plant.alphabet()[t.event].name;
       controller.reset();
-      controller.observe(start);
+      observe(controller, plant, start);
       const std::optional<std::size_t> rank = controller.rank();
       INFO(start);
       REQUIRE(rank.has_value());
-      const std::vector<std::string> trace = run(controller, start);
+      const std::vector<std::string> trace = run(controller, plant, start);
       CHECK(trace.size() - 1 <= *rank);
       CHECK(trace.back() == "C0");
     }
@@ -158,9 +166,9 @@ TEST_CASE("the controller's route from the paper's initial position") {
   {
     const Abstraction a = paper_abstraction(kPaperLeader);
     Controller controller(a.plant, des::supcon(a.plant, a.spec));
-    controller.observe("d_4_8");
+    observe(controller, a.plant, "d_4_8");
     CHECK(controller.rank() == 7u);
-    CHECK(run(controller, "d_4_8") == std::vector<std::string>{"d_4_8", "Cr-", "d_3_8", "Cr-",
+    CHECK(run(controller, a.plant, "d_4_8") == std::vector<std::string>{"d_4_8", "Cr-", "d_3_8", "Cr-",
                                                                 "d_2_8", "Cr-", "d_1_8", "C0"});
   }
   // With the leader in R_2_8..R_3_9, R_4_7..R_4_9 raise Ob; turning either way costs the
@@ -168,7 +176,7 @@ TEST_CASE("the controller's route from the paper's initial position") {
   {
     const Abstraction a = paper_abstraction(kLeaderOnPath);
     Controller controller(a.plant, des::supcon(a.plant, a.spec));
-    const std::vector<std::string> trace = run(controller, "d_4_8");
+    const std::vector<std::string> trace = run(controller, a.plant, "d_4_8");
     CHECK(trace == std::vector<std::string>{"d_4_8", "Ob", "Ctheta+", "d_4_9", "Ob", "Ctheta+",
                                             "d_4_10", "Cr-", "d_3_10", "Cr-", "d_2_10", "Cr-",
                                             "d_1_10", "C0"});
@@ -181,7 +189,7 @@ TEST_CASE("the controller on the Fig. 3 supervisor follows its rules") {
   for (const des::Transition& t : a.plant.transitions_from(a.layout.initial)) {
     const std::string start = a.plant.alphabet()[t.event].name;
     INFO(start);
-    for (const std::string& label : labels_of(run(controller, start)))
+    for (const std::string& label : labels_of(run(controller, a.plant, start)))
       CHECK((label == "C0" || label == "Cr-" || label == "Ctheta+"));
   }
 }
@@ -193,5 +201,5 @@ TEST_CASE("an empty supervisor leaves the controller without a state") {
   CHECK(controller.state() == des::kNoState);
   CHECK_FALSE(controller.rank().has_value());
   CHECK_FALSE(controller.decide().has_value());
-  CHECK_THROWS_AS(controller.observe("u"), des::ModelError);
+  CHECK_THROWS_AS(observe(controller, plant, "u"), des::ModelError);
 }

@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/abstraction_builder.h"
 #include "abstraction/detector.h"
+#include "abstraction/event_naming.h"
+#include "abstraction/leader_geometry.h"
 
 using namespace abstraction;
 
@@ -14,8 +15,11 @@ namespace {
 
 Vec2 polar(double r, double theta) { return {r * std::cos(theta), r * std::sin(theta)}; }
 
-std::vector<std::string> names(const DetectionEvents& events) {
-  return std::vector<std::string>(events.begin(), events.end());
+// The names of the events, which the detector raises as the plant's ids.
+std::vector<std::string> names(const Detector& detector, const DetectionEvents& events) {
+  std::vector<std::string> out;
+  for (const des::EventId e : events) out.push_back(detector.event_ids().name(detector.partition(), e));
+  return out;
 }
 
 }  // namespace
@@ -23,14 +27,14 @@ std::vector<std::string> names(const DetectionEvents& events) {
 TEST_CASE("entering a region raises its 1-based detection event") {
   const PolarPartition partition(50, 10, 20);
   const Detector detector(partition, std::vector<std::uint8_t>(partition.num_regions(), 0));
-  CHECK(names(detector.events(partition.id({0, 0}))) == std::vector<std::string>{"d_1_1"});
-  CHECK(names(detector.events(partition.id({3, 7}))) == std::vector<std::string>{"d_4_8"});
-  CHECK(names(detector.events(partition.id({8, 18}))) == std::vector<std::string>{"d_9_19"});
-  CHECK(names(detector.events(std::nullopt)) == std::vector<std::string>{"d_out"});
+  CHECK(names(detector, detector.events(partition.id({0, 0}))) == std::vector<std::string>{"d_1_1"});
+  CHECK(names(detector, detector.events(partition.id({3, 7}))) == std::vector<std::string>{"d_4_8"});
+  CHECK(names(detector, detector.events(partition.id({8, 18}))) == std::vector<std::string>{"d_9_19"});
+  CHECK(names(detector, detector.events(std::nullopt)) == std::vector<std::string>{"d_out"});
   for (RegionId id = 0; id < partition.num_regions(); ++id) {
     const DetectionEvents events = detector.events(id);
     REQUIRE(events.size() == 1);
-    CHECK(events[0] == detection_event(partition, id));
+    CHECK(names(detector, events) == std::vector<std::string>{detection_event(partition, id)});
   }
 }
 
@@ -50,10 +54,10 @@ TEST_CASE("obstacle regions raise Ob after their detection") {
   const std::vector<std::uint8_t> obstacle =
       obstacle_regions(partition, forbidden_regions(partition, {-9.69, 6.20}, 3));
   const Detector detector(partition, obstacle);
-  CHECK(names(detector.events(partition.id({3, 7}))) == std::vector<std::string>{"d_4_8", "Ob"});
-  CHECK(names(detector.events(partition.id({3, 8}))) == std::vector<std::string>{"d_4_9", "Ob"});
-  CHECK(names(detector.events(partition.id({3, 9}))) == std::vector<std::string>{"d_4_10"});
-  CHECK(names(detector.events(partition.id({0, 7}))) == std::vector<std::string>{"d_1_8"});
+  CHECK(names(detector, detector.events(partition.id({3, 7}))) == std::vector<std::string>{"d_4_8", "Ob"});
+  CHECK(names(detector, detector.events(partition.id({3, 8}))) == std::vector<std::string>{"d_4_9", "Ob"});
+  CHECK(names(detector, detector.events(partition.id({3, 9}))) == std::vector<std::string>{"d_4_10"});
+  CHECK(names(detector, detector.events(partition.id({0, 7}))) == std::vector<std::string>{"d_1_8"});
   for (RegionId id = 0; id < partition.num_regions(); ++id)
     CHECK(detector.events(id).size() == (obstacle[id] ? 2u : 1u));
 }

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/abstraction_builder.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/actuator.h"
 #include "abstraction/certification.h"
 #include "abstraction/controller.h"
@@ -31,20 +31,20 @@ Scenario spec(const std::string& name) {
 // The closed loop of the paper: the abstraction of `scenario`, its maximally permissive
 // supervisor under the formation spec, and the ranked policy.
 struct Loop {
-  Abstraction abstraction;
+  FormationModel model;
+  const Abstraction& abstraction;
   des::Automaton supervisor;
   Controller controller;
   explicit Loop(const Scenario& s)
-      : abstraction(build_abstraction(s.partition, certify(s.partition, s.tables, s.bound),
-                                      forbidden_regions(s.partition, s.leader, s.safety_radius),
-                                      options(s))),
+      : model(s),
+        abstraction(model.abstraction()),
         supervisor(des::supcon(abstraction.plant, abstraction.spec)),
         controller(abstraction.plant, supervisor) {}
-  static AbstractionOptions options(const Scenario& s) {
-    AbstractionOptions o;
-    o.target_ring = s.target_ring;
-    return o;
+  // From the scenario's follower start.
+  SimulationResult run(const SimulationOptions& options) {
+    return simulate(model, controller, model.scenario().follower_start, options);
   }
+  std::string name(const TimedEvent& event) const { return model.event_name(event.event); }
 };
 
 // The largest change of V_rel between consecutive samples.
@@ -55,9 +55,9 @@ double largest_jump(const SimulationResult& result) {
   return largest;
 }
 
-bool has_event(const SimulationResult& result, const std::string& name) {
+bool has_event(const Loop& loop, const SimulationResult& result, const std::string& name) {
   return std::any_of(result.events.begin(), result.events.end(),
-                     [&](const TimedEvent& e) { return e.event == name; });
+                     [&](const TimedEvent& e) { return loop.name(e) == name; });
 }
 
 // Checks the properties the supervisor guarantees: the run completes in the target
@@ -76,7 +76,7 @@ void require_formation(const Scenario& s, const Loop& loop, const SimulationResu
     CHECK((sample.relative - s.leader).norm() > s.safety_radius);
   }
   for (const LabelSwitch& w : result.switches) CHECK_FALSE(loop.abstraction.forbidden[w.region]);
-  CHECK_FALSE(has_event(result, "d_out"));
+  CHECK_FALSE(has_event(loop, result, "d_out"));
 }
 
 }  // namespace
@@ -84,13 +84,13 @@ void require_formation(const Scenario& s, const Loop& loop, const SimulationResu
 TEST_CASE("the paper's flight test reaches ring 1 and keeps the formation") {
   const Scenario s = spec("paper_flight_test");
   Loop loop(s);
-  const SimulationResult result = simulate(s, loop.controller, simulation_options(s));
+  const SimulationResult result = loop.run(simulation_options(s));
   require_formation(s, loop, result);
-  CHECK_FALSE(has_event(result, "Ob"));
+  CHECK_FALSE(has_event(loop, result, "Ob"));
   // Straight in under Cr-: d_4_8, d_3_8, d_2_8, d_1_8, then C0 for good.
   REQUIRE(result.events.size() == 4);
-  CHECK(result.events.front().event == "d_4_8");
-  CHECK(result.events.back().event == "d_1_8");
+  CHECK(loop.name(result.events.front()) == "d_4_8");
+  CHECK(loop.name(result.events.back()) == "d_1_8");
   CHECK(result.switches.back().label == Label::C0);
   // The paper's helicopter got there after 17 s.
   CHECK(result.events.back().t > 10);
@@ -110,13 +110,13 @@ TEST_CASE(
   const Scenario s = spec("leader_on_path");
   Loop loop(s);
   SimulationOptions options = simulation_options(s);
-  const SimulationResult smooth = simulate(s, loop.controller, options);
+  const SimulationResult smooth = loop.run(options);
   require_formation(s, loop, smooth);
-  CHECK(has_event(smooth, "Ob"));
+  CHECK(has_event(loop, smooth, "Ob"));
   CHECK(std::any_of(smooth.switches.begin(), smooth.switches.end(),
                     [](const LabelSwitch& w) { return w.label == Label::Ctheta_plus; }));
   options.smoothing = false;
-  const SimulationResult jumping = simulate(s, loop.controller, options);
+  const SimulationResult jumping = loop.run(options);
   require_formation(s, loop, jumping);
   CHECK(largest_jump(jumping) > 0.5);
   CHECK(largest_jump(smooth) < 0.1);
@@ -193,7 +193,8 @@ TEST_CASE("a closed loop that cannot force the formation stops and says why") {
   SECTION("an empty supervisor: no rank at the start") {
     Loop loop(s);
     Controller empty(loop.abstraction.plant, des::Automaton());
-    const SimulationResult result = simulate(s, empty, simulation_options(s));
+    const SimulationResult result =
+        simulate(loop.model, empty, s.follower_start, simulation_options(s));
     CHECK(result.status == SimulationStatus::no_rank_at_start);
     CHECK(result.samples.empty());
     CHECK(result.stop_time == 0);
@@ -202,8 +203,9 @@ TEST_CASE("a closed loop that cannot force the formation stops and says why") {
   SECTION("a supervisor for another leader: the Ob it did not expect is rejected") {
     // Synthesised for the flight test, run with the leader on the follower's path.
     Loop loop(s);
+    const FormationModel other(spec("leader_on_path"));
     const SimulationResult result =
-        simulate(spec("leader_on_path"), loop.controller, simulation_options(s));
+        simulate(other, loop.controller, other.scenario().follower_start, simulation_options(s));
     CHECK(result.status == SimulationStatus::event_rejected);
     CHECK(result.stop_event == "Ob");
     CHECK(result.stop_time == 0);
@@ -214,7 +216,7 @@ TEST_CASE("a closed loop that cannot force the formation stops and says why") {
     Scenario inside = s;
     inside.follower_start = s.leader + Vec2(1, 0);
     Loop loop(inside);
-    const SimulationResult result = simulate(inside, loop.controller, simulation_options(inside));
+    const SimulationResult result = loop.run(simulation_options(inside));
     CHECK(result.status == SimulationStatus::event_rejected);
     CHECK(result.stop_event ==
           detection_event(inside.partition, *inside.partition.locate(inside.follower_start)));
@@ -226,7 +228,7 @@ TEST_CASE("the writers give one row or object per sample and the logs") {
   Loop loop(s);
   SimulationOptions options = simulation_options(s);
   options.duration = 5;
-  const SimulationResult result = simulate(s, loop.controller, options);
+  const SimulationResult result = loop.run(options);
   REQUIRE(result.samples.size() == 501);
 
   std::ostringstream csv;
@@ -248,7 +250,7 @@ TEST_CASE("the writers give one row or object per sample and the logs") {
   CHECK(rows == 501);
 
   std::ostringstream out;
-  write_simulation_json(out, s.partition, result);
+  write_simulation_json(out, loop.model, result);
   const nlohmann::json root = nlohmann::json::parse(out.str());
   CHECK(root["status"] == "completed");
   CHECK(root["stop"].is_null());
@@ -270,8 +272,8 @@ TEST_CASE("simulation options are checked") {
   CHECK(options.dt == Approx(0.01));
   CHECK(options.transition_time == 0.5);
   options.dt = 0;
-  CHECK_THROWS_AS(simulate(s, loop.controller, options), std::invalid_argument);
+  CHECK_THROWS_AS(loop.run(options), std::invalid_argument);
   options.dt = 0.01;
   options.duration = -1;
-  CHECK_THROWS_AS(simulate(s, loop.controller, options), std::invalid_argument);
+  CHECK_THROWS_AS(loop.run(options), std::invalid_argument);
 }

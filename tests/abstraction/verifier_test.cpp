@@ -18,22 +18,23 @@ Scenario load(const std::string& name) {
 }
 
 struct Checked {
-  FormationDesign design;
+  FormationModel model;
+  des::Automaton supervisor;
   VerifyResult result;
 };
 
 Checked check(const Scenario& scenario, bool assume_certified, std::size_t samples,
               unsigned threads = 2, bool closed_loop = false) {
-  DesignOptions design_options;
-  design_options.assume_certified = assume_certified;
-  Checked out{design_formation(scenario, design_options), {}};
+  ModelOptions model_options;
+  model_options.assume_certified = assume_certified;
+  Checked out{FormationModel(scenario, model_options), {}, {}};
+  out.supervisor = design_supervisor(out.model).supervisor;
   VerifyOptions options;
   options.samples = samples;
   options.threads = threads;
   options.seed = 7;
   options.closed_loop = closed_loop;
-  out.result = verify(scenario, out.design.certification, out.design.abstraction,
-                      &out.design.supervisor, options);
+  out.result = verify(out.model, &out.supervisor, options);
   return out;
 }
 
@@ -76,15 +77,15 @@ TEST_CASE("the verdict does not depend on the thread count", "[verifier]") {
   const Scenario scenario = load("broken_flipped_sign.json");
   const Checked one = check(scenario, true, 12, 1);
   const Checked two = check(scenario, true, 12, 2);
-  CHECK(verify_report(scenario, {}, one.result).dump() ==
-        verify_report(scenario, {}, two.result).dump());
+  CHECK(verify_report(one.model, {}, one.result).dump() ==
+        verify_report(two.model, {}, two.result).dump());
 }
 
 TEST_CASE("a flipped sign is found", "[verifier]") {
   const Scenario scenario = load("broken_flipped_sign.json");
   const Checked checked = check(scenario, true, 16);
   const RegionId region = scenario.partition.id({3, 6});
-  CHECK_FALSE(checked.design.certification.at(region, Label::Cr_minus).margin > 0);
+  CHECK_FALSE(checked.model.certification().at(region, Label::Cr_minus).margin > 0);
   CHECK_FALSE(checked.result.clean());
   CHECK_FALSE(checked.result.bisimilar);
   CHECK(reports(checked.result, region, Label::Cr_minus));
@@ -121,7 +122,7 @@ TEST_CASE("a table failing certification marginally is no violation", "[verifier
   table[0] = scenario.vertex_speed * Vec2(std::cos(angle), std::sin(angle));
   scenario.tables.set_table(region, Label::Cr_plus, table);
   const Checked checked = check(scenario, true, 100);
-  const LabelCertificate& certificate = checked.design.certification.at(region, Label::Cr_plus);
+  const LabelCertificate& certificate = checked.model.certification().at(region, Label::Cr_plus);
   CHECK(certificate.margin < 0);
   CHECK(certificate.margin > -0.01);
   INFO(verdict(checked.result));
@@ -129,14 +130,11 @@ TEST_CASE("a table failing certification marginally is no violation", "[verifier
 }
 
 TEST_CASE("bad options are refused", "[verifier]") {
-  const Scenario scenario = load("paper_flight_test.json");
-  const FormationDesign design = design_formation(scenario);
+  const FormationModel model(load("paper_flight_test.json"));
   VerifyOptions options;
   options.samples = 0;
-  CHECK_THROWS_AS(verify(scenario, design.certification, design.abstraction, nullptr, options),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(verify(model, nullptr, options), std::invalid_argument);
   options.samples = 1;
   options.threads = 0;
-  CHECK_THROWS_AS(verify(scenario, design.certification, design.abstraction, nullptr, options),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(verify(model, nullptr, options), std::invalid_argument);
 }

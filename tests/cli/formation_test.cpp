@@ -2,6 +2,7 @@
 // files they write, the summary's figures against the scenario, and their exit codes.
 
 #include <cmath>
+#include <cstdlib>
 
 #include "run_des.h"
 
@@ -104,6 +105,47 @@ TEST_CASE("des simulate runs a supervisor written by des run, and rejects a fore
                                spec_file("small_factory/buffer.json"), "-o", dir / "bad.csv"});
   CHECK(foreign.code == 2);
   CHECK_FALSE(fs::exists(dir / "bad.csv"));
+}
+
+TEST_CASE("des simulate and des verify read the plant des run wrote, and refuse another's") {
+  ScratchDir dir("given_plant");
+  run_ok({"run", scenario("paper_flight_test.json"), "--out", dir / "out", "--no-figures"});
+  const Run run = run_ok({"simulate", scenario("paper_flight_test.json"), "--supervisor",
+                          dir / "out/supervisor.json", "--plant", dir / "out/plant.json", "-o",
+                          dir / "again.csv"});
+  CHECK(stdout_json(run)["status"] == "completed");
+  CHECK(read_text(dir / "again.csv") == read_text(dir / "out/run.csv"));
+  const Run verified =
+      run_ok({"verify", scenario("paper_flight_test.json"), "--supervisor",
+              dir / "out/supervisor.json", "--plant", dir / "out/plant.json", "--samples", "4"});
+  CHECK_THAT(verified.out, Catch::StartsWith("no counterexample in "));
+
+  // The plant of the leader on the path forbids regions the flight test enters.
+  run_ok({"abstract", scenario("leader_on_path.json"), "-o", dir / "other.json"});
+  const Run other = run_des({"simulate", scenario("paper_flight_test.json"), "--supervisor",
+                             dir / "out/supervisor.json", "--plant", dir / "other.json", "-o",
+                             dir / "bad.csv"});
+  require_input_error(other, dir / "other.json", "state I", "not the scenario's abstraction");
+  CHECK_FALSE(fs::exists(dir / "bad.csv"));
+  const Run alone = run_des({"verify", scenario("paper_flight_test.json"), "--plant",
+                             dir / "out/plant.json", "--samples", "4"});
+  CHECK(alone.code == 2);
+  CHECK_THAT(alone.err, Catch::Contains("--supervisor"));
+}
+
+TEST_CASE("des plot draws a run's figures, and names what it cannot draw") {
+  ScratchDir dir("plot");
+  run_ok({"run", scenario("paper_flight_test.json"), "--out", dir / "out", "--no-figures"});
+  const Run missing = run_des({"plot", dir / "nowhere"});
+  CHECK(missing.code == 2);
+  // The plotting script is the project's own; a failing interpreter is reported, not fatal
+  // to anything written before.
+  ::setenv("DES_PYTHON", "/bin/false", 1);
+  const Run failing = run_des({"plot", dir / "out"});
+  ::unsetenv("DES_PYTHON");
+  CHECK(failing.code == 2);
+  CHECK_THAT(failing.err, Catch::Contains("no figures"));
+  CHECK(fs::exists(dir / "out/summary.json"));
 }
 
 TEST_CASE("a scenario whose leader covers the target ring is refused with exit 2") {

@@ -4,8 +4,7 @@
 #include <memory>
 
 #include "abstraction/certification_report.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
+#include "abstraction/formation_model.h"
 #include "command.h"
 #include "formation_files.h"
 
@@ -18,15 +17,15 @@ struct AbstractArgs {
 };
 
 int run_abstract(const AbstractArgs& args) {
-  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
-  abstraction::DesignOptions options;
+  abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
   options.state_names = parse_naming(args.names) != StateNaming::never;
-  const abstraction::ScenarioAbstraction design = abstraction::abstract_scenario(scenario, options);
-  const abstraction::Abstraction& model = design.abstraction;
+  const abstraction::FormationModel formation(abstraction::read_scenario_file(args.scenario),
+                                              options);
+  const abstraction::Abstraction& model = formation.abstraction();
 
   const nlohmann::ordered_json report =
-      abstraction::certification_report(scenario.partition, design.certification);
+      abstraction::certification_report(formation.partition(), formation.certification());
   write_result(args.plant, model.plant);
   if (!args.spec.empty()) write_result(args.spec, model.spec);
   if (!args.report.empty()) write_json(args.report, report);
@@ -35,7 +34,7 @@ int run_abstract(const AbstractArgs& args) {
   for (std::uint8_t f : model.forbidden) forbidden += f;
   for (std::uint8_t o : model.obstacle) obstacle += o;
   nlohmann::ordered_json line;
-  line["regions"] = scenario.partition.num_regions();
+  line["regions"] = formation.partition().num_regions();
   line["labels_available"] = report["labels_available"];
   line["labels_failed"] = report["labels_failed"];
   line["worst_margin"] = report["worst_margin"];

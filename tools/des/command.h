@@ -46,6 +46,7 @@ Subcommand add_simulate(CLI::App& parent);
 Subcommand add_run(CLI::App& parent);
 Subcommand add_bisim(CLI::App& parent);
 Subcommand add_verify(CLI::App& parent);
+Subcommand add_plot(CLI::App& parent);
 
 /// Runs `body`, turning library exceptions into a message on stderr and an exit code.
 int guarded(const Runner& body);

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <optional>
 #include <ostream>
 
 #include "command.h"
@@ -18,7 +19,36 @@ void add_assume_certified_flag(CLI::App& app, bool& value) {
                "Offer every label in every region, even where certification fails");
 }
 
-void write_simulation(const std::string& path, const abstraction::Scenario& scenario,
+void add_plant_option(CLI::App& app, std::string& path) {
+  app.add_option("--plant", path,
+                 "Plant of the scenario written before (des abstract -o, des run): read and "
+                 "checked instead of certifying and abstracting again")
+      ->check(CLI::ExistingFile);
+}
+
+abstraction::FormationModel read_formation_model(const std::string& scenario_path,
+                                                 const std::string& plant_path,
+                                                 const abstraction::ModelOptions& options,
+                                                 bool certify_given) {
+  abstraction::Scenario scenario = abstraction::read_scenario_file(scenario_path);
+  if (plant_path.empty()) return abstraction::FormationModel(std::move(scenario), options);
+  Automaton plant = read_automata({plant_path}).front();
+  std::optional<abstraction::Certification> certification;
+  if (certify_given) certification = abstraction::certify_scenario(scenario, options);
+  return abstraction::FormationModel(std::move(scenario), std::move(plant), plant_path,
+                                     std::move(certification));
+}
+
+void check_supervisor_events(const abstraction::FormationModel& model,
+                             const Automaton& supervisor, const std::string& file) {
+  const Alphabet& events = supervisor.alphabet();
+  for (EventId e = 0; e < events.size(); ++e)
+    if (!model.plant().alphabet().contains(events[e].name))
+      throw InputError(file, "/events",
+                       "event \"" + events[e].name + "\" is not an event of the abstraction");
+}
+
+void write_simulation(const std::string& path, const abstraction::FormationModel& model,
                       const abstraction::SimulationResult& result) {
   const auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() &&
@@ -26,11 +56,11 @@ void write_simulation(const std::string& path, const abstraction::Scenario& scen
   };
   if (ends_with(".csv")) {
     write_file_atomically(path, [&](std::ostream& out) {
-      abstraction::write_simulation_csv(out, scenario.partition, result);
+      abstraction::write_simulation_csv(out, model.partition(), result);
     });
   } else if (ends_with(".json")) {
     write_file_atomically(path, [&](std::ostream& out) {
-      abstraction::write_simulation_json(out, scenario.partition, result);
+      abstraction::write_simulation_json(out, model, result);
     });
   } else {
     throw InputError(path, "", "unknown file extension (expected .csv or .json)");
@@ -45,11 +75,12 @@ void write_json(const std::string& path, const nlohmann::ordered_json& json) {
   write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
 }
 
-void write_supervisor_dot(const std::string& path, const abstraction::FormationDesign& design) {
-  const ControlData data = control_data({&design.abstraction.plant}, design.supervisor);
+void write_supervisor_dot(const std::string& path, const Automaton& plant,
+                          const Automaton& supervisor) {
+  const ControlData data = control_data({&plant}, supervisor);
   DotOptions options;
   options.disabled = &data.disabled;
-  write_file_atomically(path, [&](std::ostream& out) { write_dot(out, design.supervisor, options); });
+  write_file_atomically(path, [&](std::ostream& out) { write_dot(out, supervisor, options); });
 }
 
 }  // namespace des::cli

@@ -1,11 +1,13 @@
 #pragma once
-// What des abstract, des simulate and des run share: reading a scenario and writing the
-// artefacts of a formation design.
+// What the formation subcommands share: reading a scenario (and a given plant) into the
+// formation model, writing the artefacts of a design, drawing the figures.
 
 #include <string>
 
 #include "abstraction/formation_design.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/simulation.h"
+#include "des/automaton.h"
 
 namespace des::cli {
 
@@ -15,14 +17,34 @@ void add_scenario_argument(CLI::App& app, std::string& path);
 /// --assume-certified
 void add_assume_certified_flag(CLI::App& app, bool& value);
 
+/// --plant FILE: a plant written before by des abstract or des run.
+void add_plant_option(CLI::App& app, std::string& path);
+
+/// The model of the scenario at `scenario_path`, over the plant at `plant_path` when it
+/// is not empty (checked against the scenario, neither rebuilt nor re-certified), else
+/// certified and abstracted. `certify_given` certifies a given plant's scenario too.
+abstraction::FormationModel read_formation_model(const std::string& scenario_path,
+                                                 const std::string& plant_path,
+                                                 const abstraction::ModelOptions& options,
+                                                 bool certify_given = false);
+
+/// Throws InputError naming `file` when `supervisor` uses an event the model's plant lacks.
+void check_supervisor_events(const abstraction::FormationModel& model,
+                             const Automaton& supervisor, const std::string& file);
+
 /// Writes a simulation as CSV (.csv) or JSON (.json), by extension, atomically.
-void write_simulation(const std::string& path, const abstraction::Scenario& scenario,
+void write_simulation(const std::string& path, const abstraction::FormationModel& model,
                       const abstraction::SimulationResult& result);
 
 /// Writes `json` (indented) atomically, or to stdout when `path` is "-".
 void write_json(const std::string& path, const nlohmann::ordered_json& json);
 
 /// The supervisor as DOT, with the labels it disables in each state (condat).
-void write_supervisor_dot(const std::string& path, const abstraction::FormationDesign& design);
+void write_supervisor_dot(const std::string& path, const Automaton& plant,
+                          const Automaton& supervisor);
+
+/// Runs the plotting script (python/plot_formation.py) on the artefacts in `dir`, its
+/// output sent to stderr; false, with a warning, when the script is missing or fails.
+bool plot_formation(const std::string& dir);
 
 }  // namespace des::cli

@@ -5,7 +5,6 @@
 
 #include "abstraction/controller.h"
 #include "abstraction/run_summary.h"
-#include "abstraction/scenario.h"
 #include "command.h"
 #include "formation_files.h"
 
@@ -13,22 +12,22 @@ namespace des::cli {
 
 namespace {
 struct SimulateArgs {
-  std::string scenario, supervisor, output;
+  std::string scenario, supervisor, plant, output;
   bool no_smoothing = false, assume_certified = false;
 };
 
 int run_simulate(const SimulateArgs& args) {
-  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
+  abstraction::ModelOptions model_options;
+  model_options.assume_certified = args.assume_certified;
+  const abstraction::FormationModel model =
+      read_formation_model(args.scenario, args.plant, model_options);
   const Automaton supervisor = read_automata({args.supervisor}).front();
-  abstraction::DesignOptions design_options;
-  design_options.assume_certified = args.assume_certified;
-  const abstraction::ScenarioAbstraction design =
-      abstraction::abstract_scenario(scenario, design_options);
-  abstraction::Controller controller(design.abstraction.plant, supervisor);
-  abstraction::SimulationOptions options = abstraction::simulation_options(scenario);
+  abstraction::Controller controller(model.plant(), supervisor);
+  abstraction::SimulationOptions options = abstraction::simulation_options(model.scenario());
   options.smoothing = !args.no_smoothing;
-  const abstraction::SimulationResult result = abstraction::simulate(scenario, controller, options);
-  write_simulation(args.output, scenario, result);
+  const abstraction::SimulationResult result =
+      abstraction::simulate(model, controller, model.scenario().follower_start, options);
+  write_simulation(args.output, model, result);
 
   nlohmann::ordered_json line;
   line["status"] = std::string(abstraction::status_name(result.status));
@@ -57,6 +56,7 @@ Subcommand add_simulate(CLI::App& parent) {
   app->add_option("-o,--output", args->output, "Trajectory (.csv or .json)")->required();
   app->add_flag("--no-smoothing", args->no_smoothing,
                 "Switch all vertex values at once (no Theorem 3 rotation)");
+  add_plant_option(*app, args->plant);
   add_assume_certified_flag(*app, args->assume_certified);
   return {app, [args] { return run_simulate(*args); }};
 }

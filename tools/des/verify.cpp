@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
 #include "abstraction/verifier.h"
 #include "command.h"
 #include "des/error.h"
@@ -16,30 +15,25 @@ namespace des::cli {
 
 namespace {
 struct VerifyArgs {
-  std::string scenario, supervisor, report;
+  std::string scenario, supervisor, plant, report;
   std::int64_t samples = 1000, threads = 1;
   std::uint64_t seed = 1;
   bool assume_certified = false;
 };
 
 int run_verify(const VerifyArgs& args) {
-  const abstraction::Scenario scenario = abstraction::read_scenario_file(args.scenario);
-  abstraction::DesignOptions design_options;
-  design_options.assume_certified = args.assume_certified;
+  if (!args.plant.empty() && args.supervisor.empty())
+    throw InputError("--plant", "", "a given plant needs the supervisor made for it (--supervisor)");
+  abstraction::ModelOptions model_options;
+  model_options.assume_certified = args.assume_certified;
+  const abstraction::FormationModel model =
+      read_formation_model(args.scenario, args.plant, model_options, true);
   Automaton supervisor;
-  abstraction::ScenarioAbstraction design;
   if (args.supervisor.empty()) {
-    abstraction::FormationDesign full = abstraction::design_formation(scenario, design_options);
-    supervisor = std::move(full.supervisor);
-    design = std::move(full);
+    supervisor = abstraction::design_supervisor(model).supervisor;
   } else {
-    design = abstraction::abstract_scenario(scenario, design_options);
     supervisor = read_automata({args.supervisor}).front();
-    const Alphabet& events = supervisor.alphabet();
-    for (EventId e = 0; e < events.size(); ++e)
-      if (!design.abstraction.plant.alphabet().contains(events[e].name))
-        throw InputError(args.supervisor, "/events",
-                         "event \"" + events[e].name + "\" is not an event of the abstraction");
+    check_supervisor_events(model, supervisor, args.supervisor);
   }
   abstraction::VerifyOptions options;
   options.samples = static_cast<std::size_t>(args.samples);
@@ -47,8 +41,8 @@ int run_verify(const VerifyArgs& args) {
   options.seed = args.seed;
   const Stopwatch clock;
   const abstraction::VerifyResult result =
-      abstraction::verify(scenario, design.certification, design.abstraction, &supervisor, options);
-  nlohmann::ordered_json report = abstraction::verify_report(scenario, options, result);
+      abstraction::verify(model, &supervisor, options);
+  nlohmann::ordered_json report = abstraction::verify_report(model, options, result);
   report["assume_certified"] = args.assume_certified;
   report["threads"] = args.threads;
   report["seconds"] = clock.elapsed_ms() / 1000;
@@ -57,7 +51,7 @@ int run_verify(const VerifyArgs& args) {
   std::cout << abstraction::verdict(result) << '\n';
   for (const abstraction::Counterexample& c : result.counterexamples) {
     std::cout << "  " << abstraction::check_name(c.check) << ' '
-              << scenario.partition.region_name(c.region) << ' '
+              << model.partition().region_name(c.region) << ' '
               << abstraction::label_name(c.label) << " #" << c.index << " from ("
               << c.initial.x() << ", " << c.initial.y() << "): " << c.reason << '\n';
   }
@@ -74,6 +68,7 @@ Subcommand add_verify(CLI::App& parent) {
   app->add_option("--supervisor", args->supervisor,
                   "Supervisor automaton for the closed loop (default: synthesised)")
       ->check(CLI::ExistingFile);
+  add_plant_option(*app, args->plant);
   app->add_option("--samples", args->samples,
                   "Trajectories per region and label, and closed-loop runs")
       ->check(CLI::PositiveNumber);

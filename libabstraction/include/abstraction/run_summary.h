@@ -11,15 +11,25 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "abstraction/scenario.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/simulation.h"
 
 namespace abstraction {
 
+/// When a run forms: the first time the controller applies C0 in a region of the
+/// target ring (the specification's "formed"), and whether every sample after it stays
+/// in the target ring. The one definition that the summary and the verifier share.
+struct FormationReach {
+  std::optional<double> time;     // s; nullopt when the run never forms
+  std::optional<double> left_at;  // s: the first later sample outside the target ring
+  bool kept() const { return time && !left_at; }
+};
+FormationReach formation_reach(const FormationModel& model, const SimulationResult& run);
+
 struct RunSummary {
   std::string status;                      // status_name() of the smoothed run
-  std::optional<double> reach_time;        // s: first sample inside the target ring
-  bool formation_kept = false;             // never left the target ring after reaching it
+  std::optional<double> reach_time;        // s: FormationReach::time
+  bool formation_kept = false;             // FormationReach::kept()
   double final_distance = 0;               // m: |x| at the last sample
   double min_leader_distance = 0;          // m: least |x - leader| over the samples
   bool entered_forbidden = false;          // a sample lay in a forbidden region
@@ -30,10 +40,9 @@ struct RunSummary {
   std::vector<std::string> labels;         // the label of each switch, in order
 };
 
-/// `smoothed` and `unsmoothed` are the same scenario run with smoothing on and off;
-/// `forbidden` has one entry per region (abstraction::forbidden_regions).
-RunSummary summarize_run(const Scenario& scenario, const std::vector<std::uint8_t>& forbidden,
-                         const SimulationResult& smoothed, const SimulationResult& unsmoothed);
+/// `smoothed` and `unsmoothed` are the same run of the model with smoothing on and off.
+RunSummary summarize_run(const FormationModel& model, const SimulationResult& smoothed,
+                         const SimulationResult& unsmoothed);
 
 /// The largest |u_{k+1} - u_k| between consecutive samples.
 double max_control_step(const SimulationResult& result);

@@ -15,6 +15,7 @@
 #include "abstraction/control_label.h"
 #include "abstraction/controller.h"
 #include "abstraction/polar_partition.h"
+#include "abstraction/formation_model.h"
 #include "abstraction/scenario.h"
 
 namespace abstraction {
@@ -46,18 +47,18 @@ Rk4Step rk4_step(const PolarPartition& partition, const Actuator& actuator, cons
 /// The state at one sampling instant k * dt.
 struct Sample {
   double t = 0;
-  Vec2 leader, follower;  // absolute positions
-  Vec2 relative;          // x, the follower relative to its desired position
+  Vec2 leader = Vec2::Zero(), follower = Vec2::Zero();  // absolute positions
+  Vec2 relative = Vec2::Zero();  // x, the follower relative to its desired position
   double r = 0, theta = 0;
   std::optional<RegionId> region;  // nullopt beyond the horizon
   Label label = Label::C0;         // the label being applied
-  Vec2 u;                          // V_rel = u_c(x, t)
-  Vec2 follower_velocity;          // V_leader + V_rel
+  Vec2 u = Vec2::Zero();                  // V_rel = u_c(x, t)
+  Vec2 follower_velocity = Vec2::Zero();  // V_leader + V_rel
 };
 
 struct TimedEvent {
   double t = 0;
-  std::string event;
+  des::EventId event = 0;  // the plant's id (FormationEvents)
 };
 
 struct LabelSwitch {
@@ -79,14 +80,15 @@ std::string_view status_name(SimulationStatus status);
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::completed;
   double stop_time = 0;     // when not completed: the time the run stopped
-  std::string stop_event;   // the rejected event, or empty
+  std::string stop_event;   // the rejected event's name, or empty
   std::string stop_reason;  // empty when completed
   std::vector<Sample> samples;
   std::vector<TimedEvent> events;     // every event the detector raised, in order
   std::vector<LabelSwitch> switches;  // every label applied, the first at t = 0
 };
 
-/// Runs `scenario` from its follower start under `controller` (reset first). At t = 0
+/// Runs the model's scenario from `start` (a relative position) under `controller`
+/// (reset first), which must drive the model's plant. At t = 0
 /// and at each crossing it passes the detector's events to controller.observe(), then
 /// applies controller.decide() through the actuator at the crossing time, and goes on
 /// with the rest of the step. Stops early, without throwing, when the initial state has
@@ -94,7 +96,7 @@ struct SimulationResult {
 /// last one before the stop. Samples at k * dt for k = 0 .. round(duration / dt).
 /// Throws std::invalid_argument for a non-positive or non-finite duration, dt or
 /// tolerance, or a negative transition time.
-SimulationResult simulate(const Scenario& scenario, Controller& controller,
+SimulationResult simulate(const FormationModel& model, Controller& controller, const Vec2& start,
                           const SimulationOptions& options);
 
 /// One header row, then one row per sample: t, leader_x, leader_y, follower_x,
@@ -104,7 +106,7 @@ void write_simulation_csv(std::ostream& out, const PolarPartition& partition,
                           const SimulationResult& result);
 /// {"status", "stop" (null, or {"t", "event", "reason"}), "samples" (objects keyed as
 /// the CSV columns), "events" ([{"t", "event"}]), "switches" ([{"t", "region", "label"}])}.
-void write_simulation_json(std::ostream& out, const PolarPartition& partition,
+void write_simulation_json(std::ostream& out, const FormationModel& model,
                            const SimulationResult& result);
 
 }  // namespace abstraction

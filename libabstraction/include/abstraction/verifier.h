@@ -14,9 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "abstraction/abstraction_builder.h"
-#include "abstraction/certification.h"
-#include "abstraction/scenario.h"
+#include "abstraction/formation_model.h"
 #include "des/automaton.h"
 
 namespace abstraction {
@@ -99,18 +97,18 @@ struct VerifyResult {
   bool clean() const { return violations == 0 && bisimilar; }
 };
 
-/// Runs the checks. `supervisor` may be null (no closed loop); otherwise it must use
-/// only the plant's events (the caller checks). Deterministic for a seed whatever the
-/// thread count. Throws std::invalid_argument when samples or threads is 0.
-VerifyResult verify(const Scenario& scenario, const Certification& certification,
-                    const Abstraction& abstraction, const des::Automaton* supervisor,
+/// Runs the checks on a certified model. `supervisor` may be null (no closed loop);
+/// otherwise it must use only the plant's events (the caller checks). Deterministic for
+/// a seed whatever the thread count. Throws std::invalid_argument when samples or
+/// threads is 0, std::logic_error when the model holds no certificates.
+VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options);
 
 /// {"scenario", "seed", "samples", "trajectories", "region_trajectories", ...,
 /// "labels": {name: summary}, "step_control", "bisimulation", "closed_loop",
 /// "violations", "counterexamples": [{"check", "region", "label", "index", "initial",
 /// "trace", "reason"}], "verdict"}.
-nlohmann::ordered_json verify_report(const Scenario& scenario, const VerifyOptions& options,
+nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOptions& options,
                                      const VerifyResult& result);
 
 /// "no counterexample in N samples", or "V violations in N samples".

@@ -40,7 +40,9 @@ class Automaton {
   Automaton() : offsets_(1, 0) {}
 
   /// Takes CSR arrays already in (source, event, target) order without duplicates.
-  /// `state_names` is empty (anonymous states) or has one name per state.
+  /// `state_names` is empty (anonymous states) or has one name per state. Checks all of
+  /// that once, in O(n + m): throws ModelError naming the first state or transition out
+  /// of order or range.
   Automaton(std::string name, Alphabet alphabet, StateId num_states,
             std::vector<std::uint64_t> offsets, std::vector<Transition> transitions,
             std::vector<StateId> initial, std::vector<std::uint8_t> marked,
@@ -83,9 +85,63 @@ class Automaton {
   StateId successor(StateId state, EventId event) const;
 
  private:
+  friend class RowBuilder;
+  friend class AutomatonBuilder;
+  struct Checked {};
+  // For the builders, which check as they go: the arrays are already known to be valid.
+  Automaton(Checked, std::string name, Alphabet alphabet, StateId num_states,
+            std::vector<std::uint64_t> offsets, std::vector<Transition> transitions,
+            std::vector<StateId> initial, std::vector<std::uint8_t> marked,
+            std::vector<std::string> state_names);
+  void check() const;
+
   std::string name_;
   Alphabet alphabet_;
   StateId num_states_ = 0;
+  std::vector<std::uint64_t> offsets_;
+  std::vector<Transition> transitions_;
+  std::vector<StateId> initial_;
+  std::vector<std::uint8_t> marked_;
+  std::vector<std::string> state_names_;
+};
+
+/// Writes an Automaton's CSR arrays row by row: transitions come in (source, event,
+/// target) order, each checked as it is added, so building costs no sort and no second
+/// pass. For producers that know their order (generated plants); AutomatonBuilder takes
+/// any order.
+class RowBuilder {
+ public:
+  /// Events are ids below `num_events`; the alphabet comes with build(), so that it may
+  /// be named while the rows are written.
+  RowBuilder(std::string name, std::size_t num_events, StateId num_states,
+             std::uint64_t expected_transitions = 0);
+
+  /// Throws ModelError when `source` precedes the previous transition's, (event, target)
+  /// does not follow the previous one of the same source, or an id is out of range.
+  void add(StateId source, EventId event, StateId target) {
+    const bool follows = source == row_ && (event > last_.event ||
+                                            (event == last_.event && target > last_.target));
+    if (!follows || event >= num_events_ || target >= num_states_) start_row(source, event, target);
+    last_ = {event, target};
+    transitions_.push_back(last_);
+  }
+  void add_initial(StateId state);
+  void set_marked(StateId state, bool marked = true);
+  /// One name per state, or empty for anonymous states.
+  void set_state_names(std::vector<std::string> names);
+
+  /// Throws ModelError unless `alphabet` has `num_events` events.
+  Automaton build(Alphabet alphabet) &&;
+
+ private:
+  // The first transition of a row, or one that breaks the order or a range (throws).
+  void start_row(StateId source, EventId event, StateId target);
+
+  std::string name_;
+  StateId num_states_;
+  EventId num_events_;
+  StateId row_ = kNoState;  // the source of the last transition added
+  Transition last_{0, 0};
   std::vector<std::uint64_t> offsets_;
   std::vector<Transition> transitions_;
   std::vector<StateId> initial_;
