@@ -253,9 +253,9 @@ std::uint64_t ProductExplorer::tuple_index(const std::uint64_t* key) const {
 
 // The index costs 4 bytes per tuple. It is taken once it costs at most 32 bytes per
 // state found, as much as the table would soon; and earlier, at 512 bytes per state,
-// while it stays within 128 MiB, because probing and growing the table cost 2-3 times
-// as much per state as the index (transfer-line 8 3 synthesises in 0.67 s instead of
-// 0.78 s, 9 3 saves 1-2 s), and no more than a bounded amount of memory is at stake.
+// while it stays within 128 MiB, because probing and growing the table cost more per
+// state than the index (docs/benchmarks.md, the explorer's index), and no more than a
+// bounded amount of memory is at stake.
 bool ProductExplorer::index_pays() const {
   constexpr std::uint64_t kEarlyIndexTuples = std::uint64_t{32} << 20;  // 128 MiB
   const std::uint64_t states = num_states_;
