@@ -7,6 +7,8 @@ add_library(des::abstraction ALIAS abstraction)
 target_include_directories(abstraction PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# libdes's private headers (the platform module's large arrays), for this build only.
+target_include_directories(abstraction PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libdes/src>)
 target_link_libraries(abstraction PUBLIC des::des Eigen3::Eigen
                                   PRIVATE $<BUILD_INTERFACE:des_warnings>)
 set_target_properties(abstraction PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,9 +1,12 @@
-file(GLOB DES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB DES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/platform/*.cpp)
 add_library(des ${DES_SOURCES})
 add_library(des::des ALIAS des)
 target_include_directories(des PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The private headers (src/, with the platform module in src/platform/), never installed.
+target_include_directories(des PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Boost::boost Threads::Threads
                           PRIVATE $<BUILD_INTERFACE:des_warnings>)
 set_target_properties(des PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "des/error.h"
-#include "des/large_array.h"
+#include "platform/large_array.h"
 #include "des/trim.h"
 
 namespace abstraction {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "des/alphabet.h"
-#include "des/large_array.h"
+#include "platform/large_array.h"
 
 namespace abstraction {
 

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "des/error.h"
-#include "des/large_array.h"
+#include "platform/large_array.h"
 
 namespace des {
 

@@ -29,10 +29,10 @@
 #include <vector>
 
 #include "des/automaton.h"
-#include "des/large_array.h"
 #include "des/synchronous_product.h"
-#include "fault_ahead.h"
 #include "hash_mix.h"
+#include "platform/fault_ahead.h"
+#include "platform/large_array.h"
 
 namespace des::detail {
 

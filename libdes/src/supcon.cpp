@@ -6,7 +6,7 @@
 
 #include "des/error.h"
 #include "des/trim.h"
-#include "fault_ahead.h"
+#include "platform/fault_ahead.h"
 #include "product_explorer.h"
 
 namespace des {

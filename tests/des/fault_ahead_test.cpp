@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "des/large_array.h"
-#include "fault_ahead.h"
+#include "platform/large_array.h"
+#include "platform/fault_ahead.h"
 
 namespace des {
 namespace {

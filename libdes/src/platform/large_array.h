@@ -1,7 +1,8 @@
 #pragma once
-// Large arrays backed by huge pages. Arrays of 10^6 to 10^8 entries are filled once, front
-// to back, and on a virtual machine their 4 KiB page faults can cost more than the
-// filling; asking for 2 MiB pages before the first touch removes most of them.
+// Large arrays backed by huge pages, part of the platform module (platform.h). Arrays of
+// 10^6 to 10^8 entries are filled once, front to back, and on a virtual machine their
+// 4 KiB page faults can cost more than the filling; asking for 2 MiB pages before the
+// first touch removes most of them. O(1) advice, plus the copy of a reserve.
 
 #include <cstddef>
 #include <iterator>
@@ -10,9 +11,10 @@
 namespace des {
 
 /// Asks the system to back [data, data + bytes) with huge pages, before it is first
-/// touched, when it spans several of them. A hint only: without effect on small ranges,
-/// outside Linux, or when the kernel declines.
-void advise_large_array(void* data, std::size_t bytes);
+/// touched, when it spans several of them and the tuning switch is on. A hint only:
+/// without effect on small ranges, outside Linux, or when the kernel declines. Whether
+/// the advice was given and taken.
+bool advise_large_array(void* data, std::size_t bytes);
 
 /// `vector.reserve(count)` into fresh storage advised as by advise_large_array before
 /// the elements move in.

@@ -1,13 +1,15 @@
 // Background population of arrays filled front to back (see fault_ahead.h).
 // O(bytes populated); the filling thread pays one comparison per call of filled().
 
-#include "fault_ahead.h"
+#include "platform/fault_ahead.h"
 
 #include <sys/mman.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <limits>
+
+#include "platform/platform.h"
 
 namespace des::detail {
 
@@ -27,7 +29,8 @@ std::uintptr_t page_down(std::uintptr_t a) { return a & ~(kPage - 1); }
 
 }  // namespace
 
-FaultAhead::FaultAhead(std::size_t arrays) : wake_(arrays, kNever), ranges_(arrays) {
+FaultAhead::FaultAhead(std::size_t arrays)
+    : wake_(arrays, kNever), ranges_(arrays), unsupported_(!platform::tuning_enabled()) {
 #ifndef MADV_POPULATE_WRITE
   unsupported_ = true;
 #endif

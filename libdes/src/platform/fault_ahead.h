@@ -4,7 +4,9 @@
 // machine the hypervisor's) work, about a second per GiB on the machines this was
 // measured on, and it otherwise stalls the thread that fills the array; here it runs on
 // another core. Populating changes no content, so the two threads never disagree on
-// what the array holds. O(bytes populated), at most one window beyond the fill.
+// what the array holds. Part of the platform module: with the tuning switch off
+// (platform.h) nothing is followed. O(bytes populated), at most one window beyond the
+// fill.
 
 #include <condition_variable>
 #include <cstddef>
@@ -55,7 +57,7 @@ class FaultAhead {
   std::vector<Range> ranges_;
   std::size_t turn_ = 0;  // round robin over the arrays
   bool stopping_ = false;
-  bool unsupported_ = false;  // the kernel cannot populate on request
+  bool unsupported_ = false;  // the kernel cannot populate on request, or tuning is off
   std::thread thread_;
 };
 
