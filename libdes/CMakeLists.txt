@@ -7,8 +7,10 @@ target_include_directories(des PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The private headers (src/, with the platform module in src/platform/), never installed.
 target_include_directories(des PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Boost::boost Threads::Threads
-                          PRIVATE $<BUILD_INTERFACE:des_warnings>)
+# Boost.Graph is header-only and used only inside the library, so the installed package
+# neither links nor looks for it.
+target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+                          PRIVATE $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:des_warnings>)
 set_target_properties(des PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS des EXPORT desTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,6 +7,13 @@ build=${BUILD_DIR:-build}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/des-package.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+# The platform module and Boost are the library's own business: neither is installed or
+# asked for.
+if find "$scratch/prefix" -name large_array.h | grep -q . ||
+   grep -rqs Boost "$scratch/prefix"/lib*/cmake/des; then
+  echo "package test: the installed package exposes large_array.h or depends on Boost" >&2
+  exit 1
+fi
 cmake -S tests/package -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/consumer" >/dev/null
