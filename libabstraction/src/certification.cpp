@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 #include <thread>
 
 #include "des/alphabet.h"
+#include "des/parallel_for.h"
 #include "platform/large_array.h"
 
 namespace abstraction {
@@ -243,43 +243,27 @@ Certification certify(const PolarPartition& partition, const ControlTables& tabl
   for (std::size_t k = 0; k <= sectors; ++k) units[k] = unit_at(partition, static_cast<int>(k));
 
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers =
+  const std::size_t chunks =
       std::max<std::size_t>(1, std::min<std::size_t>(threads, n / kRegionsPerThread));
-  // Worker w certifies the regions [n w / workers, n (w+1) / workers) and keeps its
-  // failures apart; appended in worker order they are in index order, as one thread
-  // would have found them.
-  std::vector<std::vector<std::pair<std::size_t, std::string>>> failures(workers);
-  std::vector<std::exception_ptr> errors(workers);
-  auto work = [&](std::size_t w) {
-    try {
-      for (std::size_t id = n * w / workers, last = n * (w + 1) / workers; id < last; ++id) {
-        const std::size_t sector = id % sectors;
-        const int ring = static_cast<int>(id / sectors);
-        const SectorFrame frame{units[sector], units[sector + 1]};
-        for (Label label : kLabels) {
-          const std::size_t k = id * kNumLabels + static_cast<std::size_t>(label);
-          Verdict verdict = judge(ring, frame, label,
-                                  tables.table(static_cast<RegionId>(id), label), bound);
-          certification.margins_[k] = verdict.margin;
-          certification.available_[k] = verdict.available;
-          if (!verdict.failure.empty()) failures[w].emplace_back(k, std::move(verdict.failure));
-        }
+  // Chunk c holds the regions [n c / chunks, n (c+1) / chunks) and keeps its failures
+  // apart; appended in chunk order they are in index order, as one thread would have
+  // found them.
+  std::vector<std::vector<std::pair<std::size_t, std::string>>> failures(chunks);
+  des::parallel_for(chunks, threads, [&](unsigned, std::size_t c) {
+    for (std::size_t id = n * c / chunks, last = n * (c + 1) / chunks; id < last; ++id) {
+      const std::size_t sector = id % sectors;
+      const int ring = static_cast<int>(id / sectors);
+      const SectorFrame frame{units[sector], units[sector + 1]};
+      for (Label label : kLabels) {
+        const std::size_t k = id * kNumLabels + static_cast<std::size_t>(label);
+        Verdict verdict =
+            judge(ring, frame, label, tables.table(static_cast<RegionId>(id), label), bound);
+        certification.margins_[k] = verdict.margin;
+        certification.available_[k] = verdict.available;
+        if (!verdict.failure.empty()) failures[c].emplace_back(k, std::move(verdict.failure));
       }
-    } catch (...) {
-      errors[w] = std::current_exception();
     }
-  };
-  std::vector<std::thread> pool;
-  try {
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  } catch (...) {
-    for (std::thread& thread : pool) thread.join();
-    throw;
-  }
-  work(0);
-  for (std::thread& thread : pool) thread.join();
-  for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
+  });
   for (auto& part : failures)
     for (auto& failure : part) certification.failures_.push_back(std::move(failure));
   return certification;
