@@ -33,9 +33,9 @@ if(TARGET des_cli)
   endforeach()
 endif()
 
-# White-box tests of private parts of libdes: the product explorer, the platform
-# module (background paging, the tuning switch, failures of the atomic writer).
-foreach(target des_product_explorer_test des_fault_ahead_test des_atomic_write_test
-               des_platform_tuning_test)
+# White-box tests of private parts of libdes: the product explorer, the id index, the
+# platform module (background paging, the tuning switch, failures of the atomic writer).
+foreach(target des_product_explorer_test des_fault_ahead_test des_id_index_test
+               des_atomic_write_test des_platform_tuning_test)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 endforeach()

@@ -1,6 +1,6 @@
 // Subset construction with optional epsilon (silent) events, built breadth-first over the
 // reachable subsets only (Rabin & Scott 1959). Subsets live in one flat pool and are found
-// again through an open-addressing hash table, so the loop never allocates per subset.
+// again through the id index (des/id_index.h), so the loop never allocates per subset.
 #include "des/determinize.h"
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "des/error.h"
+#include "des/id_index.h"
 #include "hash_mix.h"
 
 namespace des {
@@ -20,53 +21,33 @@ std::uint64_t hash_subset(const StateId* first, const StateId* last) {
   return h;
 }
 
-/// The reachable subsets found so far: members in a flat pool, plus a hash index.
+/// The reachable subsets found so far: members in a flat pool, found again through the
+/// id index.
 class SubsetStore {
  public:
-  std::size_t size() const { return hashes_.size(); }
+  std::size_t size() const { return starts_.size() - 1; }
   const StateId* begin(std::size_t id) const { return pool_.data() + starts_[id]; }
   const StateId* end(std::size_t id) const { return pool_.data() + starts_[id + 1]; }
 
   /// The id of the sorted subset [first, last), and whether it was new.
   std::pair<std::size_t, bool> insert(const StateId* first, const StateId* last) {
-    const std::uint64_t h = hash_subset(first, last);
-    if (2 * (size() + 1) > slots_.size()) grow();
-    const std::size_t mask = slots_.size() - 1;
-    std::size_t slot = static_cast<std::size_t>(h) & mask;
     const auto length = static_cast<std::size_t>(last - first);
-    while (slots_[slot] != kEmpty) {
-      const std::size_t id = slots_[slot];
-      if (hashes_[id] == h && static_cast<std::size_t>(end(id) - begin(id)) == length &&
-          std::equal(first, last, begin(id)))
-        return {id, false};
-      slot = (slot + 1) & mask;
+    const auto [id, fresh] = index_.insert(
+        hash_subset(first, last), static_cast<detail::IdIndex::Id>(size()), [&](std::uint32_t k) {
+          return static_cast<std::size_t>(end(k) - begin(k)) == length &&
+                 std::equal(first, last, begin(k));
+        });
+    if (fresh) {
+      pool_.insert(pool_.end(), first, last);
+      starts_.push_back(pool_.size());
     }
-    const std::size_t id = size();
-    slots_[slot] = static_cast<std::uint32_t>(id);
-    hashes_.push_back(h);
-    pool_.insert(pool_.end(), first, last);
-    starts_.push_back(pool_.size());
-    return {id, true};
+    return {id, fresh};
   }
 
  private:
-  static constexpr std::uint32_t kEmpty = static_cast<std::uint32_t>(-1);
-
-  void grow() {
-    std::vector<std::uint32_t> slots(slots_.empty() ? 64 : 2 * slots_.size(), kEmpty);
-    const std::size_t mask = slots.size() - 1;
-    for (std::size_t id = 0; id < size(); ++id) {
-      std::size_t slot = static_cast<std::size_t>(hashes_[id]) & mask;
-      while (slots[slot] != kEmpty) slot = (slot + 1) & mask;
-      slots[slot] = static_cast<std::uint32_t>(id);
-    }
-    slots_ = std::move(slots);
-  }
-
   std::vector<StateId> pool_;
   std::vector<std::uint64_t> starts_{0};
-  std::vector<std::uint64_t> hashes_;
-  std::vector<std::uint32_t> slots_;
+  detail::IdIndex index_;
 };
 
 /// Transitions split once into visible ones (renumbered events) and silent successors,

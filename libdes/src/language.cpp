@@ -10,6 +10,7 @@
 
 #include "des/determinize.h"
 #include "des/error.h"
+#include "des/id_index.h"
 #include "hash_mix.h"
 
 namespace des {
@@ -42,46 +43,6 @@ JointRows joint_rows(const Automaton& x, const Alphabet& joint) {
               [](const Transition& l, const Transition& r) { return l.event < r.event; });
   return rows;
 }
-
-/// Open-addressing map from packed state pairs to their discovery index.
-class PairIndex {
- public:
-  std::pair<std::uint32_t, bool> insert(std::uint64_t key, std::uint32_t next) {
-    if (2 * (count_ + 1) > keys_.size()) grow();
-    const std::size_t mask = keys_.size() - 1;
-    std::size_t slot = static_cast<std::size_t>(detail::mix64(key)) & mask;
-    while (keys_[slot] != kEmpty) {
-      if (keys_[slot] == key) return {values_[slot], false};
-      slot = (slot + 1) & mask;
-    }
-    keys_[slot] = key;
-    values_[slot] = next;
-    ++count_;
-    return {next, true};
-  }
-
- private:
-  static constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
-
-  void grow() {
-    std::vector<std::uint64_t> keys(keys_.empty() ? 64 : 2 * keys_.size(), kEmpty);
-    std::vector<std::uint32_t> values(keys.size());
-    const std::size_t mask = keys.size() - 1;
-    for (std::size_t i = 0; i < keys_.size(); ++i) {
-      if (keys_[i] == kEmpty) continue;
-      std::size_t slot = static_cast<std::size_t>(detail::mix64(keys_[i])) & mask;
-      while (keys[slot] != kEmpty) slot = (slot + 1) & mask;
-      keys[slot] = keys_[i];
-      values[slot] = values_[i];
-    }
-    keys_ = std::move(keys);
-    values_ = std::move(values);
-  }
-
-  std::size_t count_ = 0;
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> values_;
-};
 
 std::string display(const Automaton& x, const char* fallback) {
   return x.name().empty() ? std::string(fallback) : "'" + x.name() + "'";
@@ -142,7 +103,8 @@ Verdict product_walk(const Automaton& a_in, const Automaton& b_in, Check check,
   std::vector<StateId> pair_a, pair_b;
   std::vector<std::uint32_t> parent;
   std::vector<EventId> via;
-  PairIndex index;
+  // Pairs are their own keys, found again through pair_a and pair_b.
+  detail::IdIndex index;
   const std::uint64_t width = static_cast<std::uint64_t>(none_b) + 1;
 
   auto result_for = [&](std::uint32_t at, Violation v) {
@@ -160,7 +122,8 @@ Verdict product_walk(const Automaton& a_in, const Automaton& b_in, Check check,
   // Records the pair if it is new; returns its violation (none for pairs seen before).
   auto visit = [&](StateId p, StateId q, std::uint32_t from, EventId event) {
     const auto next = static_cast<std::uint32_t>(pair_a.size());
-    if (!index.insert(p * width + q, next).second) return Violation::none;
+    const auto same = [&](std::uint32_t k) { return pair_a[k] == p && pair_b[k] == q; };
+    if (!index.insert(detail::mix64(p * width + q), next, same).second) return Violation::none;
     if ((options.max_states != 0 && pair_a.size() >= options.max_states) ||
         pair_a.size() >= std::numeric_limits<std::uint32_t>::max() - 1)
       throw ResourceLimit("language check: the product of " + display(a_in, "the first automaton") +

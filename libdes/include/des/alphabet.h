@@ -1,14 +1,16 @@
 #pragma once
 // Events and alphabets: dense event ids with one name table per alphabet. Names are
-// looked up through an open-addressing hash table of ids over one contiguous copy of
-// the names, so an alphabet of n events costs O(n) bytes in a few blocks, not n nodes,
-// and copying it is a handful of block copies. O(1) expected per add and find.
+// looked up through the id index (des/id_index.h) over one contiguous copy of the
+// names, so an alphabet of n events costs O(n) bytes in a few blocks, not n nodes, and
+// copying it is a handful of block copies. O(1) expected per add and find.
 
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "des/id_index.h"
 
 namespace des {
 
@@ -29,16 +31,14 @@ struct Event {
   bool controllable() const { return control == Control::controllable; }
 };
 
-/// Name -> dense id (ids are given in insertion order, 0, 1, ...). Linear probing over a
-/// power-of-two table at most half full; each slot keeps 32 bits of the name's hash, so
-/// that a probe compares names only on a probable match and growing needs no rehashing
-/// of names. The names live in one buffer, in id order, apart from any Event, so the
-/// index answers for the names as they were added.
+/// Name -> dense id (ids are given in insertion order, 0, 1, ...), through the id index
+/// of des/id_index.h. The names live in one buffer, in id order, apart from any Event,
+/// so the index answers for the names as they were added.
 class EventNameIndex {
  public:
   EventNameIndex() = default;
-  /// Copies into storage advised as by advise_large_array: a plant and its
-  /// specification share 10^6 event names.
+  /// Copies into storage advised for huge pages: a plant and its specification share
+  /// 10^6 event names.
   EventNameIndex(const EventNameIndex& other);
   EventNameIndex& operator=(const EventNameIndex& other);
   EventNameIndex(EventNameIndex&&) noexcept = default;
@@ -58,19 +58,13 @@ class EventNameIndex {
   std::size_t size() const { return ends_.size(); }
 
  private:
-  struct Slot {
-    std::uint32_t hash;
-    EventId id;  // kEmpty when the slot is free
-  };
-  static constexpr EventId kEmpty = static_cast<EventId>(-1);
   std::string_view name_of(EventId id) const {
     const std::size_t begin = id == 0 ? 0 : ends_[id - 1];
     return std::string_view(names_).substr(begin, ends_[id] - begin);
   }
-  void grow_to(std::size_t capacity);
-  std::pair<EventId, bool> insert_hashed(std::string_view name, std::uint32_t hash);
+  std::pair<EventId, bool> insert_hashed(std::string_view name, std::uint64_t hash);
 
-  std::vector<Slot> slots_;
+  detail::IdIndex index_;
   std::string names_;                // every name, in id order, back to back
   std::vector<std::uint64_t> ends_;  // ends_[id] = end of name id in names_
 };
@@ -83,7 +77,7 @@ class Alphabet {
   /// built faster for large alphabets. Throws ModelError naming the first name that
   /// occurs twice.
   explicit Alphabet(std::vector<Event> events);
-  /// Copies into storage advised as by advise_large_array.
+  /// Copies into storage advised for huge pages.
   Alphabet(const Alphabet& other);
   Alphabet& operator=(const Alphabet& other);
   Alphabet(Alphabet&&) noexcept = default;
