@@ -21,6 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "platform/buffered_output.h"
+
 namespace des {
 
 InputError json_syntax_error(const std::string& file, const std::exception& error,
@@ -641,48 +643,6 @@ std::optional<std::string> json_quoted(const std::string& s) {
   return out;
 }
 
-// A large private buffer in front of the stream: the per-transition path is a few
-// memcpy/to_chars calls and no stream operations.
-class Output {
- public:
-  explicit Output(std::ostream& out) : out_(out), buffer_(kSize) {}
-
-  void text(std::string_view s) {
-    if (s.size() > kSize - used_) flush();
-    if (s.size() > kSize) {
-      out_.write(s.data(), static_cast<std::streamsize>(s.size()));
-      return;
-    }
-    std::memcpy(buffer_.data() + used_, s.data(), s.size());
-    used_ += s.size();
-  }
-
-  void number(std::uint64_t value) {
-    if (kSize - used_ < 20) flush();
-    auto result = std::to_chars(buffer_.data() + used_, buffer_.data() + kSize, value);
-    used_ = static_cast<std::size_t>(result.ptr - buffer_.data());
-  }
-
-  void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(used_));
-    used_ = 0;
-  }
-
-  /// Space for `size` more bytes (at most kSize) to be written directly; commit(end)
-  /// keeps those before `end`.
-  char* room(std::size_t size) {
-    if (kSize - used_ < size) flush();
-    return buffer_.data() + used_;
-  }
-  void commit(const char* end) { used_ = static_cast<std::size_t>(end - buffer_.data()); }
-
- private:
-  static constexpr std::size_t kSize = std::size_t{1} << 20;
-  std::ostream& out_;
-  std::vector<char> buffer_;
-  std::size_t used_ = 0;
-};
-
 std::size_t decimal_width(std::uint64_t value) {
   std::size_t width = 1;
   while (value >= 10) {
@@ -695,7 +655,7 @@ std::size_t decimal_width(std::uint64_t value) {
 // Writes a list of short items, wrapping lines so that the state list stays readable.
 class WrappedList {
  public:
-  explicit WrappedList(Output& out) : out_(out) { out_.text("["); }
+  explicit WrappedList(platform::BufferedOutput& out) : out_(out) { out_.text("["); }
   void item(std::string_view s) {
     separate(s.size());
     out_.text(s);
@@ -720,7 +680,7 @@ class WrappedList {
     column_ += width;
   }
   static constexpr std::size_t kWidth = 100;
-  Output& out_;
+  platform::BufferedOutput& out_;
   std::size_t count_ = 0;
   std::size_t column_ = 14;
 };
@@ -788,7 +748,7 @@ void write_automaton_json(std::ostream& out, const Automaton& automaton,
                                          ? std::string()
                                          : quoted(automaton.name(), [] { return std::string("its name"); });
 
-  Output o(out);
+  platform::BufferedOutput o(out);
   auto state = [&](StateId s) {
     if (named)
       o.text(state_names[s]);

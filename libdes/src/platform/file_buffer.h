@@ -22,6 +22,9 @@ namespace des::platform {
 /// cache (after which the offset stays unaligned, so the rest goes that way too).
 class FileBuffer : public std::streambuf {
  public:
+  /// The most that room() may ask for.
+  static constexpr std::size_t kSize = std::size_t{4} << 20;
+
   explicit FileBuffer(int fd);
   FileBuffer(const FileBuffer&) = delete;
   FileBuffer& operator=(const FileBuffer&) = delete;
@@ -32,13 +35,21 @@ class FileBuffer : public std::streambuf {
   /// or 0.
   int finish();
 
+  /// Space for `size` (at most kSize) more bytes to be written in place; commit(end)
+  /// keeps those before `end`. After a failed write the space is scratch that is never
+  /// written out, and finish() reports the failure.
+  char* room(std::size_t size) {
+    if (static_cast<std::size_t>(epptr() - pptr()) < size && !drain()) setp(pbase(), epptr());
+    return pptr();
+  }
+  void commit(const char* end) { pbump(static_cast<int>(end - pptr())); }
+
  protected:
   int_type overflow(int_type ch) override;
   std::streamsize xsputn(const char* data, std::streamsize size) override;
   int sync() override { return finish() == 0 ? 0 : -1; }
 
  private:
-  static constexpr std::size_t kSize = std::size_t{4} << 20;
   // Direct I/O wants offsets, sizes and memory aligned to the logical block size;
   // 4 KiB is a multiple of every common one.
   static constexpr std::size_t kAlignment = 4096;
