@@ -1,8 +1,6 @@
-// Every failure path of the atomic writer, through failures injected into the platform
-// module's system calls: short writes, EINVAL under direct I/O (the page cache takes
-// over), ENOSPC, a taken or refused temporary name, failed fsync and rename. A failure
-// must name the file and the reason and leave the previous file as it was, with no
-// temporary behind; a recovered one must write the right content.
+// Every failure path of the atomic writer, injected into the platform module's system
+// calls: a failure names file and reason and leaves the previous file, and no temporary;
+// a recovered one (short write, direct I/O's EINVAL, a taken name) writes it all.
 
 #include <catch2/catch.hpp>
 

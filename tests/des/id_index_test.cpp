@@ -1,4 +1,4 @@
-// The id index against std::unordered_map: random integer pairs and random strings,
+// The id index against std::unordered_map: random integers and random strings,
 // inserted, found, copied and grown, must give the same ids and the same answers for
 // absent keys, including through the split make_room/locate/place insertion.
 

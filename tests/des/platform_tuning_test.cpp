@@ -1,6 +1,5 @@
 // The tuning switch DES_PLATFORM_TUNING: 0 turns off huge-page advice, background paging
-// and direct I/O, anything else or nothing leaves them on, and files come out byte for
-// byte the same either way.
+// and direct I/O, anything else or nothing leaves them on; files are the same either way.
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,7 @@
 #pragma once
-// The one hash index of libdes from keys to 32-bit ids: event names, subsets of states,
-// pairs of states. Linear probing over a power-of-two table kept at most half full
-// (Knuth, TAOCP 6.4); the caller keeps the keys, the index keeps each id beside 32 bits
-// of its key's hash, so a probe compares keys only on a probable match and growing never
-// rehashes a key. Public only because Alphabet holds one. O(1) expected per find and
-// insert, O(size) per doubling.
+// The one hash index of libdes from keys to 32-bit ids (event names, subsets of states,
+// pairs of states): linear probing over a power-of-two table kept at most half full
+// (Knuth, TAOCP 6.4). O(1) expected per find and insert, O(size) per doubling.
 
 #include <cstddef>
 #include <cstdint>
@@ -13,10 +10,13 @@
 
 namespace des::detail {
 
-/// Keys are given by a 64-bit hash (its low 32 bits both place and tag the entry, so the
-/// hash must mix them well) and a predicate `equal(id)`: whether the stored key of `id`
-/// is the one looked for. Ids are the caller's, usually dense in insertion order, and
-/// must differ from kAbsent.
+/// The caller keeps the keys; the index keeps each id beside 32 bits of its key's hash,
+/// so that a probe compares keys only on a probable match and growing never rehashes a
+/// key. Keys are given by a 64-bit hash (its low 32 bits both place and tag the entry,
+/// so the hash must mix them well) and a predicate `equal(id)`: whether the stored key
+/// of `id` is the one looked for. Ids are the caller's, usually dense in insertion
+/// order, and must differ from kAbsent. The class is public only because Alphabet holds
+/// one.
 class IdIndex {
  public:
   using Id = std::uint32_t;

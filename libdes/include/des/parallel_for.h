@@ -1,8 +1,7 @@
 #pragma once
 // One parallel loop for libdes and its users: indices handed out one at a time from an
-// atomic counter to a few threads, the caller's among them. Results that must not depend
-// on the thread count are the body's business (write by index, merge in index order).
-// O(count) calls of the body plus O(threads) thread starts.
+// atomic counter to a few threads, the caller's among them (a work queue without a
+// queue). O(count) calls of the body plus O(threads) thread starts.
 
 #include <algorithm>
 #include <atomic>
@@ -24,7 +23,9 @@ inline unsigned parallel_workers(std::size_t count, unsigned threads) {
 /// Calls body(worker, k) once for every k < count, on parallel_workers(count, threads)
 /// threads, of which the calling thread is worker 0; with one worker everything runs
 /// inline, in index order. After a body throws, no further indices are started; once
-/// all threads have stopped, the first exception caught is rethrown here.
+/// all threads have stopped, the first exception caught is rethrown here. Results that
+/// must not depend on the thread count are the body's business (write by index, merge
+/// in index order).
 template <class Body>
 void parallel_for(std::size_t count, unsigned threads, const Body& body) {
   const unsigned workers = parallel_workers(count, threads);

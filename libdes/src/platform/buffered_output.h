@@ -1,8 +1,7 @@
 #pragma once
-// The one buffered text writer of libdes's file formats: small pieces and numbers go
-// straight into the atomic writer's file buffer when the stream is one (no second
-// buffer, no stream call per piece), or into a private buffer in front of any other
-// stream. O(1) amortised per piece, O(bytes) in all.
+// The one buffered text writer of the file formats: pieces go straight into the atomic
+// writer's file buffer when the stream writes to one, else into a private buffer in front
+// of the stream; no stream call per piece. O(1) amortised per piece.
 
 #include <charconv>
 #include <cstddef>

@@ -1,8 +1,6 @@
-// The atomic writer's file buffer (see file_buffer.h). A large file goes to disk by
-// direct I/O where the tuning switch and the file system allow it: copying into the page
-// cache costs more CPU than the disk takes to write, and the fsync before the rename
-// would wait for the disk anyway. Otherwise writeback of each 64 MiB written is started
-// at once, so that the final fsync waits for little more than the last stretch. O(bytes).
+// The atomic writer's file buffer (see file_buffer.h): direct I/O where the switch and
+// the file system allow it, else writeback started every 64 MiB so that the final fsync
+// waits for little more than the last stretch. O(bytes).
 
 #include "platform/file_buffer.h"
 
@@ -58,7 +56,9 @@ std::streamsize FileBuffer::xsputn(const char* data, std::streamsize size) {
 }
 
 // Hands the filled buffer over (or writes it here while the file is small) and
-// continues in the other one.
+// continues in the other one. Direct I/O, because copying into the page cache costs more
+// CPU than the disk takes to write, and the fsync before the rename would wait for the
+// disk anyway.
 bool FileBuffer::drain() {
   const auto used = static_cast<std::size_t>(pptr() - pbase());
   if (used == 0) return error() == 0;

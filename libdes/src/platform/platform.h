@@ -1,8 +1,7 @@
 #pragma once
-// The one place where libdes adapts to the machine: the switch DES_PLATFORM_TUNING that
-// turns background paging, direct I/O, writeback hints and huge-page advice on or off
-// (docs/install.md), and the file system calls of the atomic writer, through which tests
-// inject failures. O(1) per call on top of the system call.
+// Where libdes adapts to the machine: the switch DES_PLATFORM_TUNING (docs/install.md)
+// and the atomic writer's file system calls, through which tests inject failures. O(1)
+// per call on top of the system call.
 
 #include <sys/types.h>
 
