@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "des/large_array.h"
+#include "platform/large_array.h"
 
 namespace abstraction {
 

@@ -12,7 +12,7 @@
 
 #include "abstraction/leader_geometry.h"
 #include "des/error.h"
-#include "des/large_array.h"
+#include "platform/large_array.h"
 
 namespace abstraction {
 
