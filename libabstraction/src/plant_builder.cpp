@@ -5,57 +5,120 @@
 
 #include "abstraction/plant_builder.h"
 
-#include <exception>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "abstraction/leader_geometry.h"
 #include "des/error.h"
+#include "des/parallel_for.h"
 #include "platform/large_array.h"
 
 namespace abstraction {
 
 namespace {
 
-// Runs `task` on its own thread when `background`, else at once; wait() rethrows what
-// it threw. Joined on destruction too, so that an exception on the caller's side does
-// not leave the thread running over the caller's locals.
-class BackgroundTask {
- public:
-  template <class Task>
-  BackgroundTask(Task& task, bool background) {
-    auto guarded = [this, &task] {
-      try {
-        task();
-      } catch (...) {
-        error_ = std::current_exception();
-      }
-    };
-    if (background)
-      thread_ = std::thread(guarded);
-    else
-      guarded();
-  }
-  BackgroundTask(const BackgroundTask&) = delete;
-  BackgroundTask& operator=(const BackgroundTask&) = delete;
-  ~BackgroundTask() {
-    if (thread_.joinable()) thread_.join();
-  }
-  void wait() {
-    if (thread_.joinable()) thread_.join();
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  std::thread thread_;
-  std::exception_ptr error_;
-};
-
 // Below this many regions the events are named faster than a thread starts.
 constexpr std::size_t kRegionsForThread = std::size_t{1} << 15;
 
 std::uint8_t bit(Label label) { return static_cast<std::uint8_t>(1u << static_cast<int>(label)); }
+
+// Numbers the plant's states into result.layout and writes its rows in state order.
+des::RowBuilder plant_rows(const PolarPartition& partition, const Certification& certification,
+                           Abstraction& result, const FormationEvents& events, bool state_names) {
+  const std::size_t n = partition.num_regions();
+  const std::vector<std::uint8_t>& forbidden = result.forbidden;
+  // Numbering: I is 0 and D_i_j is 1 + region, so every detection's target is known up
+  // front; then, region by region, A_i_j, H_i_j, the moving states in label order, and
+  // the outside state after the first region that can leave through the horizon.
+  std::vector<std::uint8_t> offers(n, 0);
+  PlantLayout& layout = result.layout;
+  layout.initial = 0;
+  for (std::vector<des::StateId>* states : {&layout.decision, &layout.after_ob, &layout.hold}) {
+    des::reserve_large(*states, n);
+    states->assign(n, des::kNoState);
+  }
+  std::array<des::StateId, kNumLabels> none;
+  none.fill(des::kNoState);
+  des::reserve_large(layout.moving, n);
+  layout.moving.assign(n, none);
+  des::StateId next = static_cast<des::StateId>(1 + n);
+  std::uint64_t num_transitions = 0;
+  for (RegionId id = 0; id < n; ++id) {
+    const int ring = partition.index(id).ring;
+    int count = 0;
+    for (Label label : kLabels)
+      if (certification.available(id, label) && !(label == Label::Cr_minus && ring == 0)) {
+        offers[id] |= bit(label);
+        ++count;
+      }
+    const bool obstacle = result.obstacle[id];
+    layout.decision[id] = static_cast<des::StateId>(1 + id);
+    if (obstacle) layout.after_ob[id] = next++;
+    if (offers[id] & bit(Label::C0)) layout.hold[id] = next++;
+    std::array<des::StateId, kNumLabels>& moving = layout.moving[id];
+    for (Label label : kLabels)
+      if (label != Label::C0 && (offers[id] & bit(label)))
+        moving[static_cast<int>(label)] = next++;
+    if (layout.outside == des::kNoState && ring + 1 == partition.num_rings() &&
+        moving[static_cast<int>(Label::Cr_plus)] != des::kNoState)
+      layout.outside = next++;
+    // The detection into it, Ob, the labels, and one detection per moving state.
+    num_transitions += !forbidden[id] + obstacle + 2 * count - ((offers[id] & bit(Label::C0)) != 0);
+  }
+  const des::StateId num_states = next;
+
+  des::RowBuilder plant("formation_plant", events.size(), num_states, num_transitions);
+  const auto offer_labels = [&](des::StateId chooser, RegionId id) {
+    if (offers[id] & bit(Label::C0)) plant.add(chooser, events.label(Label::C0), layout.hold[id]);
+    for (Label label : kLabels) {
+      const des::StateId m = layout.moving[id][static_cast<int>(label)];
+      if (label != Label::C0 && m != des::kNoState) plant.add(chooser, events.label(label), m);
+    }
+  };
+  for (RegionId id = 0; id < n; ++id)
+    if (!forbidden[id]) plant.add(layout.initial, events.detection(id), layout.decision[id]);
+  for (RegionId id = 0; id < n; ++id) {
+    if (result.obstacle[id])
+      plant.add(layout.decision[id], events.obstacle(), layout.after_ob[id]);
+    else
+      offer_labels(layout.decision[id], id);
+  }
+  for (RegionId id = 0; id < n; ++id) {
+    if (result.obstacle[id]) offer_labels(layout.after_ob[id], id);
+    for (Label label : kLabels) {
+      const des::StateId m = layout.moving[id][static_cast<int>(label)];
+      if (label == Label::C0 || m == des::kNoState) continue;
+      // Only E_r+ of the outer ring has no region across among the offered exits.
+      const std::optional<RegionId> to = partition.neighbour(id, *exit_edge(label));
+      if (to)
+        plant.add(m, events.detection(*to), layout.decision[*to]);
+      else
+        plant.add(m, events.outside(), layout.outside);
+    }
+  }
+  plant.add_initial(layout.initial);
+  for (RegionId id = 0; id < n; ++id)
+    if (layout.hold[id] != des::kNoState && result.target[id]) plant.set_marked(layout.hold[id]);
+
+  if (state_names) {
+    std::vector<std::string> names(num_states);
+    names[layout.initial] = "I";
+    for (RegionId id = 0; id < n; ++id) {
+      const std::string suffix = region_suffix(partition, id);
+      names[layout.decision[id]] = "D_" + suffix;
+      if (layout.after_ob[id] != des::kNoState) names[layout.after_ob[id]] = "A_" + suffix;
+      if (layout.hold[id] != des::kNoState) names[layout.hold[id]] = "H_" + suffix;
+      for (Label label : kLabels) {
+        const des::StateId m = layout.moving[id][static_cast<int>(label)];
+        if (label != Label::C0 && m != des::kNoState)
+          names[m] = "M_" + suffix + "_" + std::string(label_name(label));
+      }
+    }
+    if (layout.outside != des::kNoState) names[layout.outside] = "outside";
+    plant.set_state_names(std::move(names));
+  }
+  return plant;
+}
 
 }  // namespace
 
@@ -120,105 +183,19 @@ Abstraction build_abstraction(const PolarPartition& partition, const Certificati
   static_cast<FormationRegions&>(result) =
       formation_regions(partition, forbidden, options.target_ring);
 
-  // The event ids are known without the names, so for large partitions another thread
-  // names the events (one per region) while this one writes the rows.
   const FormationEvents events(n);
+
+  // The event ids are known without the names, so for large partitions a second thread
+  // names the events (one per region) while the first numbers and writes the states.
   des::Alphabet alphabet;
-  auto make_alphabet = [&] { alphabet = events.alphabet(partition); };
-  BackgroundTask naming(make_alphabet, n >= kRegionsForThread);
-
-  // Numbering: I is 0 and D_i_j is 1 + region, so every detection's target is known up
-  // front; then, region by region, A_i_j, H_i_j, the moving states in label order, and
-  // the outside state after the first region that can leave through the horizon.
-  std::vector<std::uint8_t> offers(n, 0);
-  PlantLayout& layout = result.layout;
-  layout.initial = 0;
-  for (std::vector<des::StateId>* states : {&layout.decision, &layout.after_ob, &layout.hold}) {
-    des::reserve_large(*states, n);
-    states->assign(n, des::kNoState);
-  }
-  std::array<des::StateId, kNumLabels> none;
-  none.fill(des::kNoState);
-  des::reserve_large(layout.moving, n);
-  layout.moving.assign(n, none);
-  des::StateId next = static_cast<des::StateId>(1 + n);
-  std::uint64_t num_transitions = 0;
-  for (RegionId id = 0; id < n; ++id) {
-    const int ring = partition.index(id).ring;
-    int count = 0;
-    for (Label label : kLabels)
-      if (certification.available(id, label) && !(label == Label::Cr_minus && ring == 0)) {
-        offers[id] |= bit(label);
-        ++count;
-      }
-    const bool obstacle = result.obstacle[id];
-    layout.decision[id] = static_cast<des::StateId>(1 + id);
-    if (obstacle) layout.after_ob[id] = next++;
-    if (offers[id] & bit(Label::C0)) layout.hold[id] = next++;
-    std::array<des::StateId, kNumLabels>& moving = layout.moving[id];
-    for (Label label : kLabels)
-      if (label != Label::C0 && (offers[id] & bit(label))) moving[static_cast<int>(label)] = next++;
-    if (layout.outside == des::kNoState && ring + 1 == partition.num_rings() &&
-        moving[static_cast<int>(Label::Cr_plus)] != des::kNoState)
-      layout.outside = next++;
-    // The detection into it, Ob, the labels, and one detection per moving state.
-    num_transitions += !forbidden[id] + obstacle + count + (count - ((offers[id] & bit(Label::C0)) != 0));
-  }
-  const des::StateId num_states = next;
-
-  des::RowBuilder plant("formation_plant", events.size(), num_states, num_transitions);
-  const auto offer_labels = [&](des::StateId chooser, RegionId id) {
-    if (offers[id] & bit(Label::C0)) plant.add(chooser, events.label(Label::C0), layout.hold[id]);
-    for (Label label : kLabels) {
-      const des::StateId m = layout.moving[id][static_cast<int>(label)];
-      if (label != Label::C0 && m != des::kNoState) plant.add(chooser, events.label(label), m);
-    }
-  };
-  for (RegionId id = 0; id < n; ++id)
-    if (!forbidden[id]) plant.add(layout.initial, events.detection(id), layout.decision[id]);
-  for (RegionId id = 0; id < n; ++id) {
-    if (result.obstacle[id])
-      plant.add(layout.decision[id], events.obstacle(), layout.after_ob[id]);
+  std::optional<des::RowBuilder> rows;
+  des::parallel_for(2, n >= kRegionsForThread ? 2 : 1, [&](unsigned, std::size_t task) {
+    if (task == 0)
+      rows.emplace(plant_rows(partition, certification, result, events, options.state_names));
     else
-      offer_labels(layout.decision[id], id);
-  }
-  for (RegionId id = 0; id < n; ++id) {
-    if (result.obstacle[id]) offer_labels(layout.after_ob[id], id);
-    for (Label label : kLabels) {
-      const des::StateId m = layout.moving[id][static_cast<int>(label)];
-      if (label == Label::C0 || m == des::kNoState) continue;
-      // Only E_r+ of the outer ring has no region across among the offered exits.
-      const std::optional<RegionId> to = partition.neighbour(id, *exit_edge(label));
-      if (to)
-        plant.add(m, events.detection(*to), layout.decision[*to]);
-      else
-        plant.add(m, events.outside(), layout.outside);
-    }
-  }
-  plant.add_initial(layout.initial);
-  for (RegionId id = 0; id < n; ++id)
-    if (layout.hold[id] != des::kNoState && result.target[id]) plant.set_marked(layout.hold[id]);
-
-  if (options.state_names) {
-    std::vector<std::string> names(num_states);
-    names[layout.initial] = "I";
-    for (RegionId id = 0; id < n; ++id) {
-      const std::string suffix = region_suffix(partition, id);
-      names[layout.decision[id]] = "D_" + suffix;
-      if (layout.after_ob[id] != des::kNoState) names[layout.after_ob[id]] = "A_" + suffix;
-      if (layout.hold[id] != des::kNoState) names[layout.hold[id]] = "H_" + suffix;
-      for (Label label : kLabels) {
-        const des::StateId m = layout.moving[id][static_cast<int>(label)];
-        if (label != Label::C0 && m != des::kNoState)
-          names[m] = "M_" + suffix + "_" + std::string(label_name(label));
-      }
-    }
-    if (layout.outside != des::kNoState) names[layout.outside] = "outside";
-    plant.set_state_names(std::move(names));
-  }
-
-  naming.wait();
-  result.plant = std::move(plant).build(std::move(alphabet));
+      alphabet = events.alphabet(partition);
+  });
+  result.plant = std::move(*rows).build(std::move(alphabet));
   result.spec = formation_spec(partition, result, result.plant.alphabet());
   return result;
 }

@@ -8,15 +8,11 @@
 #include "abstraction/verifier.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 #include <tuple>
 #include <memory>
 
@@ -29,6 +25,7 @@
 #include "abstraction/run_summary.h"
 #include "abstraction/simulation.h"
 #include "des/bisimulation.h"
+#include "des/parallel_for.h"
 #include "des/error.h"
 
 namespace abstraction {
@@ -183,36 +180,6 @@ void add_violation(TaskResult& result, const VerifyOptions& options, Counterexam
     result.examples.push_back(std::move(example));
 }
 
-// Runs body(worker, k) for k < count on `threads` threads; the first exception is
-// rethrown after all have stopped.
-template <class Body>
-void parallel_for(std::size_t count, unsigned threads, const Body& body) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto work = [&](unsigned worker) {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= count) return;
-      try {
-        body(worker, k);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = count;
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const unsigned extra =
-      static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1)) - 1);
-  for (unsigned w = 1; w <= extra; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
 // The automaton of moves: an initial state with d_i_j into each region's decision
 // state, each offered label to a rest state (staying) or to a moving state whose
 // detections lead to the regions reached (or outside, by d_out).
@@ -272,13 +239,6 @@ double control_rate_bound(const PolarPartition& partition, double speed, double 
 }
 
 }  // namespace
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 std::uint64_t sample_key(std::uint64_t seed, RegionId region, Label label, std::uint64_t index) {
   std::uint64_t key = splitmix64(seed);
@@ -388,7 +348,7 @@ class Verifier {
   // Region level (check 1) and finite exit (check 2), one task per region and label.
   void check_regions() {
     region_tasks_.resize(pairs_.size());
-    parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
       const auto [id, label] = pairs_[task_index];
       TaskResult& task = region_tasks_[task_index];
       const VertexTable& table = tables_.table(id, label);
@@ -474,7 +434,7 @@ class Verifier {
       }
     }
     transition_tasks_.resize(pairs_.size());
-    parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
       const auto [id, label] = pairs_[task_index];
       const std::vector<Entry>& from = entries[task_index];
       if (from.empty()) return;
@@ -565,7 +525,7 @@ class Verifier {
     const SimulationOptions base = simulation_options(model_.scenario());
     loop_tasks_.resize(options_.samples);
     std::vector<std::optional<Controller>> controllers(options_.threads);
-    parallel_for(options_.samples, options_.threads, [&](unsigned worker, std::size_t k) {
+    des::parallel_for(options_.samples, options_.threads, [&](unsigned worker, std::size_t k) {
       TaskResult& task = loop_tasks_[k];
       const std::uint64_t key = sample_key(options_.seed, kClosedLoopKey, Label::C0, k);
       const double r = partition_.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);

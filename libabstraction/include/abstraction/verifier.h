@@ -15,12 +15,13 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "abstraction/formation_model.h"
+#include "des/splitmix64.h"
 #include "des/automaton.h"
 
 namespace abstraction {
 
-/// splitmix64 (Steele, Lea and Flood, 2014): the finaliser that keys every sample.
-std::uint64_t splitmix64(std::uint64_t x);
+/// splitmix64 (Steele, Lea and Flood, 2014), the step that keys every sample.
+using des::splitmix64;
 /// The key of sample `index` of `label` in `region`: a chain of splitmix64 over the
 /// tuple, so a point never depends on the order in which samples are drawn.
 std::uint64_t sample_key(std::uint64_t seed, RegionId region, Label label, std::uint64_t index);
