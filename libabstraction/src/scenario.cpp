@@ -5,12 +5,8 @@
 #include "abstraction/scenario.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <set>
@@ -22,8 +18,8 @@
 
 #include "abstraction/abstraction_builder.h"
 #include "abstraction/control_label.h"
-#include "des/automaton_json.h"
 #include "des/error.h"
+#include "des/json_input.h"
 
 namespace abstraction {
 
@@ -91,62 +87,57 @@ class ScenarioReader {
  public:
   explicit ScenarioReader(const std::string& file) : file_(file) {}
 
-  Scenario read(const json& root) const {
-    if (!root.is_object()) fail("", "expected an object");
-    check_keys(root, "",
-               {"name", "Rm", "nr", "ntheta", "vertex_speed", "safety_radius_m", "duration_s",
-                "transition_time_s", "sample_rate_hz", "follower_start", "leader", "target_ring",
-                "leader_path", "velocity_bound", "vertex_tables"});
+  Scenario read(const json& document) const {
+    des::JsonObject root = des::JsonValue(document, file_).object();
     std::string name;
-    if (root.contains("name")) {
-      if (!root["name"].is_string()) fail("/name", "expected a string");
-      name = root["name"].get<std::string>();
-    }
-    const double Rm = number(required(root, "", "Rm"), "/Rm");
-    if (!(Rm > 0)) fail("/Rm", "the horizon Rm must be positive");
-    const int nr = integer(required(root, "", "nr"), "/nr", 2, "nr must be at least 2");
-    const int ntheta =
-        integer(required(root, "", "ntheta"), "/ntheta", 3, "ntheta must be at least 3");
+    if (const auto value = root.optional("name")) name = value->string();
+    const des::JsonValue Rm_value = root.required("Rm");
+    const double Rm = Rm_value.number();
+    if (!(Rm > 0)) Rm_value.fail("the horizon Rm must be positive");
+    const int nr = integer(root.required("nr"), 2, "nr must be at least 2");
+    const des::JsonValue ntheta_value = root.required("ntheta");
+    const int ntheta = integer(ntheta_value, 3, "ntheta must be at least 3");
     const std::size_t regions =
         static_cast<std::size_t>(nr - 1) * static_cast<std::size_t>(ntheta - 1);
     if (regions > kMaxRegions)
-      fail("/ntheta", "the partition would have " + std::to_string(regions) + " regions; at most " +
-                          std::to_string(kMaxRegions) + " are supported");
-    const double speed = positive(required(root, "", "vertex_speed"), "/vertex_speed");
-    const double safety = number(required(root, "", "safety_radius_m"), "/safety_radius_m");
-    if (safety < 0) fail("/safety_radius_m", "the safety radius must not be negative");
-    const double duration = positive(required(root, "", "duration_s"), "/duration_s");
+      ntheta_value.fail("the partition would have " + std::to_string(regions) +
+                        " regions; at most " + std::to_string(kMaxRegions) + " are supported");
+    const double speed = positive(root.required("vertex_speed"));
+    const des::JsonValue safety_value = root.required("safety_radius_m");
+    const double safety = safety_value.number();
+    if (safety < 0) safety_value.fail("the safety radius must not be negative");
+    const double duration = positive(root.required("duration_s"));
     double transition = 0.5;
-    if (root.contains("transition_time_s")) {
-      transition = number(root["transition_time_s"], "/transition_time_s");
-      if (transition < 0) fail("/transition_time_s", "the transition time must not be negative");
+    if (const auto value = root.optional("transition_time_s")) {
+      transition = value->number();
+      if (transition < 0) value->fail("the transition time must not be negative");
     }
     double rate = 100;
-    if (root.contains("sample_rate_hz")) rate = positive(root["sample_rate_hz"], "/sample_rate_hz");
-    const Vec2 start = point(required(root, "", "follower_start"), "/follower_start");
-    const Vec2 leader = point(required(root, "", "leader"), "/leader");
+    if (const auto value = root.optional("sample_rate_hz")) rate = positive(*value);
+    const des::JsonValue start_value = root.required("follower_start");
+    const Vec2 start = point(start_value);
+    const des::JsonValue leader_value = root.required("leader");
+    const Vec2 leader = point(leader_value);
     int target = 1;
-    if (root.contains("target_ring"))
-      target =
-          integer(root["target_ring"], "/target_ring", 1, "the target ring must be at least 1");
-    LeaderPath path = leader_path(required(root, "", "leader_path"), "/leader_path");
-    VelocityBound bound = root.contains("velocity_bound")
-                              ? velocity_bound(root["velocity_bound"], "/velocity_bound")
-                              : VelocityBound::disc(speed);
+    const std::optional<des::JsonValue> target_value = root.optional("target_ring");
+    if (target_value) target = integer(*target_value, 1, "the target ring must be at least 1");
+    LeaderPath path = leader_path(root.required("leader_path"));
+    const std::optional<des::JsonValue> bound_value = root.optional("velocity_bound");
+    const std::optional<des::JsonValue> tables_value = root.optional("vertex_tables");
+    root.reject_other_keys();
+    VelocityBound bound = bound_value ? velocity_bound(*bound_value) : VelocityBound::disc(speed);
 
     PolarPartition partition(Rm, nr, ntheta);
-    if (target > partition.num_rings())
-      fail("/target_ring", "ring " + std::to_string(target) +
-                               " does not exist; the partition has " +
-                               std::to_string(partition.num_rings()) + " rings");
+    if (target_value && target > partition.num_rings())
+      target_value->fail("ring " + std::to_string(target) + " does not exist; the partition has " +
+                         std::to_string(partition.num_rings()) + " rings");
     if (start.norm() > Rm)
-      fail("/follower_start",
-           "the follower starts " + number_text(start.norm()) +
-               " m from its desired position, beyond the horizon Rm = " + number_text(Rm) + " m");
-    check_target_reachable(partition, leader, safety, target - 1);
+      start_value.fail("the follower starts " + number_text(start.norm()) +
+                       " m from its desired position, beyond the horizon Rm = " +
+                       number_text(Rm) + " m");
+    check_target_reachable(partition, leader_value, leader, safety, target - 1);
     std::vector<Override> overrides;
-    if (root.contains("vertex_tables"))
-      overrides = vertex_tables(root["vertex_tables"], "/vertex_tables", partition, bound);
+    if (tables_value) overrides = vertex_tables(*tables_value, partition, bound);
 
     ControlTables tables(partition, speed);
     for (const Override& o : overrides) tables.set_table(o.region, o.label, o.values);
@@ -172,160 +163,126 @@ class ScenarioReader {
     VertexTable values;
   };
 
-  [[noreturn]] void fail(const std::string& where, const std::string& reason) const {
-    throw des::InputError(file_, where, reason);
-  }
-
-  void check_keys(const json& object, const std::string& where,
-                  std::initializer_list<const char*> allowed) const {
-    for (const auto& item : object.items()) {
-      bool known = false;
-      for (const char* key : allowed) known = known || item.key() == key;
-      if (!known) fail(where + "/" + des::json_pointer_token(item.key()), "unknown key");
-    }
-  }
-
-  const json& required(const json& object, const std::string& where, const char* key) const {
-    auto found = object.find(key);
-    if (found == object.end()) fail(where, std::string("missing required key \"") + key + "\"");
-    return *found;
-  }
-
-  void require_object(const json& value, const std::string& where) const {
-    if (!value.is_object()) fail(where, "expected an object");
-  }
-
-  double number(const json& value, const std::string& where) const {
-    if (!value.is_number()) fail(where, "expected a number");
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) fail(where, "expected a finite number");
+  static double positive(const des::JsonValue& value) {
+    const double x = value.number();
+    if (!(x > 0)) value.fail("expected a positive number");
     return x;
   }
 
-  double positive(const json& value, const std::string& where) const {
-    const double x = number(value, where);
-    if (!(x > 0)) fail(where, "expected a positive number");
-    return x;
-  }
-
-  int integer(const json& value, const std::string& where, int least,
-              const std::string& too_small) const {
-    if (!value.is_number_integer()) fail(where, "expected an integer");
-    constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<int>::max());
-    if (value.is_number_unsigned() && value.get<std::uint64_t>() > kMax)
-      fail(where, "integer too large");
-    const std::int64_t x = value.get<std::int64_t>();
-    if (x < least) fail(where, too_small);
-    if (x > static_cast<std::int64_t>(kMax)) fail(where, "integer too large");
+  static int integer(const des::JsonValue& value, int least, const std::string& too_small) {
+    const std::int64_t x = value.integer<std::int64_t>();
+    if (x < least) value.fail(too_small);
+    if (x > std::numeric_limits<int>::max()) value.fail("integer too large");
     return static_cast<int>(x);
   }
 
-  Vec2 point(const json& value, const std::string& where) const {
-    if (!value.is_array() || value.size() != 2) fail(where, "expected an array [x, y]");
-    return {number(value[0], where + "/0"), number(value[1], where + "/1")};
+  static Vec2 point(const des::JsonValue& value) {
+    const std::vector<des::JsonValue> xy = value.array("expected an array [x, y]");
+    if (xy.size() != 2) value.fail("expected an array [x, y]");
+    return {xy[0].number(), xy[1].number()};
   }
 
-  std::vector<Vec2> points(const json& value, const std::string& where) const {
-    if (!value.is_array()) fail(where, "expected an array of points [x, y]");
+  static std::vector<Vec2> points(const des::JsonValue& value) {
     std::vector<Vec2> out;
-    out.reserve(value.size());
-    for (std::size_t k = 0; k < value.size(); ++k)
-      out.push_back(point(value[k], where + "/" + std::to_string(k)));
+    for (const des::JsonValue& p : value.array("expected an array of points [x, y]"))
+      out.push_back(point(p));
     return out;
   }
 
-  std::string string_at(const json& value, const std::string& where) const {
-    if (!value.is_string()) fail(where, "expected a string");
-    return value.get<std::string>();
-  }
-
-  LeaderPath leader_path(const json& value, const std::string& where) const {
-    require_object(value, where);
-    const std::string type = string_at(required(value, where, "type"), where + "/type");
+  static LeaderPath leader_path(const des::JsonValue& value) {
+    des::JsonObject object = value.object();
+    const des::JsonValue type_value = object.required("type");
+    const std::string type = type_value.string();
     if (type == "line") {
-      check_keys(value, where, {"type", "start", "velocity"});
-      return LeaderPath::line(point(required(value, where, "start"), where + "/start"),
-                              point(required(value, where, "velocity"), where + "/velocity"));
+      const des::JsonValue start = object.required("start");
+      const des::JsonValue velocity = object.required("velocity");
+      object.reject_other_keys();
+      return LeaderPath::line(point(start), point(velocity));
     }
     if (type == "waypoints") {
-      check_keys(value, where, {"type", "points", "speed"});
-      std::vector<Vec2> list = points(required(value, where, "points"), where + "/points");
-      if (list.empty()) fail(where + "/points", "expected at least one waypoint");
-      const double speed = positive(required(value, where, "speed"), where + "/speed");
-      return LeaderPath::waypoints(std::move(list), speed);
+      const des::JsonValue points_value = object.required("points");
+      const des::JsonValue speed_value = object.required("speed");
+      object.reject_other_keys();
+      std::vector<Vec2> list = points(points_value);
+      if (list.empty()) points_value.fail("expected at least one waypoint");
+      return LeaderPath::waypoints(std::move(list), positive(speed_value));
     }
-    fail(where + "/type", "unknown path type \"" + type + "\"; expected \"line\" or \"waypoints\"");
+    type_value.fail("unknown path type \"" + type + "\"; expected \"line\" or \"waypoints\"");
   }
 
-  VelocityBound velocity_bound(const json& value, const std::string& where) const {
-    require_object(value, where);
-    check_keys(value, where, {"disc", "polygon"});
-    if (value.size() != 1) fail(where, "expected exactly one of \"disc\" and \"polygon\"");
+  static VelocityBound velocity_bound(const des::JsonValue& value) {
+    des::JsonObject object = value.object();
+    const std::optional<des::JsonValue> disc = object.optional("disc");
+    const std::optional<des::JsonValue> polygon = object.optional("polygon");
+    object.reject_other_keys();
+    if (disc.has_value() == polygon.has_value())
+      value.fail("expected exactly one of \"disc\" and \"polygon\"");
+    const des::JsonValue& shape = disc ? *disc : *polygon;
     try {
-      if (value.contains("disc"))
-        return VelocityBound::disc(positive(value["disc"], where + "/disc"));
-      return VelocityBound::polygon(points(value["polygon"], where + "/polygon"));
+      if (disc) return VelocityBound::disc(positive(*disc));
+      return VelocityBound::polygon(points(*polygon));
     } catch (const std::invalid_argument& error) {
-      fail(where + "/" + value.begin().key(), error.what());
+      shape.fail(error.what());
     }
   }
 
-  void check_target_reachable(const PolarPartition& partition, const Vec2& leader, double safety,
-                              int ring) const {
+  static void check_target_reachable(const PolarPartition& partition,
+                                     const des::JsonValue& leader_value, const Vec2& leader,
+                                     double safety, int ring) {
     const std::vector<std::uint8_t> forbidden = forbidden_regions(partition, leader, safety);
     for (int sector = 0; sector < partition.num_sectors(); ++sector)
       if (!forbidden[partition.id({ring, sector})]) return;
-    fail("/leader", "the safety disc of radius " + number_text(safety) + " m about the leader at " +
-                        point_text(leader) + " touches every region of target ring " +
-                        std::to_string(ring + 1) + ": the formation is impossible");
+    leader_value.fail("the safety disc of radius " + number_text(safety) +
+                      " m about the leader at " + point_text(leader) +
+                      " touches every region of target ring " + std::to_string(ring + 1) +
+                      ": the formation is impossible");
   }
 
-  std::vector<Override> vertex_tables(const json& list, const std::string& where,
-                                      const PolarPartition& partition,
-                                      const VelocityBound& bound) const {
-    if (!list.is_array()) fail(where, "expected an array of tables");
+  static std::vector<Override> vertex_tables(const des::JsonValue& list,
+                                             const PolarPartition& partition,
+                                             const VelocityBound& bound) {
     std::vector<Override> out;
     std::set<std::pair<RegionId, Label>> seen;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string at = where + "/" + std::to_string(k);
-      const json& entry = list[k];
-      require_object(entry, at);
-      check_keys(entry, at, {"region", "label", "values"});
-      const RegionId region = region_at(required(entry, at, "region"), at + "/region", partition);
-      const std::string name = string_at(required(entry, at, "label"), at + "/label");
+    for (const des::JsonValue& entry : list.array("expected an array of tables")) {
+      des::JsonObject object = entry.object();
+      const des::JsonValue region_value = object.required("region");
+      const des::JsonValue label_value = object.required("label");
+      const des::JsonValue values = object.required("values");
+      object.reject_other_keys();
+      const RegionId region = region_at(region_value, partition);
+      const std::string name = label_value.string();
       const std::optional<Label> label = parse_label(name);
       if (!label)
-        fail(at + "/label",
-             "unknown label \"" + name + "\"; expected C0, Cr+, Cr-, Ctheta+ or Ctheta-");
-      const json& values = required(entry, at, "values");
-      if (!values.is_array() || values.size() != 4)
-        fail(at + "/values", "expected four vertex values [ux, uy], for v0 to v3");
+        label_value.fail("unknown label \"" + name +
+                         "\"; expected C0, Cr+, Cr-, Ctheta+ or Ctheta-");
+      const char* const kFour = "expected four vertex values [ux, uy], for v0 to v3";
+      const std::vector<des::JsonValue> vertices = values.array(kFour);
+      if (vertices.size() != 4) values.fail(kFour);
       VertexTable table;
       for (std::size_t m = 0; m < 4; ++m) {
-        const std::string vertex = at + "/values/" + std::to_string(m);
-        table[m] = point(values[m], vertex);
+        table[m] = point(vertices[m]);
         if (!bound.contains(table[m]))
-          fail(vertex, "u(v" + std::to_string(m) + ") = " + point_text(table[m]) +
+          vertices[m].fail("u(v" + std::to_string(m) + ") = " + point_text(table[m]) +
                            " m/s lies outside the velocity bound U");
       }
       if (!seen.insert({region, *label}).second)
-        fail(at, "a second table for " + partition.region_name(region) + " and " + name);
+        entry.fail("a second table for " + partition.region_name(region) + " and " + name);
       out.push_back({region, *label, table});
     }
     return out;
   }
 
-  RegionId region_at(const json& value, const std::string& where,
-                     const PolarPartition& partition) const {
-    if (!value.is_array() || value.size() != 2) fail(where, "expected [i, j], 1-based");
-    const int i = integer(value[0], where + "/0", 1, "the ring index i is 1-based");
-    const int j = integer(value[1], where + "/1", 1, "the sector index j is 1-based");
+  static RegionId region_at(const des::JsonValue& value, const PolarPartition& partition) {
+    const std::vector<des::JsonValue> ij = value.array("expected [i, j], 1-based");
+    if (ij.size() != 2) value.fail("expected [i, j], 1-based");
+    const int i = integer(ij[0], 1, "the ring index i is 1-based");
+    const int j = integer(ij[1], 1, "the sector index j is 1-based");
     if (i > partition.num_rings())
-      fail(where + "/0", "ring " + std::to_string(i) + " does not exist; the partition has " +
-                             std::to_string(partition.num_rings()) + " rings");
+      ij[0].fail("ring " + std::to_string(i) + " does not exist; the partition has " +
+                 std::to_string(partition.num_rings()) + " rings");
     if (j > partition.num_sectors())
-      fail(where + "/1", "sector " + std::to_string(j) + " does not exist; the partition has " +
-                             std::to_string(partition.num_sectors()) + " sectors");
+      ij[1].fail("sector " + std::to_string(j) + " does not exist; the partition has " +
+                 std::to_string(partition.num_sectors()) + " sectors");
     return partition.id({i - 1, j - 1});
   }
 
@@ -339,18 +296,7 @@ Scenario read_scenario(const nlohmann::json& root, const std::string& file) {
 }
 
 Scenario read_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw des::InputError(path, "", std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& error) {
-    throw des::json_syntax_error(path, error, error.byte);
-  }
-  return read_scenario(root, path);
+  return read_scenario(des::read_json_file(path), path);
 }
 
 }  // namespace abstraction

@@ -21,40 +21,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "des/json_input.h"
+
 namespace des {
-
-InputError json_syntax_error(const std::string& file, const std::exception& error,
-                             std::size_t byte) {
-  std::string_view message = error.what();
-  // nlohmann prefixes "[json.exception.parse_error.101] "; the id means nothing to users.
-  if (!message.empty() && message.front() == '[') {
-    auto close = message.find("] ");
-    if (close != std::string_view::npos) message.remove_prefix(close + 2);
-  }
-  constexpr std::string_view kAt = "parse error at ";
-  if (message.substr(0, kAt.size()) == kAt) {
-    std::string_view rest = message.substr(kAt.size());
-    auto colon = rest.find(": ");
-    if (rest.substr(0, 5) == "line " && colon != std::string_view::npos)
-      return InputError(file, std::string(rest.substr(0, colon)),
-                        std::string(rest.substr(colon + 2)));
-  }
-  return InputError(file, "byte " + std::to_string(byte), std::string(message));
-}
-
-std::string json_pointer_token(const std::string& token) {
-  std::string out;
-  out.reserve(token.size());
-  for (char c : token) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
 
 namespace {
 
@@ -308,7 +277,7 @@ class Reader final : public nlohmann::json_sax<json> {
 
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& error) override {
-    throw json_syntax_error(file_, error, position);
+    throw json_parse_failure(file_, here(), position, error);
   }
 
  private:

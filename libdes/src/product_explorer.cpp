@@ -232,7 +232,7 @@ void ProductExplorer::note_bad(StateId state, EventId event) {
 }
 
 bool ProductExplorer::forbidden(const std::uint64_t* key) const {
-  for (const StatePattern& pattern : options_.forbidden) {
+  for (const ForbiddenStates& pattern : options_.forbidden) {
     bool all = true;
     for (const auto& [c, local] : pattern)
       if (((key[word_[c]] & mask_[c]) >> shift_[c]) != local) {

@@ -60,9 +60,6 @@ class ZeroedArray {
   std::size_t size_ = 0;
 };
 
-/// A set of (component, local state) pairs; a tuple matching all of them is forbidden.
-using StatePattern = std::vector<std::pair<std::size_t, StateId>>;
-
 /// How a tuple's enabled events are found: the AND of per-state event bitsets (fast for
 /// small alphabets, but n_c * E / 8 bytes per component), or by walking the component
 /// rows (memory and time independent of E). `automatic` takes bitsets for at most
@@ -75,7 +72,7 @@ struct ExplorerOptions {
   EventSets event_sets = EventSets::automatic;
   bool record_parents = false;     // BFS tree, for shortest witness strings
   bool stop_at_first_bad = false;  // a controllability check needs one witness only
-  std::vector<StatePattern> forbidden;
+  std::vector<ForbiddenStates> forbidden;
 };
 
 /// Components [0, num_plants) are plant, the rest specification. A state is bad when an

@@ -1,14 +1,10 @@
 // Reads synthesis problem files (docs/formats.md). The problem file is small, so it is
-// parsed into a DOM (a parser callback rejects duplicate keys); components are read by
-// their own readers. O(size of the problem file + size of the components).
+// read through the validating DOM of des/json_input.h; components are read by their own
+// readers. O(size of the problem file + size of the components).
 
 #include "des/synthesis_problem.h"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <initializer_list>
 #include <sstream>
 #include <unordered_set>
 
@@ -18,218 +14,127 @@
 #include "des/automaton_json.h"
 #include "des/error.h"
 #include "des/gen_format.h"
+#include "des/json_input.h"
 
 namespace des {
 
 namespace {
-
-using json = nlohmann::json;
-
-// Follows the parser through the document so that a repeated key, which the DOM would
-// silently overwrite, is reported with its pointer.
-class DuplicateKeyCheck {
- public:
-  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
-
-  bool operator()(int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-        element_start();
-        levels_.push_back({true});
-        break;
-      case json::parse_event_t::array_start:
-        element_start();
-        levels_.push_back({false});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: levels_.pop_back(); break;
-      case json::parse_event_t::key: {
-        Level& level = levels_.back();
-        level.key = parsed.get<std::string>();
-        if (!level.keys.insert(level.key).second)
-          throw InputError(file_, pointer(), "duplicate key");
-        break;
-      }
-      case json::parse_event_t::value: element_start(); break;
-    }
-    return true;
-  }
-
- private:
-  struct Level {
-    bool object;
-    std::string key = {};
-    std::size_t index = 0;
-    std::size_t count = 0;
-    std::unordered_set<std::string> keys = {};
-  };
-
-  void element_start() {
-    if (!levels_.empty() && !levels_.back().object) levels_.back().index = levels_.back().count++;
-  }
-
-  std::string pointer() const {
-    std::string out;
-    for (const Level& level : levels_)
-      out += "/" + (level.object ? json_pointer_token(level.key) : std::to_string(level.index));
-    return out;
-  }
-
-  const std::string& file_;
-  std::vector<Level> levels_;
-};
 
 class ProblemReader {
  public:
   explicit ProblemReader(std::string file)
       : file_(std::move(file)), base_(std::filesystem::path(file_).parent_path()) {}
 
-  SynthesisProblem read() {
-    const json root = parse();
-    if (!root.is_object()) fail("", "expected an object");
-    check_keys(root, "", {"name", "plant", "spec", "controllable", "forbidden", "options"});
+  SynthesisProblem read() const {
+    const nlohmann::json document = read_json_file(file_);
+    JsonObject root = JsonValue(document, file_).object();
+    const std::optional<JsonValue> name = root.optional("name");
+    const JsonValue plant = root.required("plant");
+    const std::optional<JsonValue> spec = root.optional("spec");
+    const std::optional<JsonValue> controllable = root.optional("controllable");
+    const std::optional<JsonValue> forbidden = root.optional("forbidden");
+    const std::optional<JsonValue> options = root.optional("options");
+    root.reject_other_keys();
+
     SynthesisProblem problem;
-    if (root.contains("name")) problem.name = string_at(root["name"], "/name");
-    if (!root.contains("plant")) fail("", "missing required key \"plant\"");
-    problem.plants = components(root["plant"], "/plant");
-    if (problem.plants.empty()) fail("/plant", "expected at least one plant component");
-    if (root.contains("spec")) problem.specs = components(root["spec"], "/spec");
-    if (root.contains("controllable"))
-      problem.controllable = controllable(root["controllable"], problem);
-    if (root.contains("forbidden")) problem.forbidden = forbidden(root["forbidden"], problem);
-    if (root.contains("options")) options(root["options"], problem);
+    if (name) problem.name = name->string();
+    problem.plants = components(plant);
+    if (problem.plants.empty()) plant.fail("expected at least one plant component");
+    if (spec) problem.specs = components(*spec);
+    if (controllable) problem.controllable = controllable_events(*controllable, problem);
+    if (forbidden) problem.forbidden = forbidden_states(*forbidden, problem.plants);
+    if (options) read_options(*options, problem);
     return problem;
   }
 
  private:
-  [[noreturn]] void fail(const std::string& where, const std::string& reason) const {
-    throw InputError(file_, where, reason);
-  }
-
-  json parse() const {
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) fail("", std::string("cannot open file: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    try {
-      return json::parse(text.str(), DuplicateKeyCheck(file_));
-    } catch (const json::parse_error& error) {
-      throw json_syntax_error(file_, error, error.byte);
-    }
-  }
-
-  void check_keys(const json& object, const std::string& where,
-                  std::initializer_list<const char*> allowed) const {
-    for (const auto& item : object.items()) {
-      bool known = false;
-      for (const char* key : allowed) known = known || item.key() == key;
-      if (!known) fail(where + "/" + json_pointer_token(item.key()), "unknown key");
-    }
-  }
-
-  std::string string_at(const json& value, const std::string& where) const {
-    if (!value.is_string()) fail(where, "expected a string");
-    return value.get<std::string>();
-  }
-
-  bool boolean_at(const json& value, const std::string& where) const {
-    if (!value.is_boolean()) fail(where, "expected a boolean");
-    return value.get<bool>();
-  }
-
-  std::vector<Automaton> components(const json& list, const std::string& where) const {
-    if (!list.is_array()) fail(where, "expected an array of file names and automata");
+  std::vector<Automaton> components(const JsonValue& list) const {
     std::vector<Automaton> out;
-    out.reserve(list.size());
-    for (std::size_t i = 0; i < list.size(); ++i)
-      out.push_back(component(list[i], where + "/" + std::to_string(i)));
+    for (const JsonValue& item : list.array("expected an array of file names and automata"))
+      out.push_back(component(item));
     return out;
   }
 
-  Automaton component(const json& value, const std::string& where) const {
-    if (value.is_string()) {
-      const std::string name = value.get<std::string>();
+  Automaton component(const JsonValue& value) const {
+    if (value.json().is_string()) {
+      const std::string name = value.string();
       const std::string path = (base_ / name).string();
       switch (automaton_file_format(name)) {
         case AutomatonFileFormat::json: return read_automaton_json_file(path);
         case AutomatonFileFormat::gen: return read_gen_file(path);
-        default: fail(where, "\"" + name + "\": expected a .json or .gen file");
+        default: value.fail("\"" + name + "\": expected a .json or .gen file");
       }
     }
-    if (!value.is_object()) fail(where, "expected a file name or an automaton object");
+    if (!value.json().is_object()) value.fail("expected a file name or an automaton object");
     // Re-serialising one inline automaton is cheap and keeps a single automaton reader.
-    std::istringstream in(value.dump());
+    std::istringstream in(value.json().dump());
     try {
       return read_automaton_json(in, file_);
     } catch (const InputError& error) {
-      throw InputError(file_, where + error.place(), error.reason());
+      throw InputError(file_, value.pointer() + error.place(), error.reason());
     }
   }
 
-  std::vector<std::string> controllable(const json& list, const SynthesisProblem& problem) const {
-    if (!list.is_array()) fail("/controllable", "expected an array of event names");
+  std::vector<std::string> controllable_events(const JsonValue& list,
+                                               const SynthesisProblem& problem) const {
     std::unordered_set<std::string> known, listed;
     for (const auto* group : {&problem.plants, &problem.specs})
       for (const Automaton& a : *group)
         for (const Event& e : a.alphabet()) known.insert(e.name);
     std::vector<std::string> out;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string where = "/controllable/" + std::to_string(i);
-      std::string name = string_at(list[i], where);
-      if (!known.count(name)) fail(where, "event \"" + name + "\" is in no plant or spec alphabet");
-      if (!listed.insert(name).second) fail(where, "duplicate event \"" + name + "\"");
+    for (const JsonValue& item : list.array("expected an array of event names")) {
+      std::string name = item.string();
+      if (!known.count(name)) item.fail("event \"" + name + "\" is in no plant or spec alphabet");
+      if (!listed.insert(name).second) item.fail("duplicate event \"" + name + "\"");
       out.push_back(std::move(name));
     }
     return out;
   }
 
-  std::vector<ForbiddenPattern> forbidden(const json& list, const SynthesisProblem& problem) const {
-    if (!list.is_array()) fail("/forbidden", "expected an array of objects");
-    std::vector<ForbiddenPattern> out;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string where = "/forbidden/" + std::to_string(i);
-      const json& pattern = list[i];
-      if (!pattern.is_object()) fail(where, "expected an object mapping plant names to states");
-      if (pattern.empty()) fail(where, "expected at least one plant component");
-      ForbiddenPattern parsed;
-      for (const auto& item : pattern.items()) {
-        const std::string at = where + "/" + json_pointer_token(item.key());
-        const std::string state = string_at(item.value(), at);
-        const Automaton& plant = plant_named(problem, item.key(), at);
-        bool found = false;
-        for (StateId s = 0; s < plant.num_states() && !found; ++s)
-          found = plant.state_label(s) == state;
-        if (!found) fail(at, "plant \"" + item.key() + "\" has no state \"" + state + "\"");
-        parsed.component_states.emplace_back(item.key(), state);
+  // Components by automaton name, states by Automaton::state_label: a name, or the
+  // decimal id of an anonymous state.
+  std::vector<ForbiddenStates> forbidden_states(const JsonValue& list,
+                                                const std::vector<Automaton>& plants) const {
+    std::vector<ForbiddenStates> out;
+    for (const JsonValue& item : list.array("expected an array of objects")) {
+      const JsonObject pattern = item.object("expected an object mapping plant names to states");
+      if (pattern.size() == 0) item.fail("expected at least one plant component");
+      ForbiddenStates states;
+      for (const auto& [component, value] : pattern.members()) {
+        const std::string state = value.string();
+        const std::size_t c = plant_named(plants, component, value);
+        StateId s = 0;
+        while (s < plants[c].num_states() && plants[c].state_label(s) != state) ++s;
+        if (s == plants[c].num_states())
+          value.fail("plant \"" + component + "\" has no state \"" + state + "\"");
+        states.emplace_back(c, s);
       }
-      out.push_back(std::move(parsed));
+      out.push_back(std::move(states));
     }
     return out;
   }
 
-  const Automaton& plant_named(const SynthesisProblem& problem, const std::string& name,
-                               const std::string& where) const {
-    const Automaton* match = nullptr;
-    for (const Automaton& plant : problem.plants) {
-      if (plant.name() != name) continue;
-      if (match) fail(where, "more than one plant component is named \"" + name + "\"");
-      match = &plant;
+  std::size_t plant_named(const std::vector<Automaton>& plants, const std::string& name,
+                          const JsonValue& where) const {
+    std::size_t match = plants.size();
+    for (std::size_t c = 0; c < plants.size(); ++c) {
+      if (plants[c].name() != name) continue;
+      if (match != plants.size()) where.fail("more than one plant component is named \"" + name + "\"");
+      match = c;
     }
-    if (!match) fail(where, "no plant component is named \"" + name + "\"");
-    return *match;
+    if (match == plants.size()) where.fail("no plant component is named \"" + name + "\"");
+    return match;
   }
 
-  void options(const json& object, SynthesisProblem& problem) const {
-    if (!object.is_object()) fail("/options", "expected an object");
-    check_keys(object, "/options", {"closed", "minimize", "max_states"});
-    if (object.contains("closed")) problem.closed = boolean_at(object["closed"], "/options/closed");
-    if (object.contains("minimize"))
-      problem.minimize = boolean_at(object["minimize"], "/options/minimize");
-    if (object.contains("max_states")) {
-      const json& value = object["max_states"];
-      if (!value.is_number_unsigned()) fail("/options/max_states", "expected a non-negative integer");
-      problem.max_states = value.get<std::size_t>();
-    }
+  void read_options(const JsonValue& value, SynthesisProblem& problem) const {
+    JsonObject options = value.object();
+    const std::optional<JsonValue> closed = options.optional("closed");
+    const std::optional<JsonValue> minimize = options.optional("minimize");
+    const std::optional<JsonValue> max_states = options.optional("max_states");
+    options.reject_other_keys();
+    if (closed) problem.closed = closed->boolean();
+    if (minimize) problem.minimize = minimize->boolean();
+    if (max_states) problem.max_states = max_states->integer<std::size_t>();
   }
 
   std::string file_;

@@ -24,7 +24,7 @@ struct Instance {
   std::vector<Automaton> components;
   std::size_t num_plants = 1;
   Alphabet alphabet;
-  std::vector<detail::StatePattern> forbidden;
+  std::vector<ForbiddenStates> forbidden;
 };
 
 // Components over random subsets of one pool of event names, so that events are shared,

@@ -98,9 +98,9 @@ TEST_CASE("a problem file names its components relative to its own directory") {
   REQUIRE(p.controllable);
   CHECK(*p.controllable == std::vector<std::string>{"a1", "a2"});
   REQUIRE(p.forbidden.size() == 2);
-  using Pairs = std::vector<std::pair<std::string, std::string>>;
-  CHECK(p.forbidden[0].component_states == Pairs{{"M1", "down"}, {"M2", "busy"}});
-  CHECK(p.forbidden[1].component_states == Pairs{{"M3", "t"}});
+  // Resolved to (plant index, state id): M1's "down" is state 2, M2's "busy" state 1.
+  CHECK(p.forbidden[0] == ForbiddenStates{{0, 2}, {1, 1}});
+  CHECK(p.forbidden[1] == ForbiddenStates{{2, 1}});
   CHECK(p.closed);
   CHECK(p.minimize);
   CHECK(p.max_states == 5000);
@@ -121,7 +121,7 @@ TEST_CASE("optional parts of a problem have defaults") {
   // Anonymous states are named by their id in forbidden patterns.
   const std::string anonymous = dir.put(
       "q.json", R"({"plant": ["models/buffer.json"], "forbidden": [{"B": "1"}]})");
-  CHECK(read_synthesis_problem_file(anonymous).forbidden.size() == 1);
+  CHECK(read_synthesis_problem_file(anonymous).forbidden == std::vector<ForbiddenStates>{{{0, 1}}});
 }
 
 TEST_CASE("malformed problems are rejected with the pointer of the offending value") {

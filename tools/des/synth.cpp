@@ -25,50 +25,11 @@ struct SynthArgs {
   std::size_t max_states = 0;
 };
 
-StateId find_state(const Automaton& a, const std::string& name) {
-  if (a.has_state_names()) {
-    for (StateId s = 0; s < a.num_states(); ++s)
-      if (a.state_names()[s] == name) return s;
-  } else if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos) {
-    const unsigned long id = std::stoul(name);
-    if (id < a.num_states()) return static_cast<StateId>(id);
-  }
-  return kNoState;
-}
-
-std::vector<ForbiddenStates> resolve_forbidden(const SynthArgs& args,
-                                               const std::vector<ForbiddenPattern>& patterns,
-                                               const std::vector<Automaton>& plants) {
-  std::vector<ForbiddenStates> resolved;
-  for (std::size_t i = 0; i < patterns.size(); ++i) {
-    const std::string place = "/forbidden/" + std::to_string(i);
-    ForbiddenStates pattern;
-    for (const auto& [component, state] : patterns[i].component_states) {
-      std::size_t found = plants.size();
-      for (std::size_t c = 0; c < plants.size(); ++c)
-        if (plants[c].name() == component) {
-          if (found != plants.size())
-            throw InputError(args.problem, place, "two plant components are named '" + component + "'");
-          found = c;
-        }
-      if (found == plants.size())
-        throw InputError(args.problem, place + "/" + component, "no plant component is named '" + component + "'");
-      const StateId id = find_state(plants[found], state);
-      if (id == kNoState)
-        throw InputError(args.problem, place + "/" + component,
-                         "plant '" + component + "' has no state '" + state + "'");
-      pattern.emplace_back(found, id);
-    }
-    resolved.push_back(std::move(pattern));
-  }
-  return resolved;
-}
-
 int run_synth(const SynthArgs& args) {
   const Stopwatch clock;
   std::vector<Automaton> plants, specs;
   std::optional<std::vector<std::string>> controllable;
-  std::vector<ForbiddenPattern> forbidden;
+  std::vector<ForbiddenStates> forbidden;
   bool closed = args.closed, minimize_result = args.minimize;
   std::size_t max_states = args.max_states;
   if (!args.problem.empty()) {
@@ -85,6 +46,7 @@ int run_synth(const SynthArgs& args) {
     minimize_result |= problem.minimize;
     if (max_states == 0) max_states = problem.max_states;
   }
+  const std::size_t problem_plants = plants.size();
   for (Automaton& a : read_automata(args.plants)) plants.push_back(std::move(a));
   for (Automaton& a : read_automata(args.specs)) specs.push_back(std::move(a));
   if (plants.empty())
@@ -97,12 +59,21 @@ int run_synth(const SynthArgs& args) {
   Alphabet alphabet = union_alphabet(all);
   if (controllable) set_controllable(alphabet, *controllable);
 
+  // The problem's patterns name its own components; a --plant component of one of those
+  // names would make the pattern ambiguous.
+  for (std::size_t i = 0; i < forbidden.size(); ++i)
+    for (const auto& component_state : forbidden[i])
+      for (std::size_t c = problem_plants; c < plants.size(); ++c)
+        if (plants[c].name() == plants[component_state.first].name())
+          throw InputError(args.problem, "/forbidden/" + std::to_string(i),
+                           "two plant components are named '" + plants[c].name() + "'");
+
   SupconOptions options;
   options.prefix_closed = closed;
   options.max_states = max_states;
   options.naming = parse_naming(args.names);
   options.alphabet = &alphabet;
-  options.forbidden = resolve_forbidden(args, forbidden, plants);
+  options.forbidden = std::move(forbidden);
   SupconResult result = supcon(plant_ptrs, spec_ptrs, options);
   Automaton supervisor = std::move(result.supervisor);
   if (minimize_result && supervisor.num_states() > 0) {

@@ -3,8 +3,6 @@
 // models and a compact integer form for large ones. Reading is a single streaming SAX
 // pass, O(size of the file) plus the builder's O(m log d) sort; writing is O(n + m).
 
-#include <cstddef>
-#include <exception>
 #include <iosfwd>
 #include <string>
 
@@ -30,14 +28,5 @@ struct JsonWriteOptions {
 /// carry it).
 void write_automaton_json(std::ostream& out, const Automaton& automaton,
                           const JsonWriteOptions& options = {});
-
-/// Turns a syntax error reported by nlohmann::json (`error.what()`, and the byte offset
-/// the parser stopped at) into InputError(file, "line L, column C", reason), falling
-/// back to "byte N" when the message carries no line.
-InputError json_syntax_error(const std::string& file, const std::exception& error,
-                             std::size_t byte);
-
-/// `token` as one reference token of a JSON pointer (RFC 6901: "~" -> "~0", "/" -> "~1").
-std::string json_pointer_token(const std::string& token);
 
 }  // namespace des

@@ -7,17 +7,12 @@
 
 #include <cstddef>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "des/automaton.h"
 #include "des/synchronous_product.h"
 
 namespace des {
-
-/// A plant state pattern: (plant component index, local state) pairs. A composed plant
-/// state that matches every pair is forbidden.
-using ForbiddenStates = std::vector<std::pair<std::size_t, StateId>>;
 
 struct SupconOptions {
   bool prefix_closed = false;  // supremal controllable sublanguage, no nonblocking

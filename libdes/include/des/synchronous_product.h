@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "des/automaton.h"
@@ -23,6 +24,10 @@ enum class StateNaming { automatic, always, never };
 /// ModelError naming the event and both components. An event is unobservable when any
 /// component says so.
 Alphabet union_alphabet(const std::vector<const Automaton*>& components);
+
+/// Composed states to avoid, as (component index, local state) pairs: a tuple is one of
+/// them when it matches every pair.
+using ForbiddenStates = std::vector<std::pair<std::size_t, StateId>>;
 
 struct ProductOptions {
   std::size_t max_states = 0;  // 0: unbounded; else throws ResourceLimit beyond it

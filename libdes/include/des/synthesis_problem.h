@@ -6,25 +6,20 @@
 #include <cstddef>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "des/automaton.h"
+#include "des/synchronous_product.h"
 
 namespace des {
-
-/// A set of plant states to avoid: a composed plant state is forbidden when, for every
-/// pair, the component of that name is in the state of that name (Automaton::state_label).
-struct ForbiddenPattern {
-  std::vector<std::pair<std::string, std::string>> component_states;
-};
 
 struct SynthesisProblem {
   std::string name;
   std::vector<Automaton> plants, specs;
   /// When present, exactly these events are controllable.
   std::optional<std::vector<std::string>> controllable;
-  std::vector<ForbiddenPattern> forbidden;
+  /// The "forbidden" patterns resolved: component indices into `plants`, state ids.
+  std::vector<ForbiddenStates> forbidden;
   bool closed = false, minimize = false;
   /// 0 = no limit.
   std::size_t max_states = 0;
