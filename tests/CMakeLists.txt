@@ -31,6 +31,11 @@ if(TARGET des_cli)
     target_compile_definitions(${target} PRIVATE DES_COMMAND="$<TARGET_FILE:des_cli>")
     add_dependencies(${target} des_cli)
   endforeach()
+  # guarded is tested in process, compiled from the command's own source.
+  find_package(CLI11 2.1 REQUIRED)
+  target_sources(cli_guarded_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/des/command.cpp)
+  target_include_directories(cli_guarded_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/des)
+  target_link_libraries(cli_guarded_test PRIVATE des::des CLI11::CLI11)
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, background paging.

@@ -3,27 +3,69 @@
 #include <sys/resource.h>
 
 #include <iostream>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include "des/automaton_io.h"
 #include "des/error.h"
 
 namespace des::cli {
 
+namespace {
+
+int input_error(const std::string& message) {
+  std::cerr << "des: error: " << message << '\n';
+  return kInputError;
+}
+
+int stopped(const std::string& message) {
+  std::cerr << "des: stopped: " << message << '\n';
+  return kResourceLimit;
+}
+
+// nlohmann prefixes its messages with "[json.exception.type_error.302] ", an id that
+// means nothing to users.
+std::string without_json_id(const std::string& message) {
+  if (message.rfind("[json.exception.", 0) != 0) return message;
+  const std::size_t close = message.find("] ");
+  return close == std::string::npos ? message : message.substr(close + 2);
+}
+
+// The errors of the system that mean "not enough of something", not "bad input".
+bool is_resource_shortage(const std::error_code& code) {
+  return code == std::errc::not_enough_memory ||
+         code == std::errc::resource_unavailable_try_again ||
+         code == std::errc::too_many_files_open ||
+         code == std::errc::too_many_files_open_in_system;
+}
+
+}  // namespace
+
 int guarded(const Runner& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    std::cerr << "des: error: " << e.what() << '\n';
-    return kInputError;
+    return input_error(e.what());
   } catch (const ModelError& e) {
-    std::cerr << "des: error: " << e.what() << '\n';
-    return kInputError;
+    return input_error(e.what());
   } catch (const ResourceLimit& e) {
-    std::cerr << "des: stopped: " << e.what() << '\n';
-    return kResourceLimit;
+    return stopped(e.what());
   } catch (const std::bad_alloc&) {
-    std::cerr << "des: stopped: out of memory (bound the work with --max-states)\n";
-    return kResourceLimit;
+    return stopped("out of memory (bound the work with --max-states)");
+  } catch (const std::length_error& e) {
+    // A container asked for more elements than it can address.
+    return stopped(std::string("out of memory: ") + e.what() + " (bound the work with --max-states)");
+  } catch (const std::system_error& e) {
+    if (is_resource_shortage(e.code())) return stopped(e.what());
+    return input_error(e.what());
+  } catch (const std::exception& e) {
+    // Whatever a library throws on input it cannot take: nlohmann's exceptions,
+    // std::out_of_range and std::invalid_argument from conversions.
+    return input_error(without_json_id(e.what()));
+  } catch (...) {
+    return input_error("failed with an exception of unknown type");
   }
 }
 

@@ -47,7 +47,9 @@ Subcommand add_run(CLI::App& parent);
 Subcommand add_bisim(CLI::App& parent);
 Subcommand add_verify(CLI::App& parent);
 
-/// Runs `body`, turning library exceptions into a message on stderr and an exit code.
+/// Runs `body`; no exception escapes. Each becomes one line on stderr and an exit code:
+/// "des: error: ..." and kInputError, or "des: stopped: ..." and kResourceLimit for
+/// bounds reached and memory or other system resources exhausted.
 int guarded(const Runner& body);
 
 /// Reads each path by extension, warning on stderr about automata without initial state.
