@@ -251,3 +251,37 @@ TEST_CASE("scenario files report syntax errors by line and column") {
   std::filesystem::remove(path);
   CHECK_THROWS_WITH(read_scenario_file(path.string()), Catch::Contains("cannot open file"));
 }
+
+TEST_CASE("scenario files refuse duplicate keys and numbers beyond a double") {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("des_scenario_test_dup_" + std::to_string(::getpid()) + ".json");
+  const std::string rest = R"("nr": 10, "ntheta": 20, "vertex_speed": 1.5,
+    "safety_radius_m": 3, "duration_s": 60, "follower_start": [-17.8, 11.4], "leader": [-5, -15],
+    "leader_path": {"type": "line", "start": [0, 0], "velocity": [1.0, 0.5]})";
+  const std::string huge(400, '9');
+  struct Case {
+    std::string text, place, reason;
+  };
+  for (const Case& c :
+       {Case{R"({"Rm": -7, "Rm": 50, )" + rest + "}", "/Rm", "duplicate key"},
+        Case{R"({"Rm": 50, )" + rest + R"(, "velocity_bound": {"disc": 1, "disc": 2}})",
+             "/velocity_bound/disc", "duplicate key"},
+        Case{R"({"Rm": )" + huge + ", " + rest + "}", "/Rm", "number too large"},
+        Case{R"({"Rm": 50, )" + rest + R"(, "vertex_tables": [{"region": [1, -)" + huge + "]}]}",
+             "/vertex_tables/0/region/1", "number too large"}}) {
+    INFO(c.text);
+    std::ofstream(path) << c.text;
+    try {
+      read_scenario_file(path.string());
+      FAIL("no InputError");
+    } catch (const des::InputError& error) {
+      CHECK(error.file() == path.string());
+      CHECK(error.place() == c.place);
+      CHECK_THAT(error.reason(), Catch::Contains(c.reason));
+    }
+  }
+  // The same file without the first "Rm" is a valid scenario.
+  std::ofstream(path) << R"({"Rm": 50, )" + rest + "}";
+  CHECK(read_scenario_file(path.string()).partition.horizon() == 50);
+  std::filesystem::remove(path);
+}

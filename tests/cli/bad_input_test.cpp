@@ -155,6 +155,33 @@ TEST_CASE("synthesis problem errors name the problem file and the pointer") {
   require_input_error(run_des({"synth", absent}), dir / "absent.json", "", "cannot open");
 }
 
+TEST_CASE("every JSON input refuses duplicate keys and numbers beyond a double") {
+  ScratchDir dir("duplicates");
+  dir.put("m1.json", kNamed);
+  const std::string huge(400, '9');
+  check_cases(dir, "m.json", {"info"},
+              {{R"({"events": [{"name": "go", "name": "stop"}], "states": [], "transitions": []})",
+                "/events/0/name", "duplicate key"},
+               {R"({"events": [], "states": )" + huge + R"(, "transitions": []})", "/states",
+                "number too large"}});
+  check_cases(dir, "p.json", {"synth"},
+              {{R"({"plant": ["m1.json"], "options": {"closed": true, "closed": false}})",
+                "/options/closed", "duplicate key"},
+               {R"({"plant": ["m1.json"], "forbidden": [{"M": "idle", "M": "busy"}]})", "/forbidden/0/M",
+                "duplicate key"},
+               {R"({"plant": ["m1.json"], "options": {"max_states": )" + huge + "}}", "/options/max_states",
+                "number too large"}});
+  const std::string rest = R"("nr": 10, "ntheta": 20, "vertex_speed": 1.5, "safety_radius_m": 3,
+    "duration_s": 60, "follower_start": [-17.8, 11.4], "leader": [-5, -15],
+    "leader_path": {"type": "line", "start": [0, 0], "velocity": [1.0, 0.5]}})";
+  check_cases(dir, "s.json", {"abstract", "-o", dir / "plant.json"},
+              {{R"({"Rm": -7, "Rm": 50, )" + rest, "/Rm", "duplicate key"},
+               {R"({"Rm": )" + huge + ", " + rest, "/Rm", "number too large"},
+               {R"({"Rm": 50, )" + rest.substr(0, rest.size() - 1) + R"(, "leader_path": {}})",
+                "/leader_path", "duplicate key"}});
+  CHECK_FALSE(std::filesystem::exists(dir / "plant.json"));
+}
+
 TEST_CASE(".gen errors through the command name file, line and reason") {
   ScratchDir dir("gen");
   check_cases(

@@ -170,6 +170,16 @@ TEST_CASE("malformed automata are rejected with the pointer of the offending val
   require_error("{" + decl + R"(, "transitions": [], "marking": []})", "/marking", "unknown key");
   require_error("{" + decl + R"(, "transitions": [], "a/b~": 1})", "/a~1b~0", "unknown key");
   require_error("{" + decl + R"(, "transitions": [], "states": []})", "/states", "duplicate key");
+  require_error(R"({"events": [{"name": "a", "controllable": true, "controllable": false}], "states": [],
+                   "transitions": []})",
+                "/events/0/controllable", "duplicate key");
+  require_error(R"({"name": "x", "events": [], "states": [], "transitions": [], "name": "y"})", "/name",
+                "duplicate key");
+  // numbers beyond a double, wherever they stand
+  require_error(R"({"events": ["a"], "states": 2, "transitions": [[0, )" + std::string(400, '9') +
+                    R"(, 1]]})",
+                "/transitions/0/1", "number too large");
+  require_error(R"({"events": [], "states": 1e400, "transitions": []})", "/states", "number too large");
   // wrong types
   require_error(R"({"events": [], "states": ["p", 3], "transitions": []})", "/states/1",
                 "expected a string");

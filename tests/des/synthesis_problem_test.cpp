@@ -170,6 +170,14 @@ TEST_CASE("malformed problems are rejected with the pointer of the offending val
         "/options/closed", "duplicate key");
   check(R"({"plant": [)" + m1 + R"(, {"events": [], "states": [], "states": [], "transitions": []}]})",
         "/plant/1/states", "duplicate key");
+  check(R"({"plant": [)" + m1 + R"(], "forbidden": [{"M1": "busy", "M1": "down"}]})", "/forbidden/0/M1",
+        "duplicate key");
+  check(R"({"plant": [)" + m1 + R"(, {"events": [{"name": "x", "name": "y"}], "states": [], "transitions": []}]})",
+        "/plant/1/events/0/name", "duplicate key");
+  check(R"({"plant": [)" + m1 + R"(], "options": {"max_states": )" + std::string(400, '9') + "}}",
+        "/options/max_states", "number too large");
+  check(R"({"plant": [)" + m1 + R"(], "options": {"max_states": 18446744073709551616}})",
+        "/options/max_states", "non-negative integer");
   check("[1]", "", "expected an object");
   check("{\"plant\": [\n  " + m1 + ",\n  ", "line 3, column 3", "unexpected end of input");
 }
