@@ -182,6 +182,16 @@ TEST_CASE("every JSON input refuses duplicate keys and numbers beyond a double")
   CHECK_FALSE(std::filesystem::exists(dir / "plant.json"));
 }
 
+TEST_CASE("a forbidden pattern's component may not share its name with a --plant component") {
+  ScratchDir dir("forbidden");
+  dir.put("m1.json", kNamed);
+  const std::string other = dir.put("other/m1.json", kNamed);
+  const std::string problem = dir.put("p.json", R"({"plant": ["m1.json"], "forbidden": [{"M": "busy"}]})");
+  run_ok({"synth", problem});
+  require_input_error(run_des({"synth", problem, "--plant", other}), problem, "/forbidden/0",
+                      "two plant components are named 'M'");
+}
+
 TEST_CASE(".gen errors through the command name file, line and reason") {
   ScratchDir dir("gen");
   check_cases(

@@ -45,7 +45,6 @@ class JsonValue {
       : value_(&value), file_(&file), pointer_(std::move(pointer)) {}
 
   const nlohmann::json& json() const { return *value_; }
-  const std::string& file() const { return *file_; }
   const std::string& pointer() const { return pointer_; }
 
   /// Throws InputError(file, pointer, reason).
@@ -81,7 +80,6 @@ class JsonObject {
  public:
   explicit JsonObject(JsonValue value) : value_(std::move(value)) {}
 
-  const JsonValue& value() const { return value_; }
   std::size_t size() const { return value_.json().size(); }
   /// Throws "missing required key \"KEY\"" at the object's pointer when `key` is absent.
   JsonValue required(const std::string& key);
