@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Configures and builds into build/ (Release, Ninja, warnings as errors): the targets
-# named as arguments (e.g. scripts/build.sh des), or everything when none is named.
+# named as arguments (e.g. scripts/build.sh des_cli), or everything when none is named.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
