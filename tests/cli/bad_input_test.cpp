@@ -220,7 +220,7 @@ TEST_CASE("a failing command leaves no output file, and an old one intact") {
       {"convert", bad, out + "/c.gen"},
       {"condat", "--plant", good, "--supervisor", bad, "-o", out + "/c.json"},
       {"synth", "--plant", good, "--max-states", "1", "-o", out + "/s.json"},
-      {"synth", "--plant", p1, p2, "--spec", none, "--max-states", "1", "--stats", "-o", out + "/s.json",
+      {"synth", "--plant", p1, "--plant", p2, "--spec", none, "--max-states", "1", "--stats", "-o", out + "/s.json",
        "--dot", out + "/s.dot"}};
   for (const std::vector<std::string>& args : failing) {
     const Run run = run_des(args);
@@ -228,7 +228,7 @@ TEST_CASE("a failing command leaves no output file, and an old one intact") {
     CHECK(run.code != 0);
     CHECK(std::filesystem::is_empty(out));
   }
-  CHECK(run_ok({"synth", "--plant", p1, p2, "--spec", none, "--stats"}).out.find("\"plant_states\":2") !=
+  CHECK(run_ok({"synth", "--plant", p1, "--plant", p2, "--spec", none, "--stats"}).out.find("\"plant_states\":2") !=
         std::string::npos);
   // A write that fails part-way, or a bound that is reached, keeps the previous file.
   const std::string old_text = "previous contents\n";

@@ -48,11 +48,11 @@ TEST_CASE("compose: the synchronous product, by extension or on stdout") {
 TEST_CASE("check controllable: exit 0 when it holds, 1 with a shortest witness when not") {
   ScratchDir dir("controllable");
   const std::string sup = supervisor(dir);
-  Run run = run_ok({"check", "controllable", "--plant", kMachine1, kMachine2, "--supervisor", sup});
+  Run run = run_ok({"check", "controllable", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup});
   CHECK(stdout_json(run) == json{{"property", "controllable"}, {"holds", true}});
   CHECK(run.err.empty());
   // The bare buffer as a supervisor would have to stop MACH1 from finishing (b1).
-  run = run_des({"check", "controllable", "--plant", kMachine1, kMachine2, "--supervisor", kBuffer});
+  run = run_des({"check", "controllable", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", kBuffer});
   INFO(describe(run));
   REQUIRE(run.code == 1);
   const json verdict = stdout_json(run);
@@ -61,9 +61,9 @@ TEST_CASE("check controllable: exit 0 when it holds, 1 with a shortest witness w
   CHECK_THAT(verdict["explanation"].get<std::string>(), Catch::Contains("'b1'"));
   CHECK_THAT(run.err, Catch::StartsWith("des: controllable: does not hold: "));
   // With b1 and b2 declared controllable the buffer may disable them.
-  run_ok({"check", "controllable", "--plant", kMachine1, kMachine2, "--supervisor", kBuffer,
+  run_ok({"check", "controllable", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", kBuffer,
           "--controllable", "a1,b1,m1,a2,b2,m2"});
-  CHECK(run_des({"check", "controllable", "--plant", kMachine1, kMachine2, "--supervisor", kBuffer,
+  CHECK(run_des({"check", "controllable", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", kBuffer,
                  "--max-states", "2"}).code == 3);
 }
 
@@ -175,7 +175,7 @@ TEST_CASE("convert: by extension, with a lossless JSON <-> .gen round trip") {
 TEST_CASE("condat: per supervisor state the controllable events it disables") {
   ScratchDir dir("condat");
   const std::string sup = supervisor(dir);
-  const Run run = run_ok({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup});
+  const Run run = run_ok({"condat", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup});
   const json expected = {{"supervisor", "supcon(MACH1||MACH2, BUF)"},
                          {"disabled",
                           {{"(idle,idle,empty)", {"a2"}},
@@ -185,17 +185,17 @@ TEST_CASE("condat: per supervisor state the controllable events it disables") {
                            {"(idle,working,full)", {"a1"}},
                            {"(idle,down,full)", {"a1"}}}}};
   CHECK(stdout_json(run) == expected);
-  run_ok({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup, "-o", dir / "c.json"});
+  run_ok({"condat", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup, "-o", dir / "c.json"});
   CHECK(read_text(dir / "c.json") == run.out);
   // With a2 uncontrollable the supervisor is not asked to disable it.
   const json only_a1 = stdout_json(run_ok(
-      {"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup, "--controllable", "a1,m1,m2"}));
+      {"condat", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup, "--controllable", "a1,m1,m2"}));
   CHECK(only_a1["disabled"].size() == 3);
   for (const auto& [state, events] : only_a1["disabled"].items()) CHECK(events == json{"a1"});
   // The walk visits one plant state per supervisor state here: 12 pairs.
-  CHECK(run_des({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup, "--max-states",
+  CHECK(run_des({"condat", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup, "--max-states",
                  "12"}).code == 0);
-  const Run limited = run_des({"condat", "--plant", kMachine1, kMachine2, "--supervisor", sup,
+  const Run limited = run_des({"condat", "--plant", kMachine1, "--plant", kMachine2, "--supervisor", sup,
                                "--max-states", "11", "-o", dir / "limited.json"});
   CHECK(limited.code == 3);
   CHECK_THAT(limited.err, Catch::Contains("--max-states 11"));

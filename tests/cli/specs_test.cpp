@@ -36,8 +36,8 @@ std::vector<std::string> components(const std::string& state) {
 
 // The supervisor is controllable for its plant and nonblocking.
 void check_supervisor(const std::string& supervisor, const std::vector<std::string>& plant) {
-  std::vector<std::string> args{"check", "controllable", "--supervisor", supervisor, "--plant"};
-  args.insert(args.end(), plant.begin(), plant.end());
+  std::vector<std::string> args{"check", "controllable", "--supervisor", supervisor};
+  for (const std::string& component : plant) args.insert(args.end(), {"--plant", component});
   run_ok(args);
   run_ok({"check", "nonblocking", supervisor});
 }
@@ -86,8 +86,8 @@ TEST_CASE("spec transfer_line: 28 states and 65 transitions; M1 waits while the 
   check_supervisor(dir / "sup.json", plant);
   CHECK(synth_stats({spec_file("transfer_line/problem.json"), "--minimize"})["states"] == 28);
 
-  std::vector<std::string> args{"condat", "--supervisor", dir / "sup.json", "--plant"};
-  args.insert(args.end(), plant.begin(), plant.end());
+  std::vector<std::string> args{"condat", "--supervisor", dir / "sup.json"};
+  for (const std::string& component : plant) args.insert(args.end(), {"--plant", component});
   const json disabled = stdout_json(run_ok(args))["disabled"];
   const json supervisor = json::parse(read_text(dir / "sup.json"));
   int m1_held = 0;

@@ -34,7 +34,7 @@ json stats(const std::vector<std::string>& args) {
 TEST_CASE("synth: a problem file and the --plant/--spec form give the same supervisor") {
   ScratchDir dir("forms");
   const Run from_problem = run_ok({"synth", kProblem});
-  const Run from_files = run_ok({"synth", "--plant", kMachine1, kMachine2, "--spec", kBuffer});
+  const Run from_files = run_ok({"synth", "--plant", kMachine1 + "," + kMachine2, "--spec", kBuffer});
   CHECK(from_problem.out == from_files.out);
   CHECK(from_problem.err.empty());
   const json supervisor = stdout_json(from_problem);
@@ -52,7 +52,7 @@ TEST_CASE("synth: .gen components, as options and in a problem file") {
   const std::vector<std::pair<std::string, std::string>> copies{
       {kMachine1, "m1.gen"}, {kMachine2, "m2.gen"}, {kBuffer, "buf.gen"}};
   for (const auto& [from, to] : copies) run_ok({"convert", from, dir / to});
-  json s = stats({"--plant", dir / "m1.gen", dir / "m2.gen", "--spec", dir / "buf.gen"});
+  json s = stats({"--plant", dir / "m1.gen", "--plant", dir / "m2.gen", "--spec", dir / "buf.gen"});
   CHECK(s["states"] == 12);
   CHECK(s["transitions"] == 25);
   // Component paths are relative to the problem file.

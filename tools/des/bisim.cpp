@@ -14,6 +14,7 @@ namespace {
 
 struct BisimArgs {
   std::vector<std::string> inputs;
+  std::string format;
   bool json = false;
 };
 
@@ -32,15 +33,16 @@ Subcommand add_bisim(CLI::App& parent) {
       "bisim",
       "Strong bisimulation of two automata (Paige-Tarjan); exit 0 if bisimilar, 1 with a "
       "Hennessy-Milner formula such as <a>(<b>true & [c]marked) if not");
-  app->add_option("inputs", args->inputs, "Two automata (.json or .gen)")
+  app->add_option("inputs", args->inputs, "Two automata (.json or .gen; - for stdin)")
       ->required()
       ->expected(2)
-      ->check(CLI::ExistingFile);
+      ->check(input_file());
+  add_format_option(*app, args->format, Stdio::input);
   app->add_flag("--json", args->json,
                 "One JSON line: bisimilar, formula, witness, explanation, states_a, states_b, "
                 "blocks");
   return {app, [args] {
-            const std::vector<Automaton> inputs = read_automata(args->inputs);
+            const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
             const Automaton& a = inputs[0];
             const Automaton& b = inputs[1];
             const BisimulationVerdict verdict = bisimilar(a, b);

@@ -15,7 +15,7 @@ namespace {
 
 struct CheckArgs {
   std::vector<std::string> plants, inputs, controllable;
-  std::string supervisor;
+  std::string supervisor, format;
   std::size_t max_states = 0;
 };
 
@@ -39,28 +39,34 @@ Subcommand add_check(CLI::App& parent) {
 
   CLI::App* controllable = app->add_subcommand(
       "controllable", "Is L(supervisor) controllable with respect to the composed plant?");
-  controllable->add_option("--plant", args->plants, "Plant components")->required()->check(CLI::ExistingFile);
-  controllable->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(CLI::ExistingFile);
-  controllable->add_option("--controllable", args->controllable,
-                           "Exactly these events are controllable (comma-separated)")
-      ->delimiter(',');
+  add_list_option(*controllable, "--plant", args->plants, "Plant components (comma-separated, repeatable)")
+      ->required()
+      ->check(input_file());
+  controllable->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(input_file());
+  add_list_option(*controllable, "--controllable", args->controllable,
+                  "Exactly these events are controllable (comma-separated, repeatable)");
   add_max_states_option(*controllable, args->max_states, "Stop (exit 3) beyond this many states");
 
   CLI::App* nonblocking = app->add_subcommand("nonblocking", "Can every reachable state reach a marked one?");
-  nonblocking->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(CLI::ExistingFile);
+  nonblocking->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(input_file());
 
   CLI::App* nonconflicting = app->add_subcommand("nonconflicting", "Is the product of the inputs nonblocking?");
-  nonconflicting->add_option("inputs", args->inputs, "Automata")->required()->check(CLI::ExistingFile);
+  nonconflicting->add_option("inputs", args->inputs, "Automata")->required()->check(input_file());
   add_max_states_option(*nonconflicting, args->max_states, "Stop (exit 3) beyond this many states");
 
   CLI::App* equivalent = app->add_subcommand("equivalent", "Equal closed and marked languages?");
-  equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(CLI::ExistingFile);
+  equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(input_file());
+  for (CLI::App* sub : {controllable, nonblocking, nonconflicting, equivalent})
+    add_format_option(*sub, args->format, Stdio::input);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
   return {app, [=] {
             if (controllable->parsed()) {
-              std::vector<Automaton> plants = read_automata(args->plants);
-              const Automaton supervisor = read_automata({args->supervisor}).front();
+              std::vector<std::string> paths = args->plants;
+              paths.push_back(args->supervisor);
+              std::vector<Automaton> plants = read_automata(paths, args->format);
+              const Automaton supervisor = std::move(plants.back());
+              plants.pop_back();
               std::vector<const Automaton*> all = pointers(plants);
               all.push_back(&supervisor);
               Alphabet alphabet = union_alphabet(all);
@@ -70,7 +76,7 @@ Subcommand add_check(CLI::App& parent) {
               options.alphabet = &alphabet;
               return report("controllable", is_controllable(pointers(plants), supervisor, options));
             }
-            const std::vector<Automaton> inputs = read_automata(args->inputs);
+            const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
             if (nonblocking->parsed()) return report("nonblocking", is_nonblocking(inputs.front()));
             if (nonconflicting->parsed())
               return report("nonconflicting", is_nonconflicting(pointers(inputs), args->max_states));

@@ -2,9 +2,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <iostream>
 
-#include "des/automaton_io.h"
 #include "des/error.h"
 
 namespace des::cli {
@@ -27,12 +27,42 @@ int guarded(const Runner& body) {
   }
 }
 
-std::vector<Automaton> read_automata(const std::vector<std::string>& paths) {
+CLI::Validator input_file() {
+  return CLI::Validator(
+      [](std::string& path) { return path == kStdio ? std::string() : CLI::ExistingFile(path); },
+      "FILE or -");
+}
+
+void add_format_option(CLI::App& app, std::string& value, Stdio use) {
+  const std::string input = "Format of standard input - (default: sniffed, { means JSON)";
+  app.add_option("--format", value,
+                 use == Stdio::input ? input
+                                     : input + " and of standard output -o - (default: JSON)")
+      ->check(CLI::IsMember({"json", "gen"}));
+}
+
+AutomatonFileFormat parse_format(const std::string& value) {
+  if (value == "json") return AutomatonFileFormat::json;
+  if (value == "gen") return AutomatonFileFormat::gen;
+  return AutomatonFileFormat::unknown;
+}
+
+CLI::Option* add_list_option(CLI::App& app, const std::string& name,
+                             std::vector<std::string>& values, const std::string& description) {
+  return app.add_option(name, values, description)->delimiter(',')->allow_extra_args(false);
+}
+
+std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
+                                     const std::string& format) {
+  if (std::count(paths.begin(), paths.end(), kStdio) > 1)
+    throw InputError(kStdinName, "", "standard input (-) can be only one of the inputs");
   std::vector<Automaton> automata;
   automata.reserve(paths.size());
   for (const std::string& path : paths) {
-    automata.push_back(read_automaton_file(path));
-    warn_if_no_initial_state(automata.back(), path);
+    const bool from_stdin = path == kStdio;
+    automata.push_back(from_stdin ? read_automaton(std::cin, kStdinName, parse_format(format))
+                                  : read_automaton_file(path));
+    warn_if_no_initial_state(automata.back(), from_stdin ? kStdinName : path);
   }
   return automata;
 }
@@ -50,9 +80,13 @@ std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
 }
 
 void write_result(const std::string& path, const Automaton& automaton,
-                  const JsonWriteOptions& options) {
-  if (path == "-") {
-    write_automaton_json(std::cout, automaton, options);
+                  const JsonWriteOptions& options, const std::string& format) {
+  if (path == kStdio) {
+    write_automaton(std::cout,
+                    automaton, parse_format(format) == AutomatonFileFormat::gen
+                                   ? AutomatonFileFormat::gen
+                                   : AutomatonFileFormat::json,
+                    options);
     std::cout.flush();
   } else {
     write_automaton_file(path, automaton, options);

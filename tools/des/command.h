@@ -12,6 +12,7 @@
 
 #include "des/automaton.h"
 #include "des/atomic_write.h"
+#include "des/automaton_io.h"
 #include "des/automaton_json.h"
 #include "des/synchronous_product.h"
 
@@ -50,15 +51,40 @@ Subcommand add_verify(CLI::App& parent);
 /// Runs `body`, turning library exceptions into a message on stderr and an exit code.
 int guarded(const Runner& body);
 
-/// Reads each path by extension, warning on stderr about automata without initial state.
-std::vector<Automaton> read_automata(const std::vector<std::string>& paths);
+/// The path that stands for standard input (as an input) or standard output (as an
+/// output), and the name messages give standard input.
+inline const std::string kStdio = "-";
+inline const std::string kStdinName = "<stdin>";
+
+/// An input path option's check: an existing file, or "-".
+CLI::Validator input_file();
+
+/// Where a subcommand accepts "-": for its inputs only, or also for its automaton output.
+enum class Stdio { input, input_and_output };
+/// --format json|gen: the format of "-", standard input (sniffed when not given) and, with
+/// Stdio::input_and_output, standard output (JSON when not given).
+void add_format_option(CLI::App& app, std::string& value, Stdio use);
+/// The format --format names; unknown when it is empty.
+AutomatonFileFormat parse_format(const std::string& value);
+
+/// A list option: one comma-separated value per occurrence, repeatable (--keep a,b
+/// --keep c), so that it never takes the positionals that follow it.
+CLI::Option* add_list_option(CLI::App& app, const std::string& name,
+                             std::vector<std::string>& values, const std::string& description);
+
+/// Reads each path by extension, "-" from standard input in format `format` (--format;
+/// sniffed when empty), warning on stderr about automata without initial state. Throws
+/// InputError when "-" is given more than once, as standard input can be read only once.
+std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
+                                     const std::string& format = {});
 /// The warning of read_automata, for automata read otherwise; `where` names the source.
 void warn_if_no_initial_state(const Automaton& automaton, const std::string& where);
 std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
 
-/// Writes to `path` by extension (atomically), or JSON to stdout when `path` is "-".
+/// Writes to `path` by extension (atomically), or to stdout when `path` is "-": JSON, or
+/// .gen when `format` (--format) is "gen".
 void write_result(const std::string& path, const Automaton& automaton,
-                  const JsonWriteOptions& options = {});
+                  const JsonWriteOptions& options = {}, const std::string& format = {});
 
 /// --max-states N (0 = no bound), refusing negative numbers, which would wrap around.
 void add_max_states_option(CLI::App& app, std::size_t& value, const std::string& description);

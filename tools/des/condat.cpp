@@ -12,7 +12,7 @@ namespace des::cli {
 namespace {
 struct CondatArgs {
   std::vector<std::string> plants, controllable;
-  std::string supervisor, output = "-";
+  std::string supervisor, output = "-", format;
   std::size_t max_states = 0;
 };
 }  // namespace
@@ -21,17 +21,22 @@ Subcommand add_condat(CLI::App& parent) {
   auto args = std::make_shared<CondatArgs>();
   CLI::App* app = parent.add_subcommand(
       "condat", "Control data: per supervisor state, the controllable events it disables");
-  app->add_option("--plant", args->plants, "Plant components")->required()->check(CLI::ExistingFile);
-  app->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(CLI::ExistingFile);
-  app->add_option("--controllable", args->controllable,
-                  "Exactly these events are controllable (comma-separated)")
-      ->delimiter(',');
+  add_list_option(*app, "--plant", args->plants, "Plant components (comma-separated, repeatable)")
+      ->required()
+      ->check(input_file());
+  app->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(input_file());
+  add_list_option(*app, "--controllable", args->controllable,
+                  "Exactly these events are controllable (comma-separated, repeatable)");
   app->add_option("-o,--output", args->output, "JSON result (- for stdout)")->capture_default_str();
   add_max_states_option(*app, args->max_states,
                         "Stop (exit 3) beyond this many supervisor x plant state pairs");
+  add_format_option(*app, args->format, Stdio::input);
   return {app, [args] {
-            std::vector<Automaton> plants = read_automata(args->plants);
-            Automaton supervisor = read_automata({args->supervisor}).front();
+            std::vector<std::string> paths = args->plants;
+            paths.push_back(args->supervisor);
+            std::vector<Automaton> plants = read_automata(paths, args->format);
+            Automaton supervisor = std::move(plants.back());
+            plants.pop_back();
             std::vector<const Automaton*> all = pointers(plants);
             all.push_back(&supervisor);
             Alphabet alphabet = union_alphabet(all);

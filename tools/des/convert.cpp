@@ -8,7 +8,7 @@ namespace des::cli {
 
 namespace {
 struct ConvertArgs {
-  std::string input, output;
+  std::string input, output, format;
   bool compact = false;
 };
 }  // namespace
@@ -16,13 +16,15 @@ struct ConvertArgs {
 Subcommand add_convert(CLI::App& parent) {
   auto args = std::make_shared<ConvertArgs>();
   CLI::App* app = parent.add_subcommand("convert", "Convert IN to OUT by extension (.json, .gen, .dot)");
-  app->add_option("input", args->input, "Input (.json or .gen)")->required()->check(CLI::ExistingFile);
-  app->add_option("output", args->output, "Output (.json, .gen, .dot)")->required();
+  app->add_option("input", args->input, "Input (.json or .gen; - for stdin)")->required()->check(input_file());
+  app->add_option("output", args->output, "Output (.json, .gen, .dot; - for stdout)")->required();
+  add_format_option(*app, args->format, Stdio::input_and_output);
   app->add_flag("--compact", args->compact, "JSON: integer state ids instead of names");
   return {app, [args] {
             JsonWriteOptions options;
             options.state_names = !args->compact;
-            write_result(args->output, read_automata({args->input}).front(), options);
+            write_result(args->output, read_automata({args->input}, args->format).front(), options,
+                         args->format);
             return kSuccess;
           }};
 }

@@ -11,7 +11,7 @@ namespace des::cli {
 
 namespace {
 struct InfoArgs {
-  std::string input;
+  std::string input, format;
   bool json = false;
 };
 }  // namespace
@@ -19,10 +19,11 @@ struct InfoArgs {
 Subcommand add_info(CLI::App& parent) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* app = parent.add_subcommand("info", "States, transitions, marked states, events, determinism, components");
-  app->add_option("input", args->input, "Automaton (.json or .gen)")->required()->check(CLI::ExistingFile);
+  app->add_option("input", args->input, "Automaton (.json or .gen; - for stdin)")->required()->check(input_file());
+  add_format_option(*app, args->format, Stdio::input);
   app->add_flag("--json", args->json, "One JSON object on stdout");
   return {app, [args] {
-            const Automaton a = read_automata({args->input}).front();
+            const Automaton a = read_automata({args->input}, args->format).front();
             std::size_t controllable = 0, accessible = 0;
             for (const Event& e : a.alphabet()) controllable += e.controllable();
             for (std::uint8_t r : accessible_states(a)) accessible += r;

@@ -20,7 +20,7 @@ namespace {
 struct SynthArgs {
   std::string problem;
   std::vector<std::string> plants, specs, controllable;
-  std::string output, dot, names = "auto";
+  std::string output, dot, names = "auto", format;
   bool stats = false, closed = false, minimize = false;
   std::size_t max_states = 0;
 };
@@ -85,10 +85,13 @@ int run_synth(const SynthArgs& args) {
     minimize_result |= problem.minimize;
     if (max_states == 0) max_states = problem.max_states;
   }
-  for (Automaton& a : read_automata(args.plants)) plants.push_back(std::move(a));
-  for (Automaton& a : read_automata(args.specs)) specs.push_back(std::move(a));
+  std::vector<std::string> paths = args.plants;
+  paths.insert(paths.end(), args.specs.begin(), args.specs.end());
+  std::vector<Automaton> components = read_automata(paths, args.format);
+  for (std::size_t i = 0; i < components.size(); ++i)
+    (i < args.plants.size() ? plants : specs).push_back(std::move(components[i]));
   if (plants.empty())
-    throw InputError("des synth", "", "no plant: give --plant FILE... or a problem file");
+    throw InputError("des synth", "", "no plant: give --plant FILE,... or a problem file");
   if (!args.controllable.empty()) controllable = args.controllable;
 
   const std::vector<const Automaton*> plant_ptrs = pointers(plants), spec_ptrs = pointers(specs);
@@ -140,7 +143,7 @@ int run_synth(const SynthArgs& args) {
     stats["synthesis_ms"] = clock.elapsed_ms();
   }
 
-  if (!args.output.empty()) write_result(args.output, supervisor);
+  if (!args.output.empty()) write_result(args.output, supervisor, {}, args.format);
   if (disabled) {
     DotOptions dot;
     dot.disabled = &disabled->disabled;
@@ -152,7 +155,7 @@ int run_synth(const SynthArgs& args) {
     std::cout << stats.dump() << '\n';
   }
   else if (args.output.empty())
-    write_result("-", supervisor);
+    write_result(kStdio, supervisor, {}, args.format);
   return kSuccess;
 }
 
@@ -163,20 +166,24 @@ Subcommand add_synth(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "synth", "Supremal controllable and nonblocking supervisor (Wonham & Ramadge)");
   app->add_option("problem", args->problem, "Synthesis problem file (.json)")->check(CLI::ExistingFile);
-  app->add_option("--plant", args->plants, "Plant components (.json or .gen), composed")
-      ->check(CLI::ExistingFile);
-  app->add_option("--spec", args->specs, "Specification components (.json or .gen), composed")
-      ->check(CLI::ExistingFile);
-  app->add_option("--controllable", args->controllable,
-                  "Exactly these events are controllable (comma-separated)")
-      ->delimiter(',');
-  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot)");
+  add_list_option(*app, "--plant", args->plants,
+                  "Plant components (.json or .gen; - for stdin), composed; comma-separated, "
+                  "repeatable")
+      ->check(input_file());
+  add_list_option(*app, "--spec", args->specs,
+                  "Specification components (.json or .gen; - for stdin), composed; "
+                  "comma-separated, repeatable")
+      ->check(input_file());
+  add_list_option(*app, "--controllable", args->controllable,
+                  "Exactly these events are controllable (comma-separated, repeatable)");
+  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot; - for stdout)");
   app->add_option("--dot", args->dot, "Also write the supervisor as Graphviz DOT, with disabled events");
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");
   app->add_flag("--minimize", args->minimize, "Write the minimal automaton of the supervisor");
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many product states");
   add_naming_option(*app, args->names);
+  add_format_option(*app, args->format, Stdio::input_and_output);
   return {app, [args] { return run_synth(*args); }};
 }
 
