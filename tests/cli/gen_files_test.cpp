@@ -1,3 +1,5 @@
+#include <tuple>
+
 #include "cli/run_des.h"
 
 using namespace des::cli_test;
@@ -134,20 +136,30 @@ TEST_CASE("gen: nondeterministic files are minimized and projected through the s
   CHECK(projected["marked"].size() == 2);  // {2,3} reaches 4 silently, and 4 itself
 }
 
-TEST_CASE("gen: the libFAUDES sample files, if present, pass info and a convert round trip") {
-  const std::filesystem::path samples = DES_SOURCE_DIR "/../shared/formats/gen-samples";
-  if (!std::filesystem::is_directory(samples)) {
-    WARN("sample folder " << samples << " is absent; skipped");
-    return;
+TEST_CASE("gen: the fixture files pass info and a convert round trip") {
+  const std::string data = DES_SOURCE_DIR "/tests/data/gen/";
+  // (file, states, transitions, marked, events, controllable events, deterministic)
+  const std::vector<std::tuple<std::string, int, int, int, int, int, bool>> expected{
+      {"arm.gen", 4, 7, 1, 6, 3, true},
+      {"legacy_valve.gen", 2, 3, 1, 3, 2, true},
+      {"lift_plant.gen", 36, 198, 4, 9, 3, true},
+      {"lift_spec.gen", 18, 108, 2, 10, 0, true},
+      {"press.gen", 3, 3, 1, 3, 2, true},
+      {"ring.gen", 7, 9, 2, 2, 1, true},
+      {"short_form.gen", 9, 11, 2, 4, 0, false},
+      {"tank.gen", 2, 2, 1, 2, 0, true}};
+  CHECK(directory_entries(data).size() == expected.size());
+  ScratchDir dir("fixture_files");
+  for (const auto& [name, states, transitions, marked, events, controllable, deterministic] :
+       expected) {
+    INFO(name);
+    const json found = info(data + name);
+    CHECK(found["states"] == states);
+    CHECK(found["transitions"] == transitions);
+    CHECK(found["marked"] == marked);
+    CHECK(found["events"] == events);
+    CHECK(found["controllable_events"] == controllable);
+    CHECK(found["deterministic"] == deterministic);
+    check_round_trip(dir, data + name);
   }
-  ScratchDir dir("samples");
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(samples)) {
-    if (entry.path().extension() != ".gen") continue;
-    INFO(entry.path());
-    ++files;
-    CHECK(info(entry.path().string())["states"].get<int>() > 0);
-    check_round_trip(dir, entry.path().string());
-  }
-  CHECK(files > 0);
 }

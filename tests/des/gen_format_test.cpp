@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <random>
@@ -477,66 +478,103 @@ TEST_CASE("gen: random automata survive write_gen then read_gen") {
   }
 }
 
-TEST_CASE("gen: libFAUDES sample files") {
-  const std::filesystem::path dir = DES_SOURCE_DIR "/../shared/formats/gen-samples";
-  if (!std::filesystem::is_directory(dir)) {
-    WARN("sample folder " << dir << " is absent; skipped");
-    return;
-  }
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".gen") continue;
-    INFO(entry.path());
-    ++files;
-    const Automaton a = read_gen_file(entry.path().string());
+TEST_CASE("gen: the fixture files in the layouts libFAUDES writes") {
+  const std::filesystem::path dir = DES_SOURCE_DIR "/tests/data/gen";
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".gen") names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"arm.gen", "legacy_valve.gen", "lift_plant.gen",
+                                          "lift_spec.gen", "press.gen", "ring.gen",
+                                          "short_form.gen", "tank.gen"});
+  for (const std::string& name : names) {
+    INFO(name);
+    const Automaton a = read_gen_file((dir / name).string());
     CHECK(a.num_states() > 0);
     require_same(a, read(write(a)));
   }
-  CHECK(files > 0);
 
-  const auto sample = [&](const char* name) { return read_gen_file((dir / name).string()); };
+  const auto fixture = [&](const char* name) { return read_gen_file((dir / name).string()); };
   const auto count_control = [](const Automaton& a, Control c) {
     return std::count_if(a.alphabet().begin(), a.alphabet().end(),
                          [c](const Event& e) { return e.control == c; });
   };
-  if (std::filesystem::exists(dir / "syn_eleplant.gen")) {
-    // Counts from the statistics comment libFAUDES wrote into the file.
-    const Automaton a = sample("syn_eleplant.gen");
-    CHECK(a.num_states() == 135);
-    CHECK(a.num_transitions() == 1842);
-    CHECK(a.alphabet().size() == 22);
-    CHECK(a.initial_states().size() == 1);
-    CHECK(a.num_marked() == 6);
-    CHECK(count_control(a, Control::controllable) == 10);
-    CHECK(a.is_deterministic());
+  SECTION("quoted names, the name as a string after the tag, tabs and CRLF") {
+    const Automaton a = fixture("press.gen");
+    CHECK(a.name() == "hydraulic press");
+    CHECK(a.state_names() == std::vector<std::string>{"up", "down", "stuck"});
+    CHECK(a.num_transitions() == 3);
+    CHECK(a.alphabet()[event(a, "lower")].control == Control::controllable);
+    CHECK(a.alphabet()[event(a, "raise")].control == Control::controllable);
+    CHECK(a.alphabet()[event(a, "jam")].control == Control::unspecified);
+    CHECK(a.successor(state(a, "down"), event(a, "jam")) == state(a, "stuck"));
+    CHECK(a.is_marked(state(a, "up")));
+    const Automaton tank = fixture("tank.gen");
+    CHECK(tank.name() == "tank");
+    CHECK(tank.num_states() == 2);
+    CHECK(tank.num_transitions() == 2);
+    CHECK(count_control(tank, Control::unspecified) == 2);
   }
-  if (std::filesystem::exists(dir / "syn_elespec.gen")) {
-    const Automaton a = sample("syn_elespec.gen");
-    CHECK(a.num_states() == 66);
-    CHECK(a.num_transitions() == 368);
-    CHECK(a.alphabet().size() == 24);
-    CHECK(a.initial_states().size() == 1);
+  SECTION("the legacy <cGenerator> with <EventAttributes><Controllable>") {
+    const Automaton a = fixture("legacy_valve.gen");
+    CHECK(a.name() == "valve");
+    CHECK(a.alphabet()[event(a, "open")].control == Control::controllable);
+    CHECK(a.alphabet()[event(a, "close")].control == Control::controllable);
+    CHECK(a.alphabet()[event(a, "leak")].control == Control::uncontrollable);
+    CHECK(a.successor(state(a, "flowing"), event(a, "leak")) == state(a, "flowing"));
+  }
+  SECTION("name= attribute, bare names, +C+ and +o+, name#index out of order") {
+    const Automaton a = fixture("arm.gen");
+    CHECK(a.name() == "robot arm");
+    // Numbered by index: rest#2, hold#3, reach#5, carry#8.
+    CHECK(a.state_names() == std::vector<std::string>{"rest", "hold", "reach", "carry"});
+    CHECK(a.num_transitions() == 7);
+    CHECK(count_control(a, Control::controllable) == 3);
+    CHECK(a.alphabet()[event(a, "grab")].control == Control::unspecified);
+    CHECK_FALSE(a.alphabet()[event(a, "slip")].observable);
+    CHECK_FALSE(a.alphabet()[event(a, "sense")].observable);
+    CHECK(a.alphabet()[event(a, "drop")].observable);
+    CHECK(a.successor(state(a, "carry"), event(a, "drop")) == state(a, "rest"));
+  }
+  SECTION("short tags, implicit states and events, numeric states, nondeterminism") {
+    const Automaton a = fixture("short_form.gen");
+    CHECK(a.state_names() ==
+          std::vector<std::string>{"1", "3", "4", "5", "6", "7", "10", "12", "50"});
+    CHECK(a.num_transitions() == 11);
+    CHECK(a.alphabet().size() == 4);
+    CHECK(a.initial_states() == std::vector<StateId>{state(a, "1")});
     CHECK(a.num_marked() == 2);
-    CHECK(count_control(a, Control::unspecified) == 24);
+    CHECK(a.is_marked(state(a, "4")));
+    CHECK(a.is_marked(state(a, "7")));
+    CHECK_FALSE(a.is_deterministic());
   }
-  if (std::filesystem::exists(dir / "cverysimple.gen")) {
-    const Automaton a = sample("cverysimple.gen");
-    CHECK(a.alphabet()[event(a, "alpha")].control == Control::controllable);
-    CHECK(a.alphabet()[event(a, "beta")].control == Control::uncontrollable);
+  SECTION("comments inside sections, +c+, a named state referred to by its index") {
+    const Automaton a = fixture("ring.gen");
+    CHECK(a.num_states() == 7);
+    CHECK(a.num_transitions() == 9);
+    CHECK(a.alphabet()[event(a, "c")].control == Control::controllable);
+    CHECK(a.alphabet()[event(a, "u")].control == Control::uncontrollable);
+    CHECK(a.successor(state(a, "p5"), event(a, "c")) == state(a, "p6"));
+    CHECK(a.num_marked() == 2);
   }
-  if (std::filesystem::exists(dir / "syn_2_ctrlpfx.gen")) {
-    const Automaton a = sample("syn_2_ctrlpfx.gen");
-    CHECK(a.successor(state(a, "s14"), event(a, "uc")) == state(a, "s15"));
+  SECTION("machine-written files: statistics comments, <Consecutive>, numeric relations") {
+    // Counts from the statistics comment at the top of each file.
+    const Automaton plant = fixture("lift_plant.gen");
+    CHECK(plant.num_states() == 36);
+    CHECK(plant.num_transitions() == 198);
+    CHECK(plant.alphabet().size() == 9);
+    CHECK(plant.initial_states() == std::vector<StateId>{state(plant, "7")});
+    CHECK(plant.num_marked() == 4);
+    CHECK(count_control(plant, Control::controllable) == 3);
+    CHECK(plant.is_deterministic());
+    const Automaton spec = fixture("lift_spec.gen");
+    CHECK(spec.num_states() == 18);
+    CHECK(spec.num_transitions() == 108);
+    CHECK(spec.alphabet().size() == 10);
+    CHECK(spec.num_marked() == 2);
+    CHECK(count_control(spec, Control::unspecified) == 10);
+    CHECK_FALSE(plant.alphabet().contains("l_door"));
   }
-  if (std::filesystem::exists(dir / "syn_5_plantb.gen")) {
-    const Automaton a = sample("syn_5_plantb.gen");
-    CHECK(a.name() == "Plant B");
-    CHECK(a.state_names() == std::vector<std::string>{"s0", "s2", "s5", "s4", "s8"});
-    CHECK_FALSE(a.alphabet()[event(a, "e52")].observable);
-    CHECK(a.alphabet()[event(a, "e51")].control == Control::controllable);
-  }
-  if (std::filesystem::exists(dir / "noblo_gae.gen"))
-    CHECK_FALSE(sample("noblo_gae.gen").is_deterministic());
 }
 
 TEST_CASE("gen: reading a large numeric file", "[.][perf]") {
