@@ -1,7 +1,7 @@
 #pragma once
-// Runs the built des command (DES_COMMAND) as a child process with posix_spawn and
-// captures its exit code, standard output and standard error; plus scratch directories
-// and the small file helpers the command tests share.
+// Runs the built des command (DES_COMMAND), or a shell pipeline of it, as a child process
+// with posix_spawn and captures its exit code, standard output and standard error; plus
+// scratch directories and the small file helpers the command tests share.
 
 #include <catch2/catch.hpp>
 
@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -33,9 +34,10 @@ struct Run {
   std::string out, err;
 };
 
-/// Runs `des ARGS...` with stdin from /dev/null. Standard output is captured, or goes to
-/// `stdout_file` when that is given (to test what des does when it cannot write there).
-inline Run run_des(const std::vector<std::string>& args, const std::string& stdout_file = {}) {
+/// Runs `program` with `words` as its argv and stdin from /dev/null. Standard output is
+/// captured, or goes to `stdout_file` when that is given.
+inline Run run_program(const char* program, std::vector<std::string> words,
+                       const std::string& stdout_file = {}) {
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe failed");
@@ -47,20 +49,18 @@ inline Run run_des(const std::vector<std::string>& args, const std::string& stdo
   else
     posix_spawn_file_actions_addopen(&actions, 1, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  std::vector<std::string> words{"des"};
-  words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, DES_COMMAND, &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawn(&pid, program, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out[1]);
   ::close(err[1]);
   if (spawned != 0) {
     ::close(out[0]);
     ::close(err[0]);
-    throw std::runtime_error(std::string("cannot run ") + DES_COMMAND);
+    throw std::runtime_error(std::string("cannot run ") + program);
   }
   // Both pipes are drained together so that a child filling one of them never stalls.
   Run run;
@@ -90,6 +90,27 @@ inline Run run_des(const std::vector<std::string>& args, const std::string& stdo
     if (errno != EINTR) throw std::runtime_error("waitpid failed");
   run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return run;
+}
+
+/// Runs `des ARGS...` with stdin from /dev/null. Standard output is captured, or goes to
+/// `stdout_file` when that is given (to test what des does when it cannot write there).
+inline Run run_des(const std::vector<std::string>& args, const std::string& stdout_file = {}) {
+  std::vector<std::string> words{"des"};
+  words.insert(words.end(), args.begin(), args.end());
+  return run_program(DES_COMMAND, std::move(words), stdout_file);
+}
+
+/// `word` quoted for /bin/sh.
+inline std::string shell_quote(const std::string& word) {
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+/// Runs `script` with /bin/sh -c, where $DES is the des command: a pipeline such as
+/// "$DES compose a b -o - | $DES minimize -". Its stdin is /dev/null.
+inline Run run_shell(const std::string& script) {
+  return run_program("/bin/sh", {"sh", "-c", "DES=" + shell_quote(DES_COMMAND) + "; " + script});
 }
 
 /// What Catch prints when a check on a run fails.
