@@ -103,6 +103,38 @@ TEST_CASE("unknown extensions and unreadable formats are input errors") {
   }
 }
 
+TEST_CASE("streams are read in the format named or sniffed from the content") {
+  const Automaton m = machine();
+  std::ostringstream json, gen;
+  write_automaton(json, m, AutomatonFileFormat::json);
+  write_automaton(gen, m, AutomatonFileFormat::gen);
+  CHECK_THAT(gen.str(), Catch::StartsWith("<Generator"));
+  CHECK(sniff_automaton_format(json.str()) == AutomatonFileFormat::json);
+  CHECK(sniff_automaton_format(gen.str()) == AutomatonFileFormat::gen);
+  CHECK(sniff_automaton_format("\xEF\xBB\xBF \r\n\t{") == AutomatonFileFormat::json);
+  CHECK(sniff_automaton_format("") == AutomatonFileFormat::gen);
+  CHECK(sniff_automaton_format("% {\n<Generator>") == AutomatonFileFormat::gen);
+  for (const std::string& text : {json.str(), gen.str(), "\n\n  " + json.str()}) {
+    std::istringstream in(text);
+    require_equal(read_automaton(in, "<stdin>"), m);
+  }
+  std::istringstream named(gen.str());
+  require_equal(read_automaton(named, "<stdin>", AutomatonFileFormat::gen), m);
+  // Sniffing reads the whole stream first; the places of errors stay those of the text.
+  std::istringstream bad("\n\n<Generator>\n<TransRel>\n1 a\n</TransRel>\n</Generator>\n");
+  try {
+    read_automaton(bad, "<stdin>");
+    FAIL("no InputError");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "<stdin>");
+    CHECK(e.place() == "line 5");
+  }
+  std::istringstream as_json(gen.str());
+  CHECK_THROWS_AS(read_automaton(as_json, "<stdin>", AutomatonFileFormat::json), InputError);
+  std::istringstream dot("digraph {}");
+  CHECK_THROWS_AS(read_automaton(dot, "<stdin>", AutomatonFileFormat::dot), InputError);
+}
+
 TEST_CASE("a failed write leaves no file and no temporary behind") {
   ScratchDir dir("atomic");
   // A directory that does not exist.
