@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string_view>
@@ -642,10 +643,11 @@ std::optional<std::string> json_quoted(const std::string& s) {
 }
 
 // A large private buffer in front of the stream: the per-transition path is a few
-// memcpy/to_chars calls and no stream operations.
+// memcpy/to_chars calls and no stream operations. It is left uninitialised, so that a
+// small automaton touches only the pages it writes, not all 256 of them.
 class Output {
  public:
-  explicit Output(std::ostream& out) : out_(out), buffer_(kSize) {}
+  explicit Output(std::ostream& out) : out_(out), buffer_(new char[kSize]) {}
 
   void text(std::string_view s) {
     if (s.size() > kSize - used_) flush();
@@ -653,18 +655,18 @@ class Output {
       out_.write(s.data(), static_cast<std::streamsize>(s.size()));
       return;
     }
-    std::memcpy(buffer_.data() + used_, s.data(), s.size());
+    std::memcpy(buffer_.get() + used_, s.data(), s.size());
     used_ += s.size();
   }
 
   void number(std::uint64_t value) {
     if (kSize - used_ < 20) flush();
-    auto result = std::to_chars(buffer_.data() + used_, buffer_.data() + kSize, value);
-    used_ = static_cast<std::size_t>(result.ptr - buffer_.data());
+    auto result = std::to_chars(buffer_.get() + used_, buffer_.get() + kSize, value);
+    used_ = static_cast<std::size_t>(result.ptr - buffer_.get());
   }
 
   void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(used_));
+    out_.write(buffer_.get(), static_cast<std::streamsize>(used_));
     used_ = 0;
   }
 
@@ -672,14 +674,14 @@ class Output {
   /// keeps those before `end`.
   char* room(std::size_t size) {
     if (kSize - used_ < size) flush();
-    return buffer_.data() + used_;
+    return buffer_.get() + used_;
   }
-  void commit(const char* end) { used_ = static_cast<std::size_t>(end - buffer_.data()); }
+  void commit(const char* end) { used_ = static_cast<std::size_t>(end - buffer_.get()); }
 
  private:
   static constexpr std::size_t kSize = std::size_t{1} << 20;
   std::ostream& out_;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
 };
 
