@@ -13,12 +13,22 @@ option(DES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DES_BUILD_TESTS "Build the test suite" ON)
 option(DES_BUILD_TOOLS "Build the des command" ON)
 option(DES_BUILD_BENCH "Build the benchmark generators" ON)
+option(DES_FUZZ "Build the fuzz harnesses for libFuzzer (clang; docs/fuzzing.md)" OFF)
 
 add_library(des_warnings INTERFACE)
 target_compile_options(des_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${DES_WERROR}>:-Werror>)
 if(DES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DES_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DES_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation everywhere; only the harnesses link libFuzzer's driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -40,6 +50,9 @@ if(DES_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2.13 REQUIRED)
   add_subdirectory(tests)
+endif()
+if(DES_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The CMake package that user projects consume with find_package(des).

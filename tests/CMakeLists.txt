@@ -36,3 +36,8 @@ endif()
 # White-box tests of private parts of libdes: the product explorer, background paging.
 target_include_directories(des_product_explorer_test PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 target_include_directories(des_fault_ahead_test PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
+
+# Without DES_FUZZ, the fuzz harnesses replay their seeds and past findings as tests.
+if(NOT DES_FUZZ)
+  add_subdirectory(fuzz)
+endif()
