@@ -3,7 +3,7 @@
 # what is missing, so a second run costs nothing).
 set -euo pipefail
 packages=(g++ cmake ninja-build libeigen3-dev libboost-graph-dev nlohmann-json3-dev catch2
-          libcli11-dev python3 python3-matplotlib graphviz time)
+          libcli11-dev python3 python3-matplotlib graphviz time clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
