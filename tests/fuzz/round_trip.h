@@ -46,9 +46,8 @@ inline void require_json_round_trip(const Automaton& a) {
     const std::string check = names ? "JSON round trip" : "compact JSON round trip";
     std::ostringstream out;
     write_automaton_json(out, a, JsonWriteOptions{names});
-    const Automaton again = read_back(check, out.str(), [](std::istream& in) {
-      return read_automaton_json(in, "again.json");
-    });
+    const Automaton again = read_back(
+        check, out.str(), [](std::istream& in) { return read_automaton_json(in, "again.json"); });
     require_same(check, a, again, names);
   }
 }
@@ -57,8 +56,8 @@ inline void require_json_round_trip(const Automaton& a) {
 inline void require_gen_round_trip(const Automaton& a) {
   std::ostringstream out;
   write_gen(out, a);
-  const Automaton again =
-      read_back(".gen round trip", out.str(), [](std::istream& in) { return read_gen(in, "again.gen"); });
+  const Automaton again = read_back(".gen round trip", out.str(),
+                                    [](std::istream& in) { return read_gen(in, "again.gen"); });
   require_same(".gen round trip", a, again, true);
 }
 

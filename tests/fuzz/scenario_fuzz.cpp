@@ -1,6 +1,6 @@
-// Fuzz harness for read_scenario: an input either reads or fails with InputError; what
-// reads must be sane (partition, tables, ranges) and read the same again from its JSON
-// re-serialised, there being no scenario writer. O(input size + regions) per input.
+// Fuzz harness for parse_json + read_scenario: an input reads or fails with InputError;
+// what reads must be sane (partition, tables, ranges) and read the same from its JSON
+// re-serialised (there is no scenario writer). O(input size + regions) per input.
 
 #include <cmath>
 #include <cstddef>
@@ -12,6 +12,7 @@
 
 #include "abstraction/scenario.h"
 #include "des/error.h"
+#include "des/json_input.h"
 #include "round_trip.h"
 
 namespace {
@@ -102,20 +103,16 @@ std::optional<Scenario> read(const json& root, const std::string& file) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   json root;
   try {
-    root = json::parse(data, data + size);
-  } catch (const json::parse_error&) {
-    return 0;
-  } catch (const json::out_of_range& error) {
-    // Known finding, pending the validating JSON layer: json::parse lets a number beyond
-    // the range of double escape as out_of_range 406. Only that one is let through.
-    if (std::string(error.what()).find(".406]") == std::string::npos) throw;
+    root = des::parse_json(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+  } catch (const des::InputError&) {
     return 0;
   }
   if (too_many_regions(root)) return 0;
   const std::optional<Scenario> scenario = read(root, "fuzz.json");
   if (!scenario) return 0;
   require_sane(*scenario);
-  const std::optional<Scenario> again = read(json::parse(root.dump()), "again.json");
+  const std::optional<Scenario> again =
+      read(des::parse_json(root.dump(), "again.json"), "again.json");
   if (!again) fail("scenario read again", "its re-serialised JSON is rejected");
   require_same(*scenario, *again);
   return 0;

@@ -11,8 +11,6 @@
 #include <fstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "des/error.h"
 #include "des/synthesis_problem.h"
 #include "round_trip.h"
@@ -56,11 +54,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const des::InputError&) {
     return 0;
   } catch (const des::ModelError&) {
-    return 0;
-  } catch (const nlohmann::json::out_of_range& error) {
-    // Known finding, pending the validating JSON layer: json::parse lets a number beyond
-    // the range of double escape as out_of_range 406. Only that one is let through.
-    if (std::string(error.what()).find(".406]") == std::string::npos) throw;
     return 0;
   }
   for (const auto* group : {&problem.plants, &problem.specs})
