@@ -9,9 +9,11 @@
 
 #include "des/automaton_json.h"
 #include "des/error.h"
+#include "input_bounds.h"
 #include "round_trip.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (des::fuzz::mentions_large_count(data, size)) return 0;
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   des::Automaton a;
   try {

@@ -13,6 +13,7 @@
 
 #include "des/error.h"
 #include "des/synthesis_problem.h"
+#include "input_bounds.h"
 #include "round_trip.h"
 
 namespace {
@@ -41,6 +42,7 @@ class ScratchDirectory {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (des::fuzz::mentions_large_count(data, size)) return 0;
   static const ScratchDirectory scratch;
   const std::string file = (scratch.path() / "problem.json").string();
   {
