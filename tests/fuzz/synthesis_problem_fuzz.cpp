@@ -19,11 +19,16 @@
 namespace {
 
 // One directory per process, so that parallel runs do not share the file, and relative
-// component names find nothing but the problem file itself.
+// component names find nothing but the problem file itself. In memory where the system
+// has such a folder: with a file on disk per input, the fuzzer mostly waits for the disk.
 class ScratchDirectory {
  public:
   ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "des-fuzz-XXXXXX").string();
+    std::error_code ec;
+    const std::filesystem::path base = std::filesystem::is_directory("/dev/shm", ec)
+                                           ? std::filesystem::path("/dev/shm")
+                                           : std::filesystem::temp_directory_path();
+    std::string pattern = (base / "des-fuzz-XXXXXX").string();
     if (!mkdtemp(pattern.data())) des::fuzz::fail("setup", "cannot create a scratch directory");
     path_ = pattern;
   }
