@@ -44,3 +44,8 @@ foreach(target des_product_explorer_test des_fault_ahead_test des_id_index_test
                des_atomic_write_test des_platform_tuning_test)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 endforeach()
+
+# Without DES_FUZZ, the fuzz harnesses replay their seeds and past findings as tests.
+if(NOT DES_FUZZ)
+  add_subdirectory(fuzz)
+endif()

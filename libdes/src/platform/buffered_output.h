@@ -9,7 +9,7 @@
 #include <cstring>
 #include <ostream>
 #include <string_view>
-#include <vector>
+#include <memory>
 
 #include "platform/file_buffer.h"
 
@@ -23,7 +23,8 @@ class BufferedOutput {
 
   explicit BufferedOutput(std::ostream& out)
       : out_(out), file_(dynamic_cast<FileBuffer*>(out.rdbuf())) {
-    if (!file_) buffer_.resize(kMaxRoom);
+    // Left uninitialised, so that a small output touches only the pages it writes.
+    if (!file_) buffer_.reset(new char[kMaxRoom]);
   }
   BufferedOutput(const BufferedOutput&) = delete;
   BufferedOutput& operator=(const BufferedOutput&) = delete;
@@ -50,26 +51,26 @@ class BufferedOutput {
   char* room(std::size_t size) {
     if (file_) return file_->room(size);
     if (kMaxRoom - used_ < size) flush();
-    return buffer_.data() + used_;
+    return buffer_.get() + used_;
   }
   void commit(const char* end) {
     if (file_)
       file_->commit(end);
     else
-      used_ = static_cast<std::size_t>(end - buffer_.data());
+      used_ = static_cast<std::size_t>(end - buffer_.get());
   }
 
   /// Hands everything written so far to the stream (for the file buffer, it is there).
   void flush() {
     if (file_ || used_ == 0) return;
-    out_.write(buffer_.data(), static_cast<std::streamsize>(used_));
+    out_.write(buffer_.get(), static_cast<std::streamsize>(used_));
     used_ = 0;
   }
 
  private:
   std::ostream& out_;
   FileBuffer* file_;
-  std::vector<char> buffer_;  // when the stream is not a file buffer
+  std::unique_ptr<char[]> buffer_;  // when the stream is not a file buffer
   std::size_t used_ = 0;
 };
 
