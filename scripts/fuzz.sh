@@ -6,6 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 build=build-fuzz
+scripts/install-deps.sh fuzz
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DDES_WERROR=ON -DDES_FUZZ=ON -DDES_BUILD_TESTS=OFF -DDES_BUILD_TOOLS=OFF \
       -DDES_BUILD_BENCH=OFF >/dev/null

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project builds, tests and plots with (as root; only
-# what is missing, so a second run costs nothing).
+# what is missing, so a second run costs nothing). With the argument "fuzz", also the
+# clang toolchain of the libFuzzer harnesses (docs/fuzzing.md), which the build and the
+# demo do not need.
 set -euo pipefail
 packages=(g++ cmake ninja-build libeigen3-dev libboost-graph-dev nlohmann-json3-dev catch2
-          libcli11-dev python3 python3-matplotlib graphviz time clang libclang-rt-dev)
+          libcli11-dev python3 python3-matplotlib graphviz time)
+[ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -186,17 +186,20 @@ Abstraction build_abstraction(const PolarPartition& partition, const Certificati
   const FormationEvents events(n);
 
   // The event ids are known without the names, so for large partitions a second thread
-  // names the events (one per region) while the first numbers and writes the states.
-  des::Alphabet alphabet;
+  // names the events (one per region) and copies them for the specification while the
+  // first numbers and writes the states.
+  des::Alphabet alphabet, spec_alphabet;
   std::optional<des::RowBuilder> rows;
   des::parallel_for(2, n >= kRegionsForThread ? 2 : 1, [&](unsigned, std::size_t task) {
-    if (task == 0)
+    if (task == 0) {
       rows.emplace(plant_rows(partition, certification, result, events, options.state_names));
-    else
+    } else {
       alphabet = events.alphabet(partition);
+      spec_alphabet = alphabet;
+    }
   });
   result.plant = std::move(*rows).build(std::move(alphabet));
-  result.spec = formation_spec(partition, result, result.plant.alphabet());
+  result.spec = formation_spec(partition, result, std::move(spec_alphabet));
   return result;
 }
 

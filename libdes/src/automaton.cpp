@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "des/error.h"
+#include "platform/large_array.h"
 
 namespace des {
 
@@ -165,9 +166,9 @@ RowBuilder::RowBuilder(std::string name, std::size_t num_events, StateId num_sta
     : name_(std::move(name)),
       num_states_(num_states),
       num_events_(static_cast<EventId>(num_events)),
-      offsets_(static_cast<std::size_t>(num_states) + 1, 0),
-      marked_(num_states, 0) {
-  transitions_.reserve(expected_transitions);
+      offsets_(large_vector<std::uint64_t>(static_cast<std::size_t>(num_states) + 1, 0)),
+      marked_(large_vector<std::uint8_t>(num_states, 0)) {
+  reserve_large(transitions_, expected_transitions);
 }
 
 void RowBuilder::start_row(StateId source, EventId event, StateId target) {

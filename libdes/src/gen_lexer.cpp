@@ -1,5 +1,5 @@
 // The lexer of libFAUDES .gen files (gen_lexer.h): tags, attributes, strings with XML
-// entities, bare words, numbers and options, following shared/formats/libfaudes-gen.md.
+// entities, bare words, numbers and options, following docs/formats.md.
 // One pass over the text, O(text size).
 
 #include "gen_lexer.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The token stream of libFAUDES .gen files (shared/formats/libfaudes-gen.md): begin, end
+// The token stream of libFAUDES .gen files (docs/formats.md): begin, end
 // and empty tags with their attributes, quoted strings, bare words, integers and +options+,
 // read from a text held in memory. One pass, O(text size); tokens view the text.
 

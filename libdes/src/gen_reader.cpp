@@ -1,5 +1,5 @@
 // read_gen: the parser of libFAUDES .gen generators in their native, legacy <cGenerator>
-// and XML layouts (shared/formats/libfaudes-gen.md), over the tokens of gen_lexer.h.
+// and XML layouts (docs/formats.md), over the tokens of gen_lexer.h.
 // One pass, O(file size) expected (hash lookups), plus the builder's sort.
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 
 #include "des/error.h"
 #include "des/gen_format.h"
+#include "des/id_index.h"
 #include "gen_lexer.h"
 
 namespace des {
@@ -22,52 +23,6 @@ using gen::is_digit;
 using gen::Kind;
 using gen::Lexer;
 using gen::Token;
-
-// Open addressing from state names to provisional ids. The names stay in the parser's
-// vector; a slot holds the hash and the id, so that a lookup is one probe run and one
-// string comparison instead of a walk through scattered hash-map nodes.
-class NameIndex {
- public:
-  StateId find(std::string_view name, const std::vector<std::string>& names) const {
-    if (slots_.empty()) return kNoState;
-    const std::size_t hash = std::hash<std::string_view>{}(name);
-    const auto tag = static_cast<std::uint32_t>(hash);
-    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
-      const Slot& slot = slots_[i];
-      if (slot.id == kNoState) return kNoState;
-      if (slot.tag == tag && names[slot.id] == name) return slot.id;
-    }
-  }
-  /// `name` must be absent.
-  void insert(std::string_view name, StateId id, const std::vector<std::string>& names) {
-    if (2 * (size_ + 1) > slots_.size()) grow(names);
-    place(std::hash<std::string_view>{}(name), id);
-    ++size_;
-  }
-  std::size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-
- private:
-  struct Slot {
-    std::uint32_t tag;
-    StateId id;  // kNoState marks an empty slot
-  };
-  void place(std::size_t hash, StateId id) {
-    std::size_t i = hash & mask_;
-    while (slots_[i].id != kNoState) i = (i + 1) & mask_;
-    slots_[i] = {static_cast<std::uint32_t>(hash), id};
-  }
-  void grow(const std::vector<std::string>& names) {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(std::max<std::size_t>(64, 2 * old.size()), Slot{0, kNoState});
-    mask_ = slots_.size() - 1;
-    for (const Slot& slot : old)
-      if (slot.id != kNoState) place(std::hash<std::string_view>{}(names[slot.id]), slot.id);
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0;
-  std::size_t size_ = 0;
-};
 
 // Indices beyond this cannot come from libFAUDES (32-bit Idx) and keep next_index_ safe.
 constexpr std::uint64_t kMaxIndex = std::uint64_t(1) << 62;
@@ -131,7 +86,12 @@ class GenParser {
   std::vector<std::uint64_t> index_;
   std::vector<std::string> state_name_;  // empty for anonymous states
   std::vector<std::uint32_t> state_line_;
-  NameIndex by_name_;
+  // State names to provisional ids; the names stay in state_name_.
+  detail::IdIndex by_name_;
+  StateId find_name(std::string_view name) const {
+    return by_name_.find(std::hash<std::string_view>{}(name),
+                         [&](StateId id) { return state_name_[id] == name; });
+  }
   std::vector<StateId> dense_;  // index -> state for indices up to a few times n
   std::unordered_map<std::uint64_t, StateId> sparse_;
   std::uint64_t next_index_ = 1;  // libFAUDES gives a new name the highest index + 1
@@ -586,7 +546,7 @@ EventId GenParser::event_ref(std::string_view name, std::uint32_t line) {
 StateId GenParser::declare_state(std::string_view name, std::uint64_t index,
                                  std::uint32_t line) {
   if (!name.empty()) {
-    if (by_name_.find(name, state_name_) != kNoState)
+    if (find_name(name) != kNoState)
       fail(line, "state '" + std::string(name) + "' declared twice");
   }
   if (find_index(index) != kNoState)
@@ -603,7 +563,9 @@ StateId GenParser::add_state(std::string_view name, std::uint64_t index, std::ui
   index_.push_back(index);
   state_line_.push_back(line);
   state_name_.emplace_back(name);
-  if (!name.empty()) by_name_.insert(name, id, state_name_);
+  if (!name.empty())
+    by_name_.insert(std::hash<std::string_view>{}(name), id,
+                    [&](StateId other) { return state_name_[other] == name; });
   if (index < dense_.size()) {
     dense_[index] = id;
   } else if (index <= 4 * static_cast<std::uint64_t>(index_.size()) + 4096) {
@@ -633,7 +595,7 @@ StateId GenParser::state_ref(const Token& t) {
     if (states_declared_) fail(t.line, "unknown state " + std::string(t.text));
     return add_state({}, t.value, t.line);
   }
-  const StateId found = by_name_.find(t.text, state_name_);
+  const StateId found = find_name(t.text);
   if (found != kNoState) return found;
   if (states_declared_) fail(t.line, "unknown state '" + std::string(t.text) + "'");
   if (t.text.empty()) fail(t.line, "empty state name");
@@ -651,10 +613,10 @@ Automaton GenParser::build() {
   for (std::size_t r = 0; r < n; ++r) rank[order[r]] = static_cast<StateId>(r);
 
   // Anonymous states are named by their index, which must not be another state's name.
-  if (!by_name_.empty() && by_name_.size() < n) {
+  if (by_name_.size() > 0 && by_name_.size() < n) {
     for (std::size_t s = 0; s < n; ++s) {
       if (!state_name_[s].empty()) continue;
-      const StateId named = by_name_.find(std::to_string(index_[s]), state_name_);
+      const StateId named = find_name(std::to_string(index_[s]));
       if (named != kNoState)
         fail(state_line_[named], "state name '" + state_name_[named] +
                                      "' is also the index of an anonymous state");

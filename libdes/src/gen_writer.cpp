@@ -1,5 +1,5 @@
 // write_gen: automata as libFAUDES .gen generators in the native token format
-// (shared/formats/libfaudes-gen.md), names bare or quoted as read_gen reads them back.
+// (docs/formats.md), names bare or quoted as read_gen reads them back.
 // O(n + m), written through one buffer.
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 
 #include "des/error.h"
 #include "des/gen_format.h"
+#include "platform/buffered_output.h"
 #include "gen_lexer.h"
 
 namespace des {
@@ -61,26 +62,6 @@ bool canonical_index(const std::string& name, std::uint64_t& value) {
   return true;
 }
 
-// Collects output in large chunks: one ostream call per 64 KiB rather than per token.
-class Sink {
- public:
-  explicit Sink(std::ostream& out) : out_(out) { buffer_.reserve(kChunk + 256); }
-  Sink& operator<<(std::string_view text) {
-    buffer_ += text;
-    if (buffer_.size() >= kChunk) flush();
-    return *this;
-  }
-  void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    buffer_.clear();
-  }
-
- private:
-  static constexpr std::size_t kChunk = 1 << 16;
-  std::ostream& out_;
-  std::string buffer_;
-};
-
 }  // namespace
 
 void write_gen(std::ostream& out, const Automaton& automaton) {
@@ -125,41 +106,41 @@ void write_gen(std::ostream& out, const Automaton& automaton) {
     }
   }
 
-  Sink sink(out);
+  platform::BufferedOutput sink(out);
+  const auto put = [&sink](const auto&... pieces) { (sink.text(pieces), ...); };
   std::string header = "<Generator";
   if (!automaton.name().empty()) {
     header += " name=\"";
     append_escaped(header, automaton.name());
     header += '"';
   }
-  sink << header << ">\n\n<Alphabet>\n";
+  put(header, ">\n\n<Alphabet>\n");
   for (EventId e = 0; e < alphabet.size(); ++e) {
-    sink << event_label[e];
+    put(event_label[e]);
     const Event& event = alphabet[e];
     std::string flags;
     if (event.control == Control::controllable) flags += 'C';
     else if (event.control == Control::uncontrollable) flags += 'c';
     if (!event.observable) flags += 'o';
-    if (!flags.empty()) sink << " +" << flags << "+";
-    sink << "\n";
+    if (!flags.empty()) put(" +", flags, "+");
+    put("\n");
   }
-  sink << "</Alphabet>\n\n<States>\n";
+  put("</Alphabet>\n\n<States>\n");
   if (numeric && consecutive) {
-    if (n > 0) sink << "<Consecutive> 1 " << state_label[n - 1] << " </Consecutive>\n";
+    if (n > 0) put("<Consecutive> 1 ", state_label[n - 1], " </Consecutive>\n");
   } else {
-    for (StateId s = 0; s < n; ++s) sink << state_label[s] << "\n";
+    for (StateId s = 0; s < n; ++s) put(state_label[s], "\n");
   }
-  sink << "</States>\n\n<TransRel>\n";
+  put("</States>\n\n<TransRel>\n");
   for (StateId s = 0; s < n; ++s)
     for (const Transition& t : automaton.transitions_from(s))
-      sink << state_label[s] << " " << event_label[t.event] << " " << state_label[t.target]
-           << "\n";
-  sink << "</TransRel>\n\n<InitStates>\n";
-  for (StateId s : automaton.initial_states()) sink << state_label[s] << "\n";
-  sink << "</InitStates>\n\n<MarkedStates>\n";
+      put(state_label[s], " ", event_label[t.event], " ", state_label[t.target], "\n");
+  put("</TransRel>\n\n<InitStates>\n");
+  for (StateId s : automaton.initial_states()) put(state_label[s], "\n");
+  put("</InitStates>\n\n<MarkedStates>\n");
   for (StateId s = 0; s < n; ++s)
-    if (automaton.is_marked(s)) sink << state_label[s] << "\n";
-  sink << "</MarkedStates>\n\n</Generator>\n";
+    if (automaton.is_marked(s)) put(state_label[s], "\n");
+  put("</MarkedStates>\n\n</Generator>\n");
   sink.flush();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // libFAUDES generator files (.gen): the native token format of libFAUDES 2.x, its
 // legacy <cGenerator> wrapper and its XML variant, as summarised in
-// shared/formats/libfaudes-gen.md. Reading and writing are linear in the file size.
+// docs/formats.md. Reading and writing are linear in the file size.
 
 #include <iosfwd>
 #include <string>
