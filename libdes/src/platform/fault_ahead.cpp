@@ -18,8 +18,9 @@ namespace {
 constexpr std::uintptr_t kPage = 4096;
 // Chunks end on huge-page boundaries, so that each fault can take a whole huge page.
 constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;
-// Far enough ahead that the filling thread never catches up at the rates seen (hundreds
-// of MB/s filled, about 1 GB/s populated), near enough to cost little memory.
+// Far enough ahead that the filling thread never catches up, since populating runs faster
+// than filling (docs/benchmarks.md, where a 10 M-state run spends its time), near enough
+// to cost little memory.
 constexpr std::size_t kWindow = std::size_t{32} << 20;
 constexpr std::size_t kSmallest = std::size_t{8} << 20;
 constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
