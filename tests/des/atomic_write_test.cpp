@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.h"
 #include "des/atomic_write.h"
 #include "des/error.h"
 #include "platform/platform.h"
@@ -26,24 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 using platform::SystemCall;
 
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("des_atomic_write_test_" + std::to_string(::getpid()) + "_" + tag)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path)) names.push_back(entry.path().filename());
-    return names;
-  }
+// A fresh directory per test case, removed afterwards.
+struct ScratchDir : test::ScratchDir {
+  explicit ScratchDir(const std::string& tag) : test::ScratchDir("des_atomic_write_test", tag) {}
 };
 
 // An injection never outlives its test case.

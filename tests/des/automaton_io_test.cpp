@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "scratch_dir.h"
 #include "des/automaton.h"
 #include "des/atomic_write.h"
 #include "des/automaton_io.h"
@@ -24,24 +25,8 @@ namespace {
 using des::test::require_equal;
 
 // A fresh directory per test case, removed afterwards.
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("des_io_test_" + std::to_string(::getpid()) + "_" + tag)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> out;
-    for (const auto& entry : fs::directory_iterator(path)) out.push_back(entry.path().filename().string());
-    return out;
-  }
+struct ScratchDir : test::ScratchDir {
+  explicit ScratchDir(const std::string& tag) : test::ScratchDir("des_io_test", tag) {}
 };
 
 std::string contents(const std::string& path) {

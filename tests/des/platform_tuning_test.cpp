@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.h"
 #include "des/atomic_write.h"
 #include "des/automaton.h"
 #include "des/automaton_io.h"
@@ -56,19 +57,9 @@ class Tuning {
   std::optional<std::string> old_;
 };
 
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("des_platform_tuning_test_" + std::to_string(::getpid()) + "_" + tag)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
+// A fresh directory per test case, removed afterwards.
+struct ScratchDir : test::ScratchDir {
+  explicit ScratchDir(const std::string& tag) : test::ScratchDir("des_platform_tuning_test", tag) {}
 };
 
 std::string contents(const std::string& path) {
