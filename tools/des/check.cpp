@@ -39,12 +39,7 @@ Subcommand add_check(CLI::App& parent) {
 
   CLI::App* controllable = app->add_subcommand(
       "controllable", "Is L(supervisor) controllable with respect to the composed plant?");
-  add_list_option(*controllable, "--plant", args->plants, "Plant components (comma-separated, repeatable)")
-      ->required()
-      ->check(input_file());
-  controllable->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(input_file());
-  add_list_option(*controllable, "--controllable", args->controllable,
-                  "Exactly these events are controllable (comma-separated, repeatable)");
+  add_supervision_options(*controllable, args->plants, args->supervisor, args->controllable);
   add_max_states_option(*controllable, args->max_states, "Stop (exit 3) beyond this many states");
 
   CLI::App* nonblocking = app->add_subcommand("nonblocking", "Can every reachable state reach a marked one?");

@@ -94,6 +94,16 @@ CLI::Option* add_list_option(CLI::App& app, const std::string& name,
   return app.add_option(name, values, description)->delimiter(',')->allow_extra_args(false);
 }
 
+void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
+                             std::string& supervisor, std::vector<std::string>& controllable) {
+  add_list_option(app, "--plant", plants, "Plant components (comma-separated, repeatable)")
+      ->required()
+      ->check(input_file());
+  app.add_option("--supervisor", supervisor, "Supervisor")->required()->check(input_file());
+  add_list_option(app, "--controllable", controllable,
+                  "Exactly these events are controllable (comma-separated, repeatable)");
+}
+
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
                                      const std::string& format) {
   if (std::count(paths.begin(), paths.end(), kStdio) > 1)

@@ -75,6 +75,11 @@ AutomatonFileFormat parse_format(const std::string& value);
 CLI::Option* add_list_option(CLI::App& app, const std::string& name,
                              std::vector<std::string>& values, const std::string& description);
 
+/// The options of a supervisor checked against a composed plant (check controllable,
+/// condat): --plant FILE,... (required), --supervisor FILE (required), --controllable.
+void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
+                             std::string& supervisor, std::vector<std::string>& controllable);
+
 /// Reads each path by extension, "-" from standard input in format `format` (--format;
 /// sniffed when empty), warning on stderr about automata without initial state. Throws
 /// InputError when "-" is given more than once, as standard input can be read only once.

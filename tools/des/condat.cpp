@@ -21,12 +21,7 @@ Subcommand add_condat(CLI::App& parent) {
   auto args = std::make_shared<CondatArgs>();
   CLI::App* app = parent.add_subcommand(
       "condat", "Control data: per supervisor state, the controllable events it disables");
-  add_list_option(*app, "--plant", args->plants, "Plant components (comma-separated, repeatable)")
-      ->required()
-      ->check(input_file());
-  app->add_option("--supervisor", args->supervisor, "Supervisor")->required()->check(input_file());
-  add_list_option(*app, "--controllable", args->controllable,
-                  "Exactly these events are controllable (comma-separated, repeatable)");
+  add_supervision_options(*app, args->plants, args->supervisor, args->controllable);
   app->add_option("-o,--output", args->output, "JSON result (- for stdout)")->capture_default_str();
   add_max_states_option(*app, args->max_states,
                         "Stop (exit 3) beyond this many supervisor x plant state pairs");
