@@ -16,6 +16,8 @@
 // per tuple and no probing. Main memory is far, so the slots of successors are
 // prefetched several states ahead of their lookup, and the pages of the growing arrays
 // are faulted in ahead of their filling by a second thread.
+// The table is not des::detail::IdIndex: for these keys it was measured faster end to
+// end (docs/benchmarks.md, one id index).
 
 #include <algorithm>
 #include <cstddef>

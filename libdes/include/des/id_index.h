@@ -2,6 +2,7 @@
 // The one hash index of libdes from keys to 32-bit ids (event names, subsets of states,
 // pairs of states): linear probing over a power-of-two table kept at most half full
 // (Knuth, TAOCP 6.4). O(1) expected per find and insert, O(size) per doubling.
+// The product explorer alone keeps a tuple table of its own, measured faster for tuples.
 
 #include <cstddef>
 #include <cstdint>
