@@ -272,6 +272,9 @@ ReductionResult reduce_supervisor(const std::vector<const Automaton*>& plants,
     const StateId r = root_of_cell[c];
     for (const Transition& t : data.next[r]) rows.add(c, t.event, cell_id[cells.find(t.target)]);
     if (data.marking[r] & kMarkedHere) rows.set_marked(c);
+    std::vector<EventId>& disabled = result.disabled.emplace_back();
+    for (EventId e = 0; e < supervisor.alphabet().size(); ++e)
+      if (data.disabled[r * data.words + e / 64] >> (e % 64) & 1u) disabled.push_back(e);
   }
   if (num_cells > 0) rows.add_initial(0);
   Alphabet alphabet = supervisor.alphabet();

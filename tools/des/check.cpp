@@ -1,10 +1,11 @@
-// des check: controllable, nonblocking, nonconflicting, equivalent. Prints one JSON
+// des check: controllable, nonblocking, nonconflicting, equivalent, control-equivalent. Prints one JSON
 // line (holds, witness, explanation) and exits 0 when the property holds, 1 otherwise.
 
 #include <iostream>
 #include <memory>
 
 #include "command.h"
+#include "des/control_equivalence.h"
 #include "des/controllability.h"
 #include "des/language.h"
 #include "des/nonblocking.h"
@@ -15,7 +16,7 @@ namespace {
 
 struct CheckArgs {
   std::vector<std::string> plants, inputs, controllable;
-  std::string supervisor, format;
+  std::string supervisor, reduced, format;
   std::size_t max_states = 0;
 };
 
@@ -51,7 +52,23 @@ Subcommand add_check(CLI::App& parent) {
 
   CLI::App* equivalent = app->add_subcommand("equivalent", "Equal closed and marked languages?");
   equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(input_file());
-  for (CLI::App* sub : {controllable, nonblocking, nonconflicting, equivalent})
+  CLI::App* control_equivalent_app = app->add_subcommand(
+      "control-equivalent",
+      "Does the reduced supervisor give the composed plant the closed and marked behaviour "
+      "the supervisor gives it?");
+  add_list_option(*control_equivalent_app, "--plant", args->plants,
+                  "Plant components (comma-separated, repeatable)")
+      ->required()
+      ->check(input_file());
+  control_equivalent_app->add_option("--supervisor", args->supervisor, "Supervisor")
+      ->required()
+      ->check(input_file());
+  control_equivalent_app->add_option("--reduced", args->reduced, "Reduced supervisor")
+      ->required()
+      ->check(input_file());
+  add_max_states_option(*control_equivalent_app, args->max_states,
+                        "Stop (exit 3) beyond this many states of either closed loop");
+  for (CLI::App* sub : {controllable, nonblocking, nonconflicting, equivalent, control_equivalent_app})
     add_format_option(*sub, args->format, Stdio::input);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
@@ -70,6 +87,20 @@ Subcommand add_check(CLI::App& parent) {
               options.max_states = args->max_states;
               options.alphabet = &alphabet;
               return report("controllable", is_controllable(pointers(plants), supervisor, options));
+            }
+            if (control_equivalent_app->parsed()) {
+              std::vector<std::string> paths = args->plants;
+              paths.push_back(args->supervisor);
+              paths.push_back(args->reduced);
+              std::vector<Automaton> plants = read_automata(paths, args->format);
+              const Automaton reduced = std::move(plants.back());
+              plants.pop_back();
+              const Automaton supervisor = std::move(plants.back());
+              plants.pop_back();
+              require_plant_events(plants, supervisor, args->supervisor);
+              require_plant_events(plants, reduced, args->reduced);
+              return report("control-equivalent",
+                            control_equivalent(pointers(plants), supervisor, reduced, args->max_states));
             }
             const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
             if (nonblocking->parsed()) return report("nonblocking", is_nonblocking(inputs.front()));

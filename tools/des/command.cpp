@@ -104,6 +104,17 @@ void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
                   "Exactly these events are controllable (comma-separated, repeatable)");
 }
 
+void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
+                          const std::string& path) {
+  for (const Event& e : automaton.alphabet()) {
+    bool found = false;
+    for (const Automaton& p : plants) found = found || p.alphabet().contains(e.name);
+    if (!found)
+      throw InputError(path == kStdio ? kStdinName : path, "",
+                       "event '" + e.name + "' is in no plant component's alphabet");
+  }
+}
+
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
                                      const std::string& format) {
   if (std::count(paths.begin(), paths.end(), kStdio) > 1)

@@ -48,6 +48,7 @@ Subcommand add_run(CLI::App& parent);
 Subcommand add_bisim(CLI::App& parent);
 Subcommand add_verify(CLI::App& parent);
 Subcommand add_plot(CLI::App& parent);
+Subcommand add_reduce(CLI::App& parent);
 
 /// Runs `body`; no exception escapes. Each becomes one line on stderr and an exit code:
 /// "des: error: ..." and kInputError, or "des: stopped: ..." and kResourceLimit for
@@ -79,6 +80,11 @@ CLI::Option* add_list_option(CLI::App& app, const std::string& name,
 /// condat): --plant FILE,... (required), --supervisor FILE (required), --controllable.
 void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
                              std::string& supervisor, std::vector<std::string>& controllable);
+
+/// Throws InputError naming `path` ("-": standard input) when `automaton` has an event
+/// that no plant component has: a supervisor of those plants cannot.
+void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
+                          const std::string& path);
 
 /// Reads each path by extension, "-" from standard input in format `format` (--format;
 /// sniffed when empty), warning on stderr about automata without initial state. Throws

@@ -11,6 +11,7 @@
 #include "des/error.h"
 #include "des/minimize.h"
 #include "des/supcon.h"
+#include "des/supervisor_reduction.h"
 #include "des/synthesis_problem.h"
 
 namespace des::cli {
@@ -21,7 +22,7 @@ struct SynthArgs {
   std::string problem;
   std::vector<std::string> plants, specs, controllable;
   std::string output, dot, names = "auto", format;
-  bool stats = false, closed = false, minimize = false;
+  bool stats = false, closed = false, minimize = false, reduce = false;
   std::size_t max_states = 0;
 };
 
@@ -84,6 +85,14 @@ int run_synth(const SynthArgs& args) {
     supervisor = minimize(supervisor);
     supervisor.set_name(std::move(name));
   }
+  std::optional<ReductionResult> reduced;
+  if (args.reduce) {
+    ReductionOptions reduction;
+    reduction.max_states = max_states;
+    reduction.alphabet = &alphabet;
+    reduced = reduce_supervisor(plant_ptrs, supervisor, reduction);
+    std::swap(supervisor, reduced->supervisor);  // the original stays for --stats
+  }
   if (supervisor.num_states() == 0)
     std::cerr << "des: warning: the supervisor is empty: no controllable, nonblocking behaviour "
                  "satisfies the specification\n";
@@ -91,7 +100,16 @@ int run_synth(const SynthArgs& args) {
   // Everything that can fail is done before the first output, so that a failing command
   // writes nothing.
   std::optional<ControlData> disabled;
-  if (!args.dot.empty()) {
+  if (!args.dot.empty() && reduced) {
+    // A reduced supervisor executes strings the plant cannot, which condat refuses; the
+    // reduction knows what each of its states disables.
+    disabled.emplace();
+    for (const std::vector<EventId>& events : reduced->disabled) {
+      std::vector<EventId>& kept = disabled->disabled.emplace_back();
+      for (EventId e : events)
+        if (supervisor.alphabet()[e].controllable()) kept.push_back(e);
+    }
+  } else if (!args.dot.empty()) {
     // Plant events the inputs declare controllable are what condat may report disabled.
     std::vector<Automaton> controlled_plants(plants);
     for (Automaton& p : controlled_plants)
@@ -111,6 +129,7 @@ int run_synth(const SynthArgs& args) {
              {"transitions", supervisor.num_transitions()},
              {"marked", supervisor.num_marked()},
              {"rounds", result.stats.rounds}};
+    if (reduced) stats["unreduced_states"] = reduced->supervisor.num_states();
     stats["synthesis_ms"] = clock.elapsed_ms();
   }
 
@@ -152,6 +171,8 @@ Subcommand add_synth(CLI::App& parent) {
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");
   app->add_flag("--minimize", args->minimize, "Write the minimal automaton of the supervisor");
+  app->add_flag("--reduce", args->reduce,
+                "Write a control-equivalent reduced supervisor (see des reduce); after --minimize");
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many product states");
   add_naming_option(*app, args->names);
   add_format_option(*app, args->format, Stdio::input_and_output);

@@ -29,6 +29,10 @@ struct ReductionStats {
 
 struct ReductionResult {
   Automaton supervisor;
+  /// disabled[r]: sorted ids of the events (controllable ones, for a controllable
+  /// supervisor) that state r disables, i.e. condat's control data of the result, which
+  /// condat itself cannot compute once R executes strings the plant cannot.
+  std::vector<std::vector<EventId>> disabled;
   ReductionStats stats;
 };
 

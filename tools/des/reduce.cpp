@@ -1,0 +1,73 @@
+// des reduce: a control-equivalent supervisor with fewer states (Su & Wonham 2004).
+
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "des/supervisor_reduction.h"
+
+namespace des::cli {
+
+namespace {
+
+struct ReduceArgs {
+  std::vector<std::string> plants, controllable;
+  std::string supervisor, output, format;
+  bool stats = false;
+  std::size_t max_states = 0;
+};
+
+int run_reduce(const ReduceArgs& args) {
+  const Stopwatch clock;
+  std::vector<std::string> paths = args.plants;
+  paths.push_back(args.supervisor);
+  std::vector<Automaton> plants = read_automata(paths, args.format);
+  const Automaton supervisor = std::move(plants.back());
+  plants.pop_back();
+  require_plant_events(plants, supervisor, args.supervisor);
+  std::vector<const Automaton*> all = pointers(plants);
+  all.push_back(&supervisor);
+  Alphabet alphabet = union_alphabet(all);
+  if (!args.controllable.empty()) set_controllable(alphabet, args.controllable);
+
+  ReductionOptions options;
+  options.max_states = args.max_states;
+  options.alphabet = &alphabet;
+  const ReductionResult result = reduce_supervisor(pointers(plants), supervisor, options);
+  const double reduction_ms = clock.elapsed_ms();
+  if (!args.output.empty()) write_result(args.output, result.supervisor, {}, args.format);
+  if (args.stats) {
+    const nlohmann::json stats = {{"supervisor_states", result.stats.supervisor_states},
+                                  {"live_states", result.stats.live_states},
+                                  {"product_states", result.stats.product_states},
+                                  {"states", result.supervisor.num_states()},
+                                  {"transitions", result.supervisor.num_transitions()},
+                                  {"marked", result.supervisor.num_marked()},
+                                  {"merge_tests", result.stats.merge_tests},
+                                  {"merges", result.stats.merges},
+                                  {"reduction_ms", reduction_ms},
+                                  {"time_ms", clock.elapsed_ms()},
+                                  {"peak_rss_mib", peak_rss_mib()}};
+    std::cout << stats.dump() << '\n';
+  } else if (args.output.empty()) {
+    write_result(kStdio, result.supervisor, {}, args.format);
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+Subcommand add_reduce(CLI::App& parent) {
+  auto args = std::make_shared<ReduceArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "reduce", "Control-equivalent supervisor with fewer states (Su & Wonham supervisor reduction)");
+  add_supervision_options(*app, args->plants, args->supervisor, args->controllable);
+  app->add_option("-o,--output", args->output,
+                  "Reduced supervisor file (.json, .gen or .dot; - for stdout)");
+  app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
+  add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many plant x supervisor states");
+  add_format_option(*app, args->format, Stdio::input_and_output);
+  return {app, [args] { return run_reduce(*args); }};
+}
+
+}  // namespace des::cli
