@@ -23,18 +23,19 @@ namespace {
 // mark or unmark some marked plant state wrongly.
 constexpr std::uint8_t kMarkedHere = 1, kUnmarkedHere = 2;
 
+// Indexed by live state: the supervisor states that plant x supervisor reaches.
 struct ReductionData {
   StateId num_states = 0;
-  std::size_t words = 1;              // per event bitset
-  std::vector<std::uint64_t> enabled;   // words per state
-  std::vector<std::uint64_t> disabled;  // words per state
-  std::vector<std::uint8_t> marking;
-  std::vector<std::vector<Transition>> next;  // live transitions, by event, live targets
+  std::size_t words = 1;                      // per event bitset
+  std::vector<std::uint64_t> enabled;         // E, words per state
+  std::vector<std::uint64_t> disabled;        // D, words per state
+  std::vector<std::uint8_t> marking;          // kMarkedHere | kUnmarkedHere
+  std::vector<std::vector<Transition>> next;  // by event, to live states
   std::size_t product_states = 0;
 };
 
-ReductionData reduction_data(const std::vector<const Automaton*>& plants, const Automaton& supervisor,
-                         const ReductionOptions& options) {
+ReductionData reduction_data(const std::vector<const Automaton*>& plants,
+                             const Automaton& supervisor, const ReductionOptions& options) {
   std::vector<const Automaton*> components(plants);
   components.push_back(&supervisor);
   for (const Automaton* c : components) require_deterministic(*c, "supervisor reduction");

@@ -1,7 +1,7 @@
 #pragma once
 // Supervisor reduction: a control-equivalent supervisor with fewer states, as the quotient
 // of a control congruence (Su & Wonham, "Supervisor reduction for discrete-event systems",
-// DEDS 14, 2004). O(n^3 |Sigma| / 64) worst case here (O(n^4) for the paper's), see below.
+// DEDS 14, 2004). O(n^3 |Sigma| log n) worst case here (O(n^4) for the paper's), see below.
 
 #include <cstddef>
 #include <vector>
@@ -50,9 +50,11 @@ struct ReductionResult {
 /// from the initial state over the product), each with every later one still leading
 /// its cell. A minimal result is NP-hard to find; this one is a local minimum: no two of
 /// its states can be merged. Each try is a union-find transaction that closes the merge
-/// under successors and is undone when it meets an inconsistent pair, so a try costs
-/// O(n (|Sigma| / 64 + d)) and the O(n^2) tries O(n^3 |Sigma| / 64) at worst; a try
-/// that fails at once costs one bitset test. States are anonymous, numbered by their
+/// under successors and is undone when it meets an inconsistent pair: at most n - 1
+/// unions of O(|Sigma|) each and at most m forced pairs of O(log n) each (m transitions
+/// of S), so the O(n^2) tries cost O(n^2 (n |Sigma| + m log n)) = O(n^3 |Sigma| log n)
+/// at worst, after the O(m_product) walk of plant x supervisor. A pair whose cells are
+/// inconsistent is skipped by one bitset test. States are anonymous, numbered by their
 /// least member. Throws ModelError when an input is nondeterministic or the supervisor
 /// has an event no plant has; ResourceLimit beyond `max_states`.
 ReductionResult reduce_supervisor(const std::vector<const Automaton*>& plants,
