@@ -139,9 +139,11 @@ TEST_CASE("small factory with repair priority and the transfer line reduce contr
     CHECK(r.supervisor.num_states() == reduced);
     CHECK(control_equivalent(in.plant_ptrs(), in.supervisor, r.supervisor).holds);
     require_control_equivalent_up_to(in.plant_ptrs(), in.supervisor, r.supervisor, 8);
-    // A reduced supervisor reduces again to one that is still equivalent.
+    // A reduced supervisor reduces again to one that is still equivalent; no smaller,
+    // as no two of its states can be merged (its states carry the control data of
+    // their cells).
     const ReductionResult again = reduce_supervisor(in.plant_ptrs(), r.supervisor);
-    CHECK(again.supervisor.num_states() <= r.supervisor.num_states());
+    CHECK(again.supervisor.num_states() == r.supervisor.num_states());
     CHECK(control_equivalent(in.plant_ptrs(), in.supervisor, again.supervisor).holds);
   }
 }
@@ -183,6 +185,7 @@ TEST_CASE("random instances: supcon, reduce, and the closed loops agree string b
     require_control_equivalent_up_to(in.plant_ptrs(), in.supervisor, r.supervisor, 6);
     REQUIRE(control_equivalent(in.plant_ptrs(), in.supervisor, r.supervisor).holds);
     const ReductionResult again = reduce_supervisor(in.plant_ptrs(), r.supervisor);
+    CHECK(again.supervisor.num_states() == r.supervisor.num_states());
     require_control_equivalent_up_to(in.plant_ptrs(), in.supervisor, again.supervisor, 6);
   }
   CHECK(nonempty > 80);
