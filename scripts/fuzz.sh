@@ -1,17 +1,14 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer harnesses of tests/fuzz with clang (docs/fuzzing.md) and runs each
-# in turn, one process, for a bounded time on its corpus; fails on any crash, leak,
-# timeout or round-trip failure. Usage: scripts/fuzz.sh [seconds per harness, default 30]
+# Builds the libFuzzer harnesses of tests/fuzz in the clang build of scripts/sanitize.sh
+# (docs/fuzzing.md) and runs each in turn, one process, for a bounded time on its corpus;
+# fails on any crash, leak, timeout or round-trip failure.
+# Usage: scripts/fuzz.sh [seconds per harness, default 30]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
-build=build-fuzz
-scripts/install-deps.sh fuzz
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DDES_WERROR=ON -DDES_FUZZ=ON -DDES_BUILD_TESTS=OFF -DDES_BUILD_TOOLS=OFF \
-      -DDES_BUILD_BENCH=OFF >/dev/null
+build=build-sanitize
 harnesses=(automaton_json gen_format synthesis_problem scenario)
-cmake --build "$build" -j"${DES_JOBS:-$(nproc)}" --target "${harnesses[@]/#/fuzz_}"
+scripts/sanitize.sh "${harnesses[@]/#/fuzz_}"
 # The corpora live in the build folder, so that runs after the first start from what
 # earlier runs found; the seeds are copied in again each time.
 python3 scripts/fuzz_seeds.py "$build/corpus"

@@ -80,9 +80,12 @@ void Automaton::set_state_names(std::vector<std::string> names) {
 bool Automaton::is_deterministic() const {
   if (initial_.size() > 1) return false;
   for (StateId s = 0; s < num_states_; ++s) {
-    auto range = transitions_from(s);
-    for (const Transition* t = range.first; t + 1 < range.last; ++t)
-      if (t->event == (t + 1)->event) return false;
+    const auto range = transitions_from(s);
+    // Rows are sorted by event, so a repeated event is a repeat of its neighbour.
+    if (std::adjacent_find(range.first, range.last, [](const Transition& a, const Transition& b) {
+          return a.event == b.event;
+        }) != range.last)
+      return false;
   }
   return true;
 }
