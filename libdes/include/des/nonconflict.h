@@ -1,0 +1,69 @@
+#pragma once
+// Nonconflict of several automata: whether their synchronous product is nonblocking
+// (Wonham, Supervisory Control of DES, 3.6; de Queiroz & Cury 2000, "Modular
+// supervisory control of large scale discrete event systems"). First the explicit
+// product, O(n + m) in its size, bounded; beyond the bound compositionally: components
+// are composed pairwise, events no other component has are hidden and each result is
+// reduced to its observation-equivalence quotient, which is conflict-equivalent
+// (Flordal & Malik 2009, "Compositional verification in supervisory control"), in
+// O(k) compositions of abstractions of n_a states, each O(n_a^2 |Sigma|) to saturate.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "des/automaton.h"
+#include "des/verdict.h"
+
+namespace des {
+
+enum class ConflictVerdict { nonconflicting, conflicting, unknown };
+
+struct NonconflictOptions {
+  /// Bound (0 = none) on the states of any one product explored, explicit or
+  /// compositional; reaching it everywhere gives `unknown`.
+  std::size_t max_states = 0;
+  /// The explicit product is tried up to this many states (and max_states when that is
+  /// smaller) before the compositional check takes over; 0 skips it.
+  std::size_t explicit_states = 200000;
+  /// The explicit product for a witness, once the compositional check found a conflict,
+  /// goes up to max_states, or to this bound when max_states is 0.
+  std::size_t witness_states = 2000000;
+  /// When the components conflict, look for a small subset that conflicts by itself.
+  bool find_subset = true;
+};
+
+struct NonconflictResult {
+  ConflictVerdict verdict = ConflictVerdict::nonconflicting;
+  /// holds iff nonconflicting; when conflicting a shortest blocking string of the whole
+  /// product if the explicit product was within bounds (else no witness), and the
+  /// explanation; when unknown the explanation says which bound was reached.
+  Verdict detail;
+  /// "explicit" or "compositional": what decided the verdict.
+  std::string method;
+  /// Largest product (explicit or intermediate) explored, in states.
+  std::size_t largest_product = 0;
+  /// When conflicting and find_subset: indices of a conflicting subset of the inputs, the
+  /// smallest found (a blocking component, else a conflicting pair, else the inputs
+  /// reduced one by one while they still conflict), with its own witness when known.
+  std::vector<std::size_t> subset;
+  Verdict subset_detail;
+};
+
+NonconflictResult check_nonconflict(const std::vector<const Automaton*>& components,
+                                    const NonconflictOptions& options = {});
+
+/// The compositional check alone (no explicit product, no subset search, no witness);
+/// exposed for tests against the explicit product. Throws ResourceLimit beyond
+/// max_states states in one intermediate product.
+ConflictVerdict compositional_nonconflict(const std::vector<const Automaton*>& components,
+                                          std::size_t max_states = 0,
+                                          std::size_t* largest_product = nullptr);
+
+/// The observation-equivalence quotient of `a` after hiding every event not in `keep`
+/// (all hidden events become one fresh event named `tau`): conflict-equivalent to `a`
+/// in any composition with automata over `keep`. Exposed for tests.
+Automaton hide_and_merge(const Automaton& a, const std::vector<std::string>& keep,
+                         const std::string& tau);
+
+}  // namespace des

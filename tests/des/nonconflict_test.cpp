@@ -1,0 +1,147 @@
+// check_nonconflict and the compositional check against the explicit product and its
+// trim (the brute force: nonconflicting iff every reachable product state is
+// coreachable), on seeded random small instances and textbook cases.
+
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "des/build_automaton.h"
+#include "des/nonblocking.h"
+#include "des/nonconflict.h"
+#include "des/random_automata.h"
+#include "des/synchronous_product.h"
+#include "des/trim.h"
+
+using namespace des;
+using namespace des::test;
+
+namespace {
+
+bool brute_force_nonconflicting(const std::vector<const Automaton*>& components) {
+  const Automaton product = synchronous_product(components);
+  return trim(product).num_states() == product.num_states();
+}
+
+// Components over random subsets of a small event pool, so that some share events and
+// some do not, deterministic or not.
+std::vector<Automaton> random_instance(std::mt19937_64& rng, bool deterministic) {
+  const std::size_t k = 2 + random_below(rng, 3);
+  std::vector<Automaton> components;
+  for (std::size_t c = 0; c < k; ++c) {
+    RandomAutomatonOptions o;
+    o.states = static_cast<StateId>(1 + random_below(rng, 4));
+    o.density = 0.5;
+    o.marked_probability = 0.4;
+    o.deterministic = deterministic;
+    o.initial_states = 2;
+    o.controllable_probability = 0;  // one control for every event: never contradictory
+    for (int e = 0; e < 5; ++e)
+      if (random_chance(rng, 0.5)) o.event_names.push_back("e" + std::to_string(e));
+    if (o.event_names.empty()) o.event_names.push_back("e0");
+    components.push_back(random_automaton(rng, o));
+    components.back().set_name("c" + std::to_string(c));
+  }
+  return components;
+}
+
+std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
+  std::vector<const Automaton*> out;
+  for (const Automaton& a : automata) out.push_back(&a);
+  return out;
+}
+
+// The witness must lead the product into a state that reaches no marked one.
+bool witness_blocks(const std::vector<const Automaton*>& components, const Word& witness) {
+  const Automaton product = synchronous_product(components);
+  const std::vector<std::uint8_t> coreachable = coaccessible_states(product);
+  for (StateId s : reached(product, witness))
+    if (!coreachable[s]) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("compositional nonconflict agrees with the trimmed product") {
+  std::mt19937_64 rng(0x6e0c'0001);
+  std::size_t conflicting = 0;
+  for (int instance = 0; instance < 3000; ++instance) {
+    const std::vector<Automaton> components = random_instance(rng, instance % 3 != 0);
+    const std::vector<const Automaton*> ptrs = pointers(components);
+    const bool expected = brute_force_nonconflicting(ptrs);
+    conflicting += !expected;
+    INFO("instance " << instance);
+    REQUIRE((compositional_nonconflict(ptrs) == ConflictVerdict::nonconflicting) == expected);
+  }
+  CHECK(conflicting > 300);  // both verdicts well represented
+}
+
+TEST_CASE("hiding and merging keeps conflicts with any partner over the kept events") {
+  std::mt19937_64 rng(0x6e0c'0002);
+  for (int instance = 0; instance < 2000; ++instance) {
+    std::vector<Automaton> pair = random_instance(rng, instance % 2 == 0);
+    pair.resize(2);
+    std::vector<std::string> keep;
+    for (const Event& e : pair[0].alphabet())
+      if (pair[1].alphabet().contains(e.name)) keep.push_back(e.name);
+    const Automaton merged = hide_and_merge(pair[0], keep, "tau");
+    INFO("instance " << instance);
+    REQUIRE(merged.num_states() <= std::max<StateId>(1, pair[0].num_states()));
+    REQUIRE(brute_force_nonconflicting({&merged, &pair[1]}) ==
+            brute_force_nonconflicting({&pair[0], &pair[1]}));
+  }
+}
+
+TEST_CASE("check_nonconflict: verdict, shortest witness and conflicting subset") {
+  std::mt19937_64 rng(0x6e0c'0003);
+  for (int instance = 0; instance < 1500; ++instance) {
+    const std::vector<Automaton> components = random_instance(rng, instance % 2 == 0);
+    const std::vector<const Automaton*> ptrs = pointers(components);
+    const bool expected = brute_force_nonconflicting(ptrs);
+    NonconflictOptions options;
+    // Every other instance goes the compositional way, its witness from the larger bound.
+    if (instance % 2) options.explicit_states = 1;
+    const NonconflictResult result = check_nonconflict(ptrs, options);
+    INFO("instance " << instance);
+    REQUIRE(result.verdict == (expected ? ConflictVerdict::nonconflicting
+                                        : ConflictVerdict::conflicting));
+    REQUIRE(result.detail.holds == expected);
+    if (expected) continue;
+    CHECK(witness_blocks(ptrs, result.detail.witness));
+    const Automaton product = synchronous_product(ptrs);
+    CHECK(result.detail.witness == is_nonblocking(product).witness);  // shortest, as BFS
+    REQUIRE(!result.subset.empty());
+    std::vector<const Automaton*> subset;
+    for (std::size_t i : result.subset) subset.push_back(ptrs.at(i));
+    CHECK_FALSE(brute_force_nonconflicting(subset));
+    CHECK(witness_blocks(subset, result.subset_detail.witness));
+  }
+}
+
+TEST_CASE("two orders of the same two events deadlock together, each fine alone") {
+  // A wants a then b, B wants b then a: each nonblocking, and their product is stuck in
+  // its unmarked initial state, the mutual wait of Cassandras & Lafortune's deadlock
+  // examples (Introduction to DES, 2.5: blocking from conflicting components).
+  const Automaton a = build("A", 3, {{0, "a", 1}, {1, "b", 2}}, {2});
+  const Automaton b = build("B", 3, {{0, "b", 1}, {1, "a", 2}}, {2});
+  CHECK(is_nonblocking(a).holds);
+  CHECK(is_nonblocking(b).holds);
+  const NonconflictResult result = check_nonconflict({&a, &b});
+  CHECK(result.verdict == ConflictVerdict::conflicting);
+  CHECK(result.detail.witness.empty());
+  CHECK(result.subset == std::vector<std::size_t>{0, 1});
+  CHECK(compositional_nonconflict({&a, &b}) == ConflictVerdict::conflicting);
+}
+
+TEST_CASE("a bound reached by both methods is unknown, not a verdict") {
+  const Automaton a = build("A", 3, {{0, "a", 1}, {1, "b", 2}, {2, "c", 0}}, {0});
+  const Automaton b = build("B", 3, {{0, "b", 1}, {1, "c", 2}, {2, "a", 0}, {0, "a", 0}}, {0});
+  NonconflictOptions options;
+  options.max_states = 1;
+  const NonconflictResult result = check_nonconflict({&a, &b}, options);
+  CHECK(result.verdict == ConflictVerdict::unknown);
+  CHECK_FALSE(result.detail.explanation.empty());
+}
