@@ -84,7 +84,13 @@ TEST_CASE("check nonblocking and nonconflicting") {
   REQUIRE(run.code == 1);
   CHECK(stdout_json(run)["property"] == "nonconflicting");
   CHECK(stdout_json(run)["witness"] == json::array());
-  CHECK(run_des({"check", "nonconflicting", kMachine1, kMachine2, "--max-states", "3"}).code == 3);
+  // Beyond --max-states the compositional check decides with smaller products; when even
+  // those exceed it, the verdict is unknown (exit 3).
+  run = run_ok({"check", "nonconflicting", kMachine1, kMachine2, "--max-states", "3"});
+  CHECK(stdout_json(run)["method"] == "compositional");
+  run = run_des({"check", "nonconflicting", kMachine1, kMachine2, kBuffer, "--max-states", "1"});
+  CHECK(run.code == 3);
+  CHECK_THAT(run.err, Catch::StartsWith("des: stopped: nonconflicting: undecided: "));
 }
 
 TEST_CASE("check equivalent compares closed and marked languages") {

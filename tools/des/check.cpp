@@ -9,6 +9,7 @@
 #include "des/controllability.h"
 #include "des/language.h"
 #include "des/nonblocking.h"
+#include "des/nonconflict.h"
 
 namespace des::cli {
 
@@ -31,6 +32,34 @@ int report(const std::string& property, const Verdict& verdict) {
   return verdict.holds ? kSuccess : kPropertyFails;
 }
 
+// Nonconflicting adds what decided it and, on a conflict, the smallest conflicting subset
+// of the inputs found; undecided within --max-states is a resource limit.
+int report_nonconflict(const std::vector<std::string>& paths, const NonconflictResult& result) {
+  if (result.verdict == ConflictVerdict::unknown) {
+    std::cerr << "des: stopped: nonconflicting: " << result.detail.explanation << '\n';
+    return kResourceLimit;
+  }
+  nlohmann::json line = {{"property", "nonconflicting"},
+                         {"holds", result.verdict == ConflictVerdict::nonconflicting},
+                         {"method", result.method}};
+  if (result.verdict == ConflictVerdict::conflicting) {
+    line["witness"] = result.detail.witness;
+    line["explanation"] = result.detail.explanation;
+    std::vector<std::string> subset;
+    for (std::size_t i : result.subset) subset.push_back(paths[i] == kStdio ? kStdinName : paths[i]);
+    line["conflicting_subset"] = subset;
+    line["subset_witness"] = result.subset_detail.witness;
+    std::cerr << "des: nonconflicting: does not hold: " << result.detail.explanation;
+    if (!subset.empty()) {
+      std::cerr << "; these conflict by themselves:";
+      for (const std::string& path : subset) std::cerr << ' ' << path;
+    }
+    std::cerr << '\n';
+  }
+  std::cout << line.dump() << '\n';
+  return result.verdict == ConflictVerdict::nonconflicting ? kSuccess : kPropertyFails;
+}
+
 }  // namespace
 
 Subcommand add_check(CLI::App& parent) {
@@ -48,7 +77,9 @@ Subcommand add_check(CLI::App& parent) {
 
   CLI::App* nonconflicting = app->add_subcommand("nonconflicting", "Is the product of the inputs nonblocking?");
   nonconflicting->add_option("inputs", args->inputs, "Automata")->required()->check(input_file());
-  add_max_states_option(*nonconflicting, args->max_states, "Stop (exit 3) beyond this many states");
+  add_max_states_option(*nonconflicting, args->max_states,
+                        "Stop (exit 3) when neither the product nor any intermediate product of "
+                        "the compositional check stays within this many states");
 
   CLI::App* equivalent = app->add_subcommand("equivalent", "Equal closed and marked languages?");
   equivalent->add_option("inputs", args->inputs, "Two automata")->required()->expected(2)->check(input_file());
@@ -104,8 +135,11 @@ Subcommand add_check(CLI::App& parent) {
             }
             const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
             if (nonblocking->parsed()) return report("nonblocking", is_nonblocking(inputs.front()));
-            if (nonconflicting->parsed())
-              return report("nonconflicting", is_nonconflicting(pointers(inputs), args->max_states));
+            if (nonconflicting->parsed()) {
+              NonconflictOptions options;
+              options.max_states = args->max_states;
+              return report_nonconflict(args->inputs, check_nonconflict(pointers(inputs), options));
+            }
             LanguageOptions options;
             options.max_states = args->max_states;
             return report("equivalent", languages_equal(inputs[0], inputs[1], options));

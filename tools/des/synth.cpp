@@ -1,5 +1,8 @@
 // des synth: supervisor synthesis from plant and specification files or a problem file.
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +13,8 @@
 #include "des/dot_format.h"
 #include "des/error.h"
 #include "des/minimize.h"
+#include "des/modular_synthesis.h"
+#include "des/nonconflict.h"
 #include "des/supcon.h"
 #include "des/supervisor_reduction.h"
 #include "des/synthesis_problem.h"
@@ -22,30 +27,42 @@ struct SynthArgs {
   std::string problem;
   std::vector<std::string> plants, specs, controllable;
   std::string output, dot, names = "auto", format;
-  bool stats = false, closed = false, minimize = false, reduce = false;
+  bool stats = false, closed = false, minimize = false, reduce = false, modular = false;
+  unsigned threads = 1;
   std::size_t max_states = 0;
 };
 
-int run_synth(const SynthArgs& args) {
-  const Stopwatch clock;
+// The synthesis problem as the arguments and the problem file give it together.
+struct Problem {
   std::vector<Automaton> plants, specs;
-  std::optional<std::vector<std::string>> controllable;
   std::vector<ForbiddenStates> forbidden;
-  bool closed = args.closed, minimize_result = args.minimize;
-  std::size_t max_states = args.max_states;
+  bool closed = false, minimize = false;
+  std::size_t max_states = 0;
+  Alphabet alphabet;  // the union, with the controllability the inputs declare
+};
+
+Problem read_problem(const SynthArgs& args) {
+  Problem problem;
+  std::vector<Automaton>& plants = problem.plants;
+  std::vector<Automaton>& specs = problem.specs;
+  std::vector<ForbiddenStates>& forbidden = problem.forbidden;
+  std::optional<std::vector<std::string>> controllable;
+  problem.closed = args.closed;
+  problem.minimize = args.minimize;
+  problem.max_states = args.max_states;
   if (!args.problem.empty()) {
-    SynthesisProblem problem = read_synthesis_problem_file(args.problem);
-    for (std::size_t i = 0; i < problem.plants.size(); ++i)
-      warn_if_no_initial_state(problem.plants[i], args.problem + ": /plant/" + std::to_string(i));
-    for (std::size_t i = 0; i < problem.specs.size(); ++i)
-      warn_if_no_initial_state(problem.specs[i], args.problem + ": /spec/" + std::to_string(i));
-    plants = std::move(problem.plants);
-    specs = std::move(problem.specs);
-    controllable = std::move(problem.controllable);
-    forbidden = std::move(problem.forbidden);
-    closed |= problem.closed;
-    minimize_result |= problem.minimize;
-    if (max_states == 0) max_states = problem.max_states;
+    SynthesisProblem file = read_synthesis_problem_file(args.problem);
+    for (std::size_t i = 0; i < file.plants.size(); ++i)
+      warn_if_no_initial_state(file.plants[i], args.problem + ": /plant/" + std::to_string(i));
+    for (std::size_t i = 0; i < file.specs.size(); ++i)
+      warn_if_no_initial_state(file.specs[i], args.problem + ": /spec/" + std::to_string(i));
+    plants = std::move(file.plants);
+    specs = std::move(file.specs);
+    controllable = std::move(file.controllable);
+    forbidden = std::move(file.forbidden);
+    problem.closed |= file.closed;
+    problem.minimize |= file.minimize;
+    if (problem.max_states == 0) problem.max_states = file.max_states;
   }
   const std::size_t problem_plants = plants.size();
   std::vector<std::string> paths = args.plants;
@@ -57,11 +74,10 @@ int run_synth(const SynthArgs& args) {
     throw InputError("des synth", "", "no plant: give --plant FILE,... or a problem file");
   if (!args.controllable.empty()) controllable = args.controllable;
 
-  const std::vector<const Automaton*> plant_ptrs = pointers(plants), spec_ptrs = pointers(specs);
-  std::vector<const Automaton*> all(plant_ptrs);
-  all.insert(all.end(), spec_ptrs.begin(), spec_ptrs.end());
-  Alphabet alphabet = union_alphabet(all);
-  if (controllable) set_controllable(alphabet, *controllable);
+  std::vector<const Automaton*> all = pointers(plants);
+  for (const Automaton& spec : specs) all.push_back(&spec);
+  problem.alphabet = union_alphabet(all);
+  if (controllable) set_controllable(problem.alphabet, *controllable);
 
   // The problem's patterns name its own components; a --plant component of one of those
   // names would make the pattern ambiguous.
@@ -71,6 +87,149 @@ int run_synth(const SynthArgs& args) {
         if (plants[c].name() == plants[component_state.first].name())
           throw InputError(args.problem, "/forbidden/" + std::to_string(i),
                            "two plant components are named '" + plants[c].name() + "'");
+  return problem;
+}
+
+// A file name from a specification's name: characters outside [A-Za-z0-9_.-] become
+// '_', and a repeated name gets a suffix, so that every local supervisor has its file.
+std::string file_stem(const std::string& name, std::size_t index, std::vector<std::string>& used) {
+  std::string stem = name.empty() ? "spec" + std::to_string(index) : name;
+  for (char& c : stem)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) c = '_';
+  if (stem.front() == '.') stem.front() = '_';
+  std::string unique = stem;
+  for (int n = 2; std::find(used.begin(), used.end(), unique) != used.end(); ++n)
+    unique = stem + "-" + std::to_string(n);
+  used.push_back(unique);
+  return unique;
+}
+
+const char* const kManifest = "modular.json";
+
+int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock) {
+  if (args.output.empty() || args.output == kStdio)
+    throw InputError("--modular", "", "needs -o DIR, the directory of the local supervisors");
+  if (args.reduce || !args.dot.empty())
+    throw InputError("--modular", "", "--reduce and --dot apply to one supervisor; not with --modular");
+  if (problem.closed)
+    throw InputError("--modular", "", "the local supervisors are nonblocking ones; not with --closed");
+  if (!problem.forbidden.empty())
+    throw InputError(args.problem, "/forbidden", "forbidden states need the monolithic des synth");
+  if (problem.specs.empty())
+    throw InputError("--modular", "", "no specification: give --spec FILE,... or a problem file");
+  const std::vector<std::string> old_files = prepare_output_dir(args.output, kManifest);
+
+  ModularOptions options;
+  options.max_states = problem.max_states;
+  options.naming = parse_naming(args.names);
+  options.alphabet = &problem.alphabet;
+  options.threads = args.threads;
+  std::vector<LocalSupervisor> locals =
+      modular_supcon(pointers(problem.plants), pointers(problem.specs), options);
+  if (problem.minimize)
+    for (LocalSupervisor& local : locals)
+      if (local.supervisor.num_states() > 0) {
+        std::string name = local.supervisor.name();
+        local.supervisor = minimize(local.supervisor);
+        local.supervisor.set_name(std::move(name));
+      }
+  const double synthesis_ms = clock.elapsed_ms();
+
+  // Jointly optimal iff nonconflicting (de Queiroz & Cury 2000): the whole plant with
+  // every local supervisor must be nonblocking.
+  std::vector<const Automaton*> closed_loop = pointers(problem.plants);
+  for (const LocalSupervisor& local : locals) closed_loop.push_back(&local.supervisor);
+  NonconflictOptions check;
+  check.max_states = problem.max_states;
+  const NonconflictResult verdict = check_nonconflict(closed_loop, check);
+  const auto component_name = [&](std::size_t i) {
+    return i < problem.plants.size()
+               ? "plant " + problem.plants[i].name()
+               : "supervisor " + problem.specs[locals[i - problem.plants.size()].spec].name();
+  };
+  const char* verdict_name = verdict.verdict == ConflictVerdict::nonconflicting ? "nonconflicting"
+                             : verdict.verdict == ConflictVerdict::conflicting  ? "conflicting"
+                                                                                : "unknown";
+
+  nlohmann::json manifest = {{"supervisors", nlohmann::json::array()},
+                             {"files", nlohmann::json::array()},
+                             {"nonconflict", verdict_name}};
+  std::vector<std::string> used{kManifest};
+  const std::string extension = args.format == "gen" ? ".gen" : ".json";
+  for (std::size_t s = 0; s < locals.size(); ++s) {
+    const LocalSupervisor& local = locals[s];
+    const std::string file = file_stem(problem.specs[s].name(), s, used) + extension;
+    nlohmann::json plants = nlohmann::json::array();
+    for (std::size_t p : local.plants) plants.push_back(problem.plants[p].name());
+    manifest["supervisors"].push_back({{"spec", problem.specs[s].name()},
+                                       {"file", file},
+                                       {"plants", plants},
+                                       {"states", local.supervisor.num_states()},
+                                       {"transitions", local.supervisor.num_transitions()},
+                                       {"product_states", local.stats.product_states}});
+    manifest["files"].push_back(file);
+    write_result((std::filesystem::path(args.output) / file).string(), local.supervisor, {},
+                 args.format);
+    if (local.supervisor.num_states() == 0)
+      std::cerr << "des: warning: the local supervisor of '" << problem.specs[s].name()
+                << "' is empty\n";
+  }
+  write_file_atomically((std::filesystem::path(args.output) / kManifest).string(),
+                        [&](std::ostream& out) { out << manifest.dump(2) << '\n'; });
+  for (const std::string& old : old_files)
+    if (std::find(used.begin(), used.end(), old) == used.end()) {
+      std::error_code ignored;
+      std::filesystem::remove(std::filesystem::path(args.output) / old, ignored);
+    }
+
+  std::vector<std::string> subset;
+  for (std::size_t i : verdict.subset) subset.push_back(component_name(i));
+  if (args.stats) {
+    nlohmann::json stats = {{"supervisors", locals.size()},
+                            {"local_states", nlohmann::json::array()},
+                            {"nonconflict", verdict_name},
+                            {"nonconflict_method", verdict.method},
+                            {"largest_check_product", verdict.largest_product},
+                            {"synthesis_ms", synthesis_ms}};
+    for (const LocalSupervisor& local : locals)
+      stats["local_states"].push_back(local.supervisor.num_states());
+    if (verdict.verdict == ConflictVerdict::conflicting) {
+      stats["witness"] = verdict.detail.witness;
+      stats["conflicting_subset"] = subset;
+    }
+    stats["time_ms"] = clock.elapsed_ms();
+    stats["peak_rss_mib"] = peak_rss_mib();
+    std::cout << stats.dump() << '\n';
+  }
+  if (verdict.verdict == ConflictVerdict::unknown) {
+    std::cerr << "des: stopped: the nonconflict of the local supervisors is undecided: "
+              << verdict.detail.explanation << '\n';
+    return kResourceLimit;
+  }
+  if (verdict.verdict == ConflictVerdict::conflicting) {
+    std::cerr << "des: the local supervisors conflict, so together they are not optimal: "
+              << verdict.detail.explanation;
+    if (!subset.empty()) {
+      std::cerr << "; conflicting subset:";
+      for (std::size_t k = 0; k < subset.size(); ++k) std::cerr << (k ? ", " : " ") << subset[k];
+    }
+    std::cerr << '\n';
+    return kPropertyFails;
+  }
+  return kSuccess;
+}
+
+int run_synth(const SynthArgs& args) {
+  const Stopwatch clock;
+  Problem problem = read_problem(args);
+  if (args.modular) return run_modular(args, problem, clock);
+  const std::vector<Automaton>& plants = problem.plants;
+  const std::vector<const Automaton*> plant_ptrs = pointers(problem.plants),
+                                      spec_ptrs = pointers(problem.specs);
+  const bool closed = problem.closed, minimize_result = problem.minimize;
+  const std::size_t max_states = problem.max_states;
+  Alphabet& alphabet = problem.alphabet;
+  std::vector<ForbiddenStates>& forbidden = problem.forbidden;
 
   SupconOptions options;
   options.prefix_closed = closed;
@@ -166,7 +325,7 @@ Subcommand add_synth(CLI::App& parent) {
       ->check(input_file());
   add_list_option(*app, "--controllable", args->controllable,
                   "Exactly these events are controllable (comma-separated, repeatable)");
-  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot; - for stdout)");
+  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot; - for stdout); with --modular, a directory");
   app->add_option("--dot", args->dot, "Also write the supervisor as Graphviz DOT, with disabled events");
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");
@@ -174,6 +333,12 @@ Subcommand add_synth(CLI::App& parent) {
   app->add_flag("--reduce", args->reduce,
                 "Write a control-equivalent reduced supervisor (see des reduce); after --minimize");
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many product states");
+  app->add_flag("--modular", args->modular,
+                "Local modular synthesis: one supervisor per spec over the plants sharing its "
+                "events, written to -o DIR, then a nonconflict check (exit 1 on conflict)");
+  app->add_option("--threads", args->threads, "Worker threads of --modular (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_naming_option(*app, args->names);
   add_format_option(*app, args->format, Stdio::input_and_output);
   return {app, [args] { return run_synth(*args); }};
