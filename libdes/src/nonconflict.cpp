@@ -264,12 +264,12 @@ NonconflictResult check_nonconflict(const std::vector<const Automaton*>& compone
   };
   // A blocking string for a conflict the compositional check found, when the explicit
   // product fits the larger witness bound.
-  const auto witness = [&](const std::vector<const Automaton*>& set, Verdict& detail) {
+  const auto witness = [&](const std::vector<const Automaton*>& set, Verdict& detail) -> bool {
     const std::size_t bound = options.max_states != 0 ? options.max_states : options.witness_states;
     if (bound > explicit_bound) {
       try {
         explicit_verdict(set, bound, &detail, result.largest_product);
-        return;
+        return true;
       } catch (const ResourceLimit&) {
       }
     }
@@ -277,6 +277,7 @@ NonconflictResult check_nonconflict(const std::vector<const Automaton*>& compone
     detail.witness.clear();
     detail.explanation = "the product blocks (found by composing abstractions); it has more than " +
                          std::to_string(bound) + " states, too many for an explicit blocking string";
+    return false;
   };
 
   result.verdict = decide(components, &result.detail, &result.method);
@@ -289,7 +290,7 @@ NonconflictResult check_nonconflict(const std::vector<const Automaton*>& compone
     result.detail = {};
     return result;
   }
-  if (result.method == "compositional") witness(components, result.detail);
+  if (result.method == "compositional") result.witness_known = witness(components, result.detail);
   if (!options.find_subset) return result;
 
   // The smallest conflicting subset found: a component blocking by itself, else the

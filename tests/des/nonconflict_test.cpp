@@ -145,3 +145,33 @@ TEST_CASE("a bound reached by both methods is unknown, not a verdict") {
   CHECK(result.verdict == ConflictVerdict::unknown);
   CHECK_FALSE(result.detail.explanation.empty());
 }
+
+TEST_CASE("a cyclic wait of three is found by dropping the bystander, not among pairs") {
+  // Each pair is nonconflicting (one shared event, taken in a compatible order); all
+  // three wait for each other at the start. D shares nothing and is dropped.
+  const Automaton a = build("A", 3, {{0, "a", 1}, {1, "b", 2}}, {2});
+  const Automaton b = build("B", 3, {{0, "b", 1}, {1, "c", 2}}, {2});
+  const Automaton c = build("C", 3, {{0, "c", 1}, {1, "a", 2}}, {2});
+  const Automaton d = build("D", 2, {{0, "d", 1}, {1, "d", 0}}, {0});
+  CHECK(brute_force_nonconflicting({&a, &b}));
+  CHECK(brute_force_nonconflicting({&b, &c}));
+  CHECK(brute_force_nonconflicting({&a, &c}));
+  const NonconflictResult result = check_nonconflict({&d, &a, &b, &c});
+  CHECK(result.verdict == ConflictVerdict::conflicting);
+  CHECK(result.subset == std::vector<std::size_t>{1, 2, 3});
+  CHECK(result.subset_detail.witness.empty());
+}
+
+TEST_CASE("a conflict too large for a witness says so") {
+  const Automaton a = build("A", 3, {{0, "a", 1}, {1, "b", 2}}, {2});
+  const Automaton b = build("B", 3, {{0, "b", 1}, {1, "a", 2}}, {2});
+  const Automaton d = build("D", 2, {{0, "d", 1}, {1, "d", 0}}, {0});  // a product of 2 states
+  NonconflictOptions options;
+  options.explicit_states = 1;
+  options.witness_states = 1;
+  const NonconflictResult result = check_nonconflict({&a, &b, &d}, options);
+  CHECK(result.verdict == ConflictVerdict::conflicting);
+  CHECK(result.method == "compositional");
+  CHECK_FALSE(result.witness_known);
+  CHECK_FALSE(result.detail.holds);
+}

@@ -43,7 +43,7 @@ int report_nonconflict(const std::vector<std::string>& paths, const NonconflictR
                          {"holds", result.verdict == ConflictVerdict::nonconflicting},
                          {"method", result.method}};
   if (result.verdict == ConflictVerdict::conflicting) {
-    line["witness"] = result.detail.witness;
+    line["witness"] = result.witness_known ? nlohmann::json(result.detail.witness) : nlohmann::json();
     line["explanation"] = result.detail.explanation;
     std::vector<std::string> subset;
     for (std::size_t i : result.subset) subset.push_back(paths[i] == kStdio ? kStdinName : paths[i]);

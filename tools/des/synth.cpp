@@ -194,7 +194,8 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
     for (const LocalSupervisor& local : locals)
       stats["local_states"].push_back(local.supervisor.num_states());
     if (verdict.verdict == ConflictVerdict::conflicting) {
-      stats["witness"] = verdict.detail.witness;
+      stats["witness"] =
+          verdict.witness_known ? nlohmann::json(verdict.detail.witness) : nlohmann::json();
       stats["conflicting_subset"] = subset;
     }
     stats["time_ms"] = clock.elapsed_ms();

@@ -39,6 +39,8 @@ struct NonconflictResult {
   /// product if the explicit product was within bounds (else no witness), and the
   /// explanation; when unknown the explanation says which bound was reached.
   Verdict detail;
+  /// False when a conflict was found but its product was too large for a witness.
+  bool witness_known = true;
   /// "explicit" or "compositional": what decided the verdict.
   std::string method;
   /// Largest product (explicit or intermediate) explored, in states.
