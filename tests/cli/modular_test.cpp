@@ -99,4 +99,12 @@ TEST_CASE("modular: input errors (exit 2) and resource limits (exit 3)") {
   const Run limited = run_des({"synth", "--modular", kProblem, "-o", dir / "o3", "--max-states", "2"});
   CHECK(limited.code == 3);
   CHECK_THAT(limited.err, Catch::StartsWith("des: stopped: "));
+  CHECK_FALSE(fs::exists(dir / "o3"));  // a failing command writes nothing
+  // A manifest naming a path outside its directory does not make that path replaceable.
+  const std::string outside = dir.put("outside.json", "{}");
+  dir.put("tricky/modular.json", R"({"files": ["../outside.json", "x.json"]})");
+  dir.put("tricky/x.json", "{}");
+  run_ok({"synth", "--modular", kProblem, "-o", dir / "tricky"});
+  CHECK(fs::exists(outside));
+  CHECK(directory_entries(dir / "tricky") == std::vector<std::string>{"BUF.json", "modular.json"});
 }

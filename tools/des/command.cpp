@@ -161,11 +161,7 @@ void write_result(const std::string& path, const Automaton& automaton,
 std::vector<std::string> prepare_output_dir(const std::string& dir, const std::string& manifest) {
   namespace fs = std::filesystem;
   std::error_code error;
-  if (!fs::exists(dir, error)) {
-    fs::create_directories(dir, error);
-    if (error) throw InputError(dir, "", "cannot create directory: " + error.message());
-    return {};
-  }
+  if (!fs::exists(dir, error)) return {};
   if (!fs::is_directory(dir, error)) throw InputError(dir, "", "exists and is not a directory");
   std::vector<std::string> listed;
   const fs::path manifest_path = fs::path(dir) / manifest;
@@ -174,8 +170,14 @@ std::vector<std::string> prepare_output_dir(const std::string& dir, const std::s
     const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
     if (old.is_discarded() || !old.contains("files") || !old["files"].is_array())
       throw InputError(manifest_path.string(), "", "not a manifest of this command; not overwriting");
+    // Only plain names count: a manifest must not make a later run replace or remove
+    // anything outside the directory.
     for (const nlohmann::json& file : old["files"])
-      if (file.is_string()) listed.push_back(file.get<std::string>());
+      if (file.is_string()) {
+        const std::string name = file.get<std::string>();
+        if (name != "." && name != ".." && fs::path(name).filename().string() == name)
+          listed.push_back(name);
+      }
   }
   // Only what an earlier run wrote may be replaced: anything else in the directory
   // belongs to someone else.
@@ -187,6 +189,12 @@ std::vector<std::string> prepare_output_dir(const std::string& dir, const std::s
   }
   if (error) throw InputError(dir, "", "cannot list directory: " + error.message());
   return listed;
+}
+
+void create_output_dir(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir, "", "cannot create directory: " + error.message());
 }
 
 StateNaming parse_naming(const std::string& value) {

@@ -154,6 +154,7 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
   nlohmann::json manifest = {{"supervisors", nlohmann::json::array()},
                              {"files", nlohmann::json::array()},
                              {"nonconflict", verdict_name}};
+  create_output_dir(args.output);
   std::vector<std::string> used{kManifest};
   const std::string extension = args.format == "gen" ? ".gen" : ".json";
   for (std::size_t s = 0; s < locals.size(); ++s) {

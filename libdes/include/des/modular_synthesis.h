@@ -1,9 +1,7 @@
 #pragma once
-// Local modular synthesis (de Queiroz & Cury 2000, "Modular supervisory control of large
-// scale discrete event systems"): one supervisor per specification component, the
-// supremal controllable nonblocking sublanguage (supcon) of that specification with
-// respect to its local plant, the plant components sharing an event with it. O(sum over
-// specifications of one supcon of the local plant x spec), not of the whole plant.
+// Local modular supervisors (de Queiroz & Cury 2000, "Modular supervisory control of
+// large scale discrete event systems"): supcon of each specification with respect to its
+// local plant. O(sum of the local plant x spec products), never the whole plant.
 
 #include <cstddef>
 #include <string>

@@ -1,12 +1,7 @@
 #pragma once
-// Nonconflict of several automata: whether their synchronous product is nonblocking
-// (Wonham, Supervisory Control of DES, 3.6; de Queiroz & Cury 2000, "Modular
-// supervisory control of large scale discrete event systems"). First the explicit
-// product, O(n + m) in its size, bounded; beyond the bound compositionally: components
-// are composed pairwise, events no other component has are hidden and each result is
-// reduced to its observation-equivalence quotient, which is conflict-equivalent
-// (Flordal & Malik 2009, "Compositional verification in supervisory control"), in
-// O(k) compositions of abstractions of n_a states, each O(n_a^2 |Sigma|) to saturate.
+// Whether the synchronous product of several automata is nonblocking (nonconflict, de
+// Queiroz & Cury 2000; Wonham 3.6): explicit product, O(n + m), within a bound; else
+// composed pairwise over observation-equivalence abstractions (Flordal & Malik 2009).
 
 #include <cstddef>
 #include <string>
