@@ -28,14 +28,16 @@ bool brute_force_nonconflicting(const std::vector<const Automaton*>& components)
 
 // Components over random subsets of a small event pool, so that some share events and
 // some do not, deterministic or not.
-std::vector<Automaton> random_instance(std::mt19937_64& rng, bool deterministic) {
-  const std::size_t k = 2 + random_below(rng, 3);
+std::vector<Automaton> random_instance(std::mt19937_64& rng, bool deterministic,
+                                      std::size_t max_components = 4, StateId max_states = 4,
+                                      double marked = 0.4) {
+  const std::size_t k = 2 + random_below(rng, max_components - 1);
   std::vector<Automaton> components;
   for (std::size_t c = 0; c < k; ++c) {
     RandomAutomatonOptions o;
-    o.states = static_cast<StateId>(1 + random_below(rng, 4));
+    o.states = static_cast<StateId>(1 + random_below(rng, max_states));
     o.density = 0.5;
-    o.marked_probability = 0.4;
+    o.marked_probability = marked;
     o.deterministic = deterministic;
     o.initial_states = 2;
     o.controllable_probability = 0;  // one control for every event: never contradictory
@@ -77,6 +79,22 @@ TEST_CASE("compositional nonconflict agrees with the trimmed product") {
     REQUIRE((compositional_nonconflict(ptrs) == ConflictVerdict::nonconflicting) == expected);
   }
   CHECK(conflicting > 300);  // both verdicts well represented
+}
+
+TEST_CASE("compositional nonconflict on more and larger components") {
+  // Up to 6 components of up to 6 states: several rounds of composing abstractions.
+  std::mt19937_64 rng(0x6e0c'0004);
+  std::size_t conflicting = 0;
+  for (int instance = 0; instance < 600; ++instance) {
+    const std::vector<Automaton> components = random_instance(rng, instance % 3 != 0, 6, 6, 0.7);
+    const std::vector<const Automaton*> ptrs = pointers(components);
+    const bool expected = brute_force_nonconflicting(ptrs);
+    conflicting += !expected;
+    INFO("instance " << instance);
+    REQUIRE((compositional_nonconflict(ptrs) == ConflictVerdict::nonconflicting) == expected);
+  }
+  CHECK(conflicting > 50);
+  CHECK(conflicting < 550);
 }
 
 TEST_CASE("hiding and merging keeps conflicts with any partner over the kept events") {
