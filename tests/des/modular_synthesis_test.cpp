@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "des/supcon.h"
 #include "des/synchronous_product.h"
 #include "des/synthesis_problem.h"
+#include "des/random_automata.h"
 
 using namespace des;
 
@@ -168,4 +170,58 @@ TEST_CASE("a specification sharing no plant event is refused") {
   Problem p = transfer_line(2, 1);
   p.specs.push_back(buffer("stray", 1, "x", "y"));
   CHECK_THROWS_AS(modular_supcon(pointers(p.plants), pointers(p.specs)), ModelError);
+}
+
+TEST_CASE("random product systems: nonconflicting local supervisors equal the monolithic one") {
+  // Plants with pairwise disjoint alphabets (a product system, as de Queiroz & Cury
+  // assume), specifications over random plant events. Always Lm(monolithic) is in
+  // Lm(modular closed loop); when the check says nonconflicting, the languages are equal.
+  std::mt19937_64 rng(0x60d0'0001);
+  std::size_t nonconflicting = 0, compared = 0;
+  for (int instance = 0; instance < 1500; ++instance) {
+    Problem p;
+    const std::size_t plants = 2 + test::random_below(rng, 2);
+    std::vector<std::string> events;
+    for (std::size_t c = 0; c < plants; ++c) {
+      test::RandomAutomatonOptions o;
+      o.states = static_cast<StateId>(1 + test::random_below(rng, 3));
+      o.density = 0.7;
+      o.marked_probability = 0.6;
+      for (int e = 0; e < 2; ++e) o.event_names.push_back("p" + std::to_string(c) + "e" + std::to_string(e));
+      Automaton plant = test::random_automaton(rng, o);
+      for (EventId e = 0; e < plant.alphabet().size(); ++e)
+        plant.alphabet()[e].control = e == 0 ? Control::controllable : Control::uncontrollable;
+      plant.set_name("G" + std::to_string(c));
+      for (const Event& e : plant.alphabet()) events.push_back(e.name);
+      p.plants.push_back(std::move(plant));
+    }
+    for (int s = 0; s < 2; ++s) {
+      test::RandomAutomatonOptions o;
+      o.states = static_cast<StateId>(1 + test::random_below(rng, 3));
+      o.density = 0.8;
+      o.marked_probability = 0.7;
+      for (const std::string& e : events)
+        if (test::random_chance(rng, 0.5)) o.event_names.push_back(e);
+      if (o.event_names.empty()) o.event_names.push_back(events.front());
+      Automaton spec = test::random_automaton(rng, o);
+      for (EventId e = 0; e < spec.alphabet().size(); ++e)
+        spec.alphabet()[e].control = Control::unspecified;
+      spec.set_name("E" + std::to_string(s));
+      p.specs.push_back(std::move(spec));
+    }
+    const std::vector<LocalSupervisor> locals =
+        modular_supcon(pointers(p.plants), pointers(p.specs));
+    const Automaton modular = closed_loop(p, locals);
+    const Automaton monolithic = supcon(pointers(p.plants), pointers(p.specs)).supervisor;
+    INFO("instance " << instance);
+    REQUIRE(marked_language_included(monolithic, modular).holds);
+    if (check_nonconflict(with_supervisors(p, locals)).verdict != ConflictVerdict::nonconflicting)
+      continue;
+    ++nonconflicting;
+    compared += modular.num_states() > 0;
+    REQUIRE(languages_equal(modular, monolithic).holds);
+  }
+  INFO(nonconflicting << " nonconflicting, " << compared << " of them nonempty");
+  CHECK(nonconflicting > 300);
+  CHECK(compared > 100);
 }
