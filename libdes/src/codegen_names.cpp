@@ -82,13 +82,16 @@ std::vector<std::string> identifier_stems(const std::vector<std::string>& names)
   stems.reserve(names.size());
   for (const std::string& name : names) stems.push_back(stem(name));
   // Every plain stem is claimed before any suffix is chosen, so that a suffixed stem
-  // never takes the plain stem of a later name.
+  // never takes the plain stem of a later name; names that are identifiers already
+  // claim first, so that mangling another name never renames them.
   EventNameIndex taken;
   taken.reserve(2 * stems.size());
-  std::vector<bool> first(stems.size());
-  for (std::size_t i = 0; i < stems.size(); ++i) first[i] = taken.insert(lowered(stems[i])).second;
+  std::vector<bool> plain(stems.size());
+  for (bool identifiers : {true, false})
+    for (std::size_t i = 0; i < stems.size(); ++i)
+      if ((stems[i] == names[i]) == identifiers) plain[i] = taken.insert(lowered(stems[i])).second;
   for (std::size_t i = 0; i < stems.size(); ++i) {
-    if (first[i]) continue;
+    if (plain[i]) continue;
     for (unsigned k = 2;; ++k) {
       std::string candidate = stems[i] + "_" + std::to_string(k);
       if (taken.insert(lowered(candidate)).second) {

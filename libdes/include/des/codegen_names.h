@@ -11,10 +11,11 @@ namespace des {
 
 /// The identifier stems of `names`, in order, by the rule of docs/cli.md (des codegen):
 /// each run of characters other than ASCII letters and digits becomes one '_', leading
-/// and trailing ones are dropped, and an empty result is "x". A stem equal, ignoring
-/// case, to an earlier one or to the stem of any other name gets the least suffix "_K"
-/// (K = 2, 3, ...) that makes it unique. Stems are used after a prefix ("sf_EVENT_"),
-/// so they may start with a digit or be reserved words.
+/// and trailing ones are dropped, and an empty result is "x". Stems are compared
+/// ignoring case. Each distinct stem is kept by one name: the first that is its stem
+/// unchanged, else the first to have it; every other name gets the least suffix "_K"
+/// (K = 2, 3, ...) that no name has or took, in order. Stems are used after a prefix
+/// ("sf_EVENT_"), so they may start with a digit or be reserved words.
 std::vector<std::string> identifier_stems(const std::vector<std::string>& names);
 
 /// The identifier of a generated module named `name` (--name, or a file stem): its stem,
