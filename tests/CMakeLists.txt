@@ -36,6 +36,11 @@ if(TARGET des_cli)
   target_sources(cli_guarded_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/des/command.cpp)
   target_include_directories(cli_guarded_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/des)
   target_link_libraries(cli_guarded_test PRIVATE des::des CLI11::CLI11)
+  # The C that des codegen writes is compiled and run with the system's compiler; when
+  # none is found the test fails, rather than passing with nothing checked.
+  find_program(DES_C_COMPILER NAMES cc gcc clang)
+  target_compile_definitions(cli_codegen_test PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
+  target_link_libraries(cli_codegen_test PRIVATE des::des des::abstraction)
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, the id index, the
