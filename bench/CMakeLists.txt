@@ -22,3 +22,11 @@ des_add_bench(des_bench_verify bench_verify.cpp des::abstraction)
 
 # Writing a supervisor of transfer-line 9 3's size atomically: format, write, fsync.
 des_add_bench(des_bench_write bench_write.cpp des::des)
+
+# The generated C of a 10^5-state supervisor, compiled with the system's C compiler:
+# ns per step() and is_enabled(). Left out where there is no C compiler.
+find_program(DES_C_COMPILER NAMES cc gcc clang)
+if(DES_C_COMPILER)
+  des_add_bench(des_bench_codegen bench_codegen.cpp des::des)
+  target_compile_definitions(des_bench_codegen PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
+endif()

@@ -18,41 +18,11 @@
 
 #include "des/automaton.h"
 #include "des/automaton_io.h"
+#include "supervisor_like.h"
 
 namespace {
 
 constexpr int kUsageError = 2;
-constexpr des::EventId kEvents = 18;
-
-// Targets a few thousand states ahead, as in the breadth-first numbering of a product,
-// and rows in event order without repeats, as the CSR requires.
-des::Automaton supervisor_like(des::StateId states, unsigned degree) {
-  std::vector<des::Event> events;
-  for (des::EventId e = 0; e < kEvents; ++e)
-    events.push_back({"e" + std::to_string(e),
-                      e % 2 == 0 ? des::Control::controllable : des::Control::uncontrollable,
-                      true});
-  std::vector<std::uint64_t> offsets{0};
-  std::vector<des::Transition> transitions;
-  offsets.reserve(states + std::size_t{1});
-  transitions.reserve(std::size_t{states} * degree);
-  std::uint64_t random = 0x9e3779b97f4a7c15u;
-  for (des::StateId s = 0; s < states; ++s) {
-    des::EventId event = 0;
-    for (unsigned i = 0; i < degree && event < kEvents; ++i) {
-      random = random * 6364136223846793005u + 1442695040888963407u;
-      event += static_cast<des::EventId>((random >> 60) % 2);
-      if (event >= kEvents) break;
-      const auto target = static_cast<des::StateId>((s + (random >> 40) % 4096) % states);
-      transitions.push_back({event++, target});
-    }
-    offsets.push_back(transitions.size());
-  }
-  std::vector<std::uint8_t> marked(states, 0);
-  marked[0] = 1;
-  return des::Automaton("bench", des::Alphabet(std::move(events)), states, std::move(offsets),
-                        std::move(transitions), {0}, std::move(marked));
-}
 
 }  // namespace
 
@@ -72,7 +42,7 @@ int main(int argc, char** argv) {
                    "format json or gen\n";
       return kUsageError;
     }
-    const des::Automaton automaton = supervisor_like(states, degree);
+    const des::Automaton automaton = des::bench::supervisor_like(states, degree);
     const std::filesystem::path path = dir / ("bench_write." + format);
     for (int r = 0; r < repeats; ++r) {
       const auto start = std::chrono::steady_clock::now();
