@@ -40,7 +40,8 @@ std::string header(const Automaton& a, const std::string& p, const detail::Codeg
     return g + "_H";
   }();
   std::string out = detail::generated_banner(a, "/*", "*/");
-  out += "#ifndef " + guard + "\n#define " + guard + "\n\n#include <stdbool.h>\n#include <stdint.h>\n\n";
+  out += "#ifndef " + guard + "\n#define " + guard + "\n\n";
+  out += "#include <stdbool.h>\n#include <stdint.h>\n\n";
   out += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   out += "/* The events, numbered as in the supervisor's alphabet. */\ntypedef enum {\n";
   for (EventId e = 0; e < a.alphabet().size(); ++e)
@@ -58,9 +59,11 @@ std::string header(const Automaton& a, const std::string& p, const detail::Codeg
   out += "/* Set by " + p + "_init, changed only by " + p + "_step. */\ntypedef struct {\n  " + p +
          "_state_id current;\n} " + p + "_state;\n\n";
   out += "/* Puts `state` in the initial state. */\nvoid " + p + "_init(" + p + "_state* state);\n";
-  out += "/* Whether the supervisor allows `event` in `state`; false for an id that is no event. */\n";
+  out += "/* Whether the supervisor allows `event` in `state`; false for an id that is no\n"
+         "   event. */\n";
   out += "bool " + p + "_is_enabled(const " + p + "_state* state, " + p + "_event event);\n";
-  out += "/* Takes `event` if it is enabled; otherwise returns false and leaves `state` as it was. */\n";
+  out += "/* Takes `event` if it is enabled; otherwise returns false and leaves `state` as\n"
+         "   it was. */\n";
   out += "bool " + p + "_step(" + p + "_state* state, " + p + "_event event);\n";
   out += "/* Whether `state` is a marked state (a completed task). */\n";
   out += "bool " + p + "_is_marked(const " + p + "_state* state);\n\n";
@@ -115,7 +118,8 @@ std::string source(const Automaton& a, const std::string& p) {
   out += "  while (low < high) {\n    const uint32_t mid = low + (high - low) / 2u;\n";
   out += "    if ((uint32_t)" + p + "_events[mid] < event)\n      low = mid + 1u;\n";
   out += "    else\n      high = mid;\n  }\n";
-  out += "  return low < end && (uint32_t)" + p + "_events[low] == event ? low : UINT32_MAX;\n}\n\n";
+  out += "  return low < end && (uint32_t)" + p + "_events[low] == event ? low : UINT32_MAX;\n";
+  out += "}\n\n";
   out += "void " + p + "_init(" + p + "_state* state) {\n  state->current = (" + p + "_state_id)" +
          initial + ";\n}\n\n";
   out += "bool " + p + "_is_enabled(const " + p + "_state* state, " + p + "_event event) {\n";
@@ -134,7 +138,8 @@ std::string source(const Automaton& a, const std::string& p) {
 
 std::vector<GeneratedFile> generate_c(const Automaton& supervisor, const std::string& prefix) {
   const detail::CodegenNames names = detail::checked_codegen_names(supervisor);
-  return {{prefix + ".h", header(supervisor, prefix, names)}, {prefix + ".c", source(supervisor, prefix)}};
+  return {{prefix + ".h", header(supervisor, prefix, names)},
+          {prefix + ".c", source(supervisor, prefix)}};
 }
 
 }  // namespace des

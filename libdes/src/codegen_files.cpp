@@ -94,7 +94,8 @@ void write_generated_files(const std::string& directory, const std::vector<Gener
                                   [&](const GeneratedFile& f) { return f.name == name; });
     if (!ours || !entry.is_regular_file() || !is_generated(entry.path()))
       throw InputError(directory, "",
-                       "holds '" + name + "', not a file this generation writes; give a new or empty directory");
+                       "holds '" + name +
+                           "', not a file this generation writes; give a new or empty directory");
   }
   if (error) throw InputError(directory, "", "cannot list: " + error.message());
   write_all(target, files);

@@ -25,7 +25,8 @@ std::string truth(bool value) { return value ? "TRUE" : "FALSE"; }
 void append_enumeration(std::string& out, const std::vector<std::string>& values,
                         const std::vector<std::string>& comments) {
   for (std::size_t i = 0; i < values.size(); ++i)
-    out += "    " + values[i] + (i + 1 < values.size() ? ", " : " ") + "(* " + comments[i] + " *)\n";
+    out += "    " + values[i] + (i + 1 < values.size() ? ", " : " ") + "(* " + comments[i] +
+           " *)\n";
 }
 
 }  // namespace
@@ -77,8 +78,9 @@ std::vector<GeneratedFile> generate_st(const Automaton& a, const std::string& p)
   std::vector<std::vector<std::pair<StateId, StateId>>> by_event(num_events);
   for (StateId s = 0; s < n; ++s)
     for (const Transition& t : a.transitions_from(s)) by_event[t.event].push_back({s, t.target});
-  out += "accepted := FALSE;\nIF reset THEN\n  state := " + state_ids[initial] + ";\nELSE\n";
-  out += "  CASE event OF\n";
+  out += "accepted := FALSE;\nIF reset THEN\n  state := " + state_ids[initial] + ";\n";
+  // A CASE needs a branch, and an alphabet may be empty.
+  if (num_events > 0) out += "ELSE\n  CASE event OF\n";
   for (EventId e = 0; e < num_events; ++e) {
     out += "    " + event_ids[e + 1] + ": (* " + event_comments[e + 1] + " *)\n";
     if (by_event[e].empty()) {
@@ -91,7 +93,8 @@ std::vector<GeneratedFile> generate_st(const Automaton& a, const std::string& p)
              "; accepted := TRUE;\n";
     out += "      END_CASE;\n";
   }
-  out += "  END_CASE;\nEND_IF;\n\n";
+  if (num_events > 0) out += "  END_CASE;\n";
+  out += "END_IF;\n\n";
 
   out += "marked := FALSE;\n";
   for (EventId e = 0; e < num_events; ++e) out += enabled(e) + " := FALSE;\n";

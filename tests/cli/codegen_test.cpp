@@ -300,7 +300,7 @@ TEST_CASE("codegen c: the paper's Fig. 3 supervisor accepts and rejects as the l
   check_c(supervisor, "fig3", 3);
 }
 
-TEST_CASE("codegen c: a supervisor without states or initial state rejects every event") {
+TEST_CASE("codegen c: supervisors without states, initial state or events") {
   des::AutomatonBuilder builder("none");
   builder.add_event(des::Event{"a"});
   builder.add_state("lonely");
@@ -308,6 +308,10 @@ TEST_CASE("codegen c: a supervisor without states or initial state rejects every
   des::AutomatonBuilder empty("empty");
   empty.add_event(des::Event{"a"});
   check_c(std::move(empty).build(), "empty", 5);
+  des::AutomatonBuilder silent("silent");
+  silent.add_initial(silent.add_state("alone"));
+  silent.set_marked(0);
+  check_c(std::move(silent).build(), "no_events", 6);
 }
 
 TEST_CASE("codegen st: every event has its branch and the tables are the supervisor's") {
@@ -324,6 +328,9 @@ TEST_CASE("codegen st: every event has its branch and the tables are the supervi
   des::AutomatonBuilder empty("empty");
   empty.add_event(des::Event{"never"});
   check_st(std::move(empty).build(), "empty");
+  des::AutomatonBuilder silent("silent");
+  silent.add_initial(silent.add_state("alone"));
+  check_st(std::move(silent).build(), "no_events");
 }
 
 TEST_CASE("codegen st: the parse-back check finds a missing or wrong transition") {
