@@ -1,4 +1,5 @@
-// The checks and names both code generators start from (see codegen_common.h).
+// The checks and names both code generators start from (see codegen_common.h): one
+// determinism check, O(n + m), and the stems of all names, O(their length) expected.
 
 #include "codegen_common.h"
 

@@ -358,7 +358,7 @@ TEST_CASE("codegen st: the parse-back check finds a missing or wrong transition"
 TEST_CASE("codegen: the same input gives the same files, and a regeneration replaces them") {
   ScratchDir dir("codegen_again");
   const std::string out = dir / "out";
-  run_ok({"codegen", kProblem.substr(0, kProblem.rfind('/')) + "/machine1.json", "--lang", "c", "-o", out});
+  run_ok({"codegen", kMachine1, "--lang", "c", "-o", out});
   CHECK(directory_entries(out) == std::vector<std::string>{"machine1.c", "machine1.h"});
   const std::string header = read_text(out + "/machine1.h");
   const Run again = run_ok({"codegen", kMachine1, "--lang", "c", "-o", out});
