@@ -86,9 +86,11 @@ std::string compile_c(const ScratchDir& dir, const std::string& file, const std:
   INFO("the C compiler CMake found: '" << compiler << "'");
   REQUIRE(::access(compiler.c_str(), X_OK) == 0);
   const std::string driver = out + "/driver";
+  // Undefined behaviour, an index past a table among it, traps: no runtime library needed.
   const Run built = run_program(
       compiler.c_str(),
-      {"cc", "-std=c99", "-O1", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-I", out,
+      {"cc", "-std=c99", "-O1", "-Wall", "-Wextra", "-Wpedantic", "-Werror",
+       "-fsanitize=undefined", "-fsanitize-undefined-trap-on-error", "-I", out,
        "-DSUPERVISOR=" + prefix, "-DSUPERVISOR_HEADER=\"" + prefix + ".h\"",
        DES_SOURCE_DIR "/tests/cli/codegen_driver.c", out + "/" + prefix + ".c", "-o", driver});
   INFO(describe(built));
