@@ -9,7 +9,8 @@
 
 #include <map>
 #include <random>
-#include <regex>
+#include <cctype>
+#include <string_view>
 #include <set>
 #include <tuple>
 
@@ -153,41 +154,68 @@ struct ParsedSt {
   std::set<std::string> marked;
 };
 
+// A line read left to right; std::regex is avoided, as it trips GCC 12's warnings under
+// the sanitizers.
+struct Cursor {
+  std::string_view rest;
+  bool take(std::string_view literal) {
+    if (rest.substr(0, literal.size()) != literal) return false;
+    rest.remove_prefix(literal.size());
+    return true;
+  }
+  // An identifier ([A-Za-z0-9_]+), or empty.
+  std::string word() {
+    std::size_t n = 0;
+    while (n < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[n])) || rest[n] == '_')) ++n;
+    std::string w(rest.substr(0, n));
+    rest.remove_prefix(n);
+    return w;
+  }
+  bool done() const { return rest.empty(); }
+};
+
 ParsedSt parse_st(const std::string& text) {
-  static const std::regex value(R"(^    (\w+),? \(\* (.*) \*\)$)");
-  static const std::regex branch(R"(^    (\w+): \(\* .* \*\)$)");
-  static const std::regex transition(R"(^        (\w+): state := (\w+); accepted := TRUE;$)");
-  static const std::regex initial(R"(^  state : \w+ := (\w+);$)");
-  static const std::regex reset(R"(^  state := (\w+);$)");
-  static const std::regex block(R"(^FUNCTION_BLOCK (\w+)$)");
-  static const std::regex settings(R"(^  (\w+):((?: \w+ := TRUE;)+)$)");
-  static const std::regex setting(R"( (\w+) := TRUE;)");
   ParsedSt st;
   enum { other, event_type, state_type, event_case, state_case } section = other;
   std::string current_event;
   std::istringstream in(text);
-  std::smatch m;
   for (std::string line; std::getline(in, line);) {
-    if (line.find("_event : (") != std::string::npos) section = event_type;
-    else if (line.find("_state : (") != std::string::npos) section = state_type;
-    else if (line == "  CASE event OF") section = event_case;
-    else if (line == "CASE state OF") section = state_case;
-    else if (line == "  );" || line == "  END_CASE;" || line == "END_CASE;") section = other;
-    else if (std::regex_match(line, m, block)) st.block = m[1];
-    else if (std::regex_match(line, m, initial)) st.initial = m[1];
-    else if (section == other && std::regex_match(line, m, reset)) st.reset_to = m[1];
-    else if ((section == event_type || section == state_type) && std::regex_match(line, m, value)) {
-      (section == event_type ? st.events : st.states).push_back(m[1]);
-      (section == event_type ? st.event_comments : st.state_comments).push_back(m[2]);
-    } else if (section == event_case && std::regex_match(line, m, branch)) {
-      st.branches.push_back(current_event = m[1]);
-    } else if (section == event_case && std::regex_match(line, m, transition)) {
-      st.transitions.insert({current_event, m[1], m[2]});
-    } else if (section == state_case && std::regex_match(line, m, settings)) {
-      const std::string state = m[1], sets = m[2];
-      for (std::sregex_iterator it(sets.begin(), sets.end(), setting), end; it != end; ++it) {
-        if ((*it)[1] == "marked") st.marked.insert(state);
-        else st.enabled[state].insert((*it)[1]);
+    if (line.find("_event : (") != std::string::npos) { section = event_type; continue; }
+    if (line.find("_state : (") != std::string::npos) { section = state_type; continue; }
+    if (line == "  CASE event OF") { section = event_case; continue; }
+    if (line == "CASE state OF") { section = state_case; continue; }
+    if (line == "  );" || line == "  END_CASE;" || line == "END_CASE;") { section = other; continue; }
+    Cursor c{line};
+    std::string a, b;
+    if (c.take("FUNCTION_BLOCK ") && !(a = c.word()).empty() && c.done()) {
+      st.block = a;
+    } else if (Cursor d{line}; d.take("  state : ") && !d.word().empty() && d.take(" := ") &&
+                               !(a = d.word()).empty() && d.take(";") && d.done()) {
+      st.initial = a;
+    } else if (Cursor d{line}; section == other && d.take("  state := ") &&
+                               !(a = d.word()).empty() && d.take(";") && d.done()) {
+      st.reset_to = a;
+    } else if (Cursor d{line}; (section == event_type || section == state_type) &&
+                               d.take("    ") && !(a = d.word()).empty()) {
+      d.take(",");
+      if (!d.take(" (* ") || d.rest.size() < 3 || d.rest.substr(d.rest.size() - 3) != " *)") continue;
+      (section == event_type ? st.events : st.states).push_back(a);
+      (section == event_type ? st.event_comments : st.state_comments)
+          .push_back(std::string(d.rest.substr(0, d.rest.size() - 3)));
+    } else if (Cursor d{line}; section == event_case && d.take("        ") &&
+                               !(a = d.word()).empty() && d.take(": state := ") &&
+                               !(b = d.word()).empty() && d.take("; accepted := TRUE;") && d.done()) {
+      st.transitions.insert({current_event, a, b});
+    } else if (Cursor d{line}; section == event_case && d.take("    ") &&
+                               !(a = d.word()).empty() && d.take(": (* ")) {
+      st.branches.push_back(current_event = a);
+    } else if (Cursor d{line}; section == state_case && d.take("  ") && !(a = d.word()).empty() &&
+                               d.take(":")) {
+      while (d.take(" ")) {
+        b = d.word();
+        if (b.empty() || !d.take(" := TRUE;")) break;
+        if (b == "marked") st.marked.insert(a);
+        else st.enabled[a].insert(b);
       }
     }
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <random>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -10,6 +9,18 @@
 #include "des/codegen_names.h"
 
 namespace {
+
+// [A-Za-z0-9]+(_[A-Za-z0-9]+)*, written out: std::regex trips GCC 12's warnings under
+// the sanitizers.
+bool is_identifier(const std::string& s) {
+  if (s.empty() || s.front() == '_' || s.back() == '_') return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (c == '_' ? s[i + 1] == '_' : !alnum) return false;
+  }
+  return true;
+}
 
 std::string lowered(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -32,7 +43,6 @@ std::vector<std::string> random_names(std::mt19937_64& rng, std::size_t count) {
 }  // namespace
 
 TEST_CASE("identifier stems are valid in C and ST and unique ignoring case") {
-  static const std::regex identifier("[A-Za-z0-9]+(_[A-Za-z0-9]+)*");
   std::mt19937_64 rng(11);
   for (int round = 0; round < 200; ++round) {
     const std::vector<std::string> names = random_names(rng, 1 + rng() % 30);
@@ -42,15 +52,15 @@ TEST_CASE("identifier stems are valid in C and ST and unique ignoring case") {
     std::set<std::string> seen;
     for (std::size_t i = 0; i < stems.size(); ++i) {
       INFO("name '" << names[i] << "' gives '" << stems[i] << "'");
-      CHECK(std::regex_match(stems[i], identifier));
+      CHECK(is_identifier(stems[i]));
       CHECK(seen.insert(lowered(stems[i])).second);
     }
     // A name that is an identifier keeps it unless an earlier one spells it in other case.
     for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!std::regex_match(names[i], identifier)) continue;
+      if (!is_identifier(names[i])) continue;
       const bool earlier = std::any_of(names.begin(), names.begin() + static_cast<long>(i),
                                        [&](const std::string& n) {
-                                         return std::regex_match(n, identifier) &&
+                                         return is_identifier(n) &&
                                                 lowered(n) == lowered(names[i]);
                                        });
       CHECK((stems[i] == names[i]) != earlier);
