@@ -9,23 +9,12 @@
 #              (default 1), TMPDIR
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${BUILD_DIR:-build}
-repeat=${REPEAT:-3}
 capacity=${K:-2}
 threads=${THREADS:-1}
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(5 10 20 30 40 60 100)
 
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target des_cli des_bench_generate >/dev/null
-des=$build/bin/des
-generate=$build/bin/des_bench_generate
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/des-bench-modular.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-
-# One field of the flat JSON line that `des synth --modular --stats` prints.
-field() { sed -n "s/.*\"$1\":\(\"[a-z]*\"\|[-0-9.e+]*\).*/\1/p" <<<"$2" | tr -d '"'; }
+. scripts/bench_common.sh
 
 echo "| N | K | local supervisors | verdict | decided by | largest product checked | synthesis ms | command ms | peak RSS MiB |"
 echo "|--:|--:|--:|---|---|--:|--:|--:|--:|"

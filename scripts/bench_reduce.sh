@@ -11,21 +11,10 @@
 # environment: BUILD_DIR (default build), REPEAT (default 3), TMPDIR
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${BUILD_DIR:-build}
-repeat=${REPEAT:-3}
 sets=("$@")
 [ ${#sets[@]} -gt 0 ] || sets=(specs transfer-line shared-resource philosophers targets)
 
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target des_cli des_bench_generate >/dev/null
-des=$build/bin/des
-generate=$build/bin/des_bench_generate
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/des-bench-reduce.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-
-# One integer or decimal field of the flat JSON line that `des reduce --stats` prints.
-field() { sed -n "s/.*\"$1\":\([-0-9.e+]*\).*/\1/p" <<<"$2"; }
+. scripts/bench_common.sh
 
 echo "| problem | supervisor states | reduced states | merge tests | merges |" \
      "reduction ms | command ms | control-equivalent |"

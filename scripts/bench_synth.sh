@@ -12,21 +12,10 @@
 #              supervisors are written there; the largest supervisor takes 2 GB)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${BUILD_DIR:-build}
-repeat=${REPEAT:-3}
 families=("$@")
 [ ${#families[@]} -gt 0 ] || families=(shared-resource transfer-line philosophers targets)
 
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target des_cli des_bench_generate >/dev/null
-des=$build/bin/des
-generate=$build/bin/des_bench_generate
-
-work=$(mktemp -d "${TMPDIR:-/tmp}/des-bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-
-# One integer or decimal field of the flat JSON line that `des synth --stats` prints.
-field() { sed -n "s/.*\"$1\":\([-0-9.e+]*\).*/\1/p" <<<"$2"; }
+. scripts/bench_common.sh
 
 # "states transitions" of the supervisor from the closed forms of docs/benchmarks.md.
 expected() {
