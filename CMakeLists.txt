@@ -54,6 +54,7 @@ endif()
 if(DES_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+add_subdirectory(python)
 
 # The CMake package that user projects consume with find_package(des).
 include(CMakePackageConfigHelpers)

@@ -4,7 +4,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DDES_WERROR=ON >/dev/null
+# The Python module is required here, not merely built when found, so that the tests
+# never lose it silently; it is built for Debian's python3, for which install-deps.sh
+# installs NumPy and pybind11 (another python3 may come first on PATH).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DDES_WERROR=ON \
+      -DDES_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 if (($# > 0)); then
   cmake --build build -j"$(nproc)" --target "$@"
 else
