@@ -9,6 +9,7 @@ import json
 import os
 import pathlib
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -148,3 +149,12 @@ def test_state_limit_raises_resource_limit():
 def test_non_automaton_argument_raises_type_error():
     with pytest.raises(TypeError):
         des.compose([des.read(MACHINES[0]), "machine2.json"])
+
+
+def test_synth_from_several_threads_agrees():
+    # synth runs without the GIL; the threads' results must not interfere.
+    plants, specs = [des.read(p) for p in MACHINES], [des.read(BUFFER)]
+    expected = des.synth(plants, specs)[0].to_dict()
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda _: des.synth(plants, specs), range(8)))
+    assert all(sup.to_dict() == expected for sup, _ in results)
