@@ -37,7 +37,9 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "Python module: built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
-pybind11_add_module(des_python des_module.cpp)
+# NO_EXTRAS: no link-time optimisation, which gains a thin layer nothing (libdes is not
+# built for it) and costs a serial LTO pass at every link.
+pybind11_add_module(des_python NO_EXTRAS des_module.cpp)
 set_target_properties(des_python PROPERTIES
   OUTPUT_NAME des
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
