@@ -1,5 +1,6 @@
-// des check: controllable, nonblocking, nonconflicting, equivalent, control-equivalent. Prints one JSON
-// line (holds, witness, explanation) and exits 0 when the property holds, 1 otherwise.
+// des check: controllable, normal, observable, nonblocking, nonconflicting, equivalent,
+// control-equivalent. Prints one JSON line (holds, witness, explanation) and exits 0 when
+// the property holds, 1 otherwise.
 
 #include <iostream>
 #include <memory>
@@ -9,13 +10,16 @@
 #include "des/controllability.h"
 #include "des/language.h"
 #include "des/nonblocking.h"
+#include "des/normality.h"
+#include "des/observability.h"
 
 namespace des::cli {
 
 namespace {
 
 struct CheckArgs {
-  std::vector<std::string> plants, inputs, controllable;
+  std::vector<std::string> plants, inputs, controllable, observable;
+  std::vector<CLI::Option*> observable_options;  // --observable of normal and observable
   std::string supervisor, reduced, format;
   std::size_t max_states = 0;
 };
@@ -25,10 +29,51 @@ int report(const std::string& property, const Verdict& verdict) {
   if (!verdict.holds) {
     line["witness"] = verdict.witness;
     line["explanation"] = verdict.explanation;
+    if (!verdict.look_alike.empty() || property == "normal" || property == "observable")
+      line["look_alike"] = verdict.look_alike;
     std::cerr << "des: " << property << ": does not hold: " << verdict.explanation << '\n';
   }
   std::cout << line.dump() << '\n';
   return verdict.holds ? kSuccess : kPropertyFails;
+}
+
+// The normality and observability checks: plants and supervisor read, events' attributes
+// overridden by --controllable and --observable.
+Verdict check_observation(const CheckArgs& args, bool normality) {
+  std::vector<std::string> paths = args.plants;
+  paths.push_back(args.supervisor);
+  std::vector<Automaton> plants = read_automata(paths, args.format);
+  const Automaton supervisor = std::move(plants.back());
+  plants.pop_back();
+  require_plant_events(plants, supervisor, args.supervisor);
+  std::vector<const Automaton*> all = pointers(plants);
+  all.push_back(&supervisor);
+  Alphabet alphabet = union_alphabet(all);
+  if (!args.controllable.empty()) set_controllable(alphabet, args.controllable);
+  bool observable_given = false;
+  for (const CLI::Option* option : args.observable_options)
+    observable_given = observable_given || option->count() > 0;
+  if (observable_given) {
+    // "--observable ''" makes every event unobservable.
+    std::vector<std::string> names;
+    for (const std::string& name : args.observable)
+      if (!name.empty()) names.push_back(name);
+    set_observable(alphabet, names);
+  }
+  ObservationOptions options;
+  options.max_states = args.max_states;
+  options.alphabet = &alphabet;
+  return normality ? is_normal(pointers(plants), supervisor, options)
+                   : is_observable(pointers(plants), supervisor, options);
+}
+
+void add_observation_options(CLI::App& app, CheckArgs& args) {
+  add_supervision_options(app, args.plants, args.supervisor, args.controllable);
+  CLI::Option* observable = add_list_option(
+      app, "--observable", args.observable,
+      "Exactly these events are observable (comma-separated, repeatable; empty: none)");
+  args.observable_options.push_back(observable);
+  add_max_states_option(app, args.max_states, "Stop (exit 3) beyond this many pairs of runs");
 }
 
 }  // namespace
@@ -42,6 +87,17 @@ Subcommand add_check(CLI::App& parent) {
       "controllable", "Is L(supervisor) controllable with respect to the composed plant?");
   add_supervision_options(*controllable, args->plants, args->supervisor, args->controllable);
   add_max_states_option(*controllable, args->max_states, "Stop (exit 3) beyond this many states");
+
+  CLI::App* normal = app->add_subcommand(
+      "normal",
+      "Is L(supervisor || plant) normal with respect to L(plant) and the projection onto the "
+      "observable events?");
+  add_observation_options(*normal, *args);
+  CLI::App* observable = app->add_subcommand(
+      "observable",
+      "Is L(supervisor || plant) observable with respect to L(plant), the projection onto the "
+      "observable events and the controllable events?");
+  add_observation_options(*observable, *args);
 
   CLI::App* nonblocking = app->add_subcommand("nonblocking", "Can every reachable state reach a marked one?");
   nonblocking->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(input_file());
@@ -68,7 +124,7 @@ Subcommand add_check(CLI::App& parent) {
       ->check(input_file());
   add_max_states_option(*control_equivalent_app, args->max_states,
                         "Stop (exit 3) beyond this many states of either closed loop");
-  for (CLI::App* sub : {controllable, nonblocking, nonconflicting, equivalent, control_equivalent_app})
+  for (CLI::App* sub : {controllable, normal, observable, nonblocking, nonconflicting, equivalent, control_equivalent_app})
     add_format_option(*sub, args->format, Stdio::input);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
@@ -88,6 +144,8 @@ Subcommand add_check(CLI::App& parent) {
               options.alphabet = &alphabet;
               return report("controllable", is_controllable(pointers(plants), supervisor, options));
             }
+            if (normal->parsed()) return report("normal", check_observation(*args, true));
+            if (observable->parsed()) return report("observable", check_observation(*args, false));
             if (control_equivalent_app->parsed()) {
               std::vector<std::string> paths = args->plants;
               paths.push_back(args->supervisor);

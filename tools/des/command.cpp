@@ -181,6 +181,14 @@ void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events
   for (const std::string& name : events) alphabet[alphabet.find(name)].control = Control::controllable;
 }
 
+void set_observable(Alphabet& alphabet, const std::vector<std::string>& events) {
+  for (const std::string& name : events)
+    if (!alphabet.contains(name))
+      throw InputError("--observable", "", "event '" + name + "' occurs in no input");
+  for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].observable = false;
+  for (const std::string& name : events) alphabet[alphabet.find(name)].observable = true;
+}
+
 double peak_rss_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

@@ -110,6 +110,9 @@ void add_naming_option(CLI::App& app, std::string& value);
 /// Makes exactly `events` controllable; throws InputError naming an unknown event.
 void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events);
 
+/// Makes exactly `events` observable; throws InputError naming an unknown event.
+void set_observable(Alphabet& alphabet, const std::vector<std::string>& events);
+
 /// Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 

@@ -12,6 +12,9 @@ struct Verdict {
   std::vector<std::string> witness;
   /// One sentence saying what the witness shows.
   std::string explanation;
+  /// The observation checks only: a string of the supervised language that an observer
+  /// cannot tell from the witness (same projection onto the observable events).
+  std::vector<std::string> look_alike;
 };
 
 }  // namespace des
