@@ -1,0 +1,142 @@
+// is_observable on cases whose answers are derived by hand from the definition (Lin &
+// Wonham 1988; Cassandras & Lafortune 2008, 3.7.1), and against the definition on random
+// small plants and supervisors, with every witness replayed.
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "des/build_automaton.h"
+#include "des/brute_force_observation.h"
+#include "des/error.h"
+#include "des/normality.h"
+#include "des/observability.h"
+#include "des/random_automata.h"
+
+using namespace des;
+using des::test::build;
+
+namespace {
+
+Alphabet attributes(const std::vector<std::string>& events, const std::set<std::string>& observable,
+                    const std::set<std::string>& controllable) {
+  Alphabet alphabet;
+  for (const std::string& name : events) {
+    Event e{name};
+    e.observable = observable.count(name) != 0;
+    e.control = controllable.count(name) ? Control::controllable : Control::uncontrollable;
+    alphabet.add(e);
+  }
+  return alphabet;
+}
+
+// L(G) = {e, a, ab, b}; K = {e, a, ab}.
+Automaton plant_ab_b() { return build("G", 4, {{0, "a", 1}, {1, "b", 2}, {0, "b", 3}}, {2, 3}); }
+Automaton spec_ab() { return build("K", 3, {{0, "a", 1}, {1, "b", 2}}, {2}); }
+
+}  // namespace
+
+TEST_CASE("observability: b enabled after a, disabled after e, a unobservable") {
+  // s = a and s' = e look alike (a unobservable); K enables the controllable b after s
+  // (ab in K) and disables it after s' though G allows it (b in L(G) \ K): not
+  // observable. The witness is s' b, the look-alike s b.
+  const Automaton g = plant_ab_b(), k = spec_ab();
+  const Alphabet a = attributes({"a", "b"}, {"b"}, {"b"});
+  ObservationOptions options;
+  options.alphabet = &a;
+  const Verdict v = is_observable({&g}, k, options);
+  CHECK_FALSE(v.holds);
+  CHECK(v.witness == std::vector<std::string>{"b"});
+  CHECK(v.look_alike == std::vector<std::string>{"a", "b"});
+}
+
+TEST_CASE("observability: the same K is observable when b cannot be disabled") {
+  // With b uncontrollable the definition asks nothing (only controllable sigma count),
+  // yet K is still not normal: observability is strictly weaker than normality
+  // (Cassandras & Lafortune 2008, 3.7.2).
+  const Automaton g = plant_ab_b(), k = spec_ab();
+  const Alphabet a = attributes({"a", "b"}, {"b"}, {});
+  ObservationOptions options;
+  options.alphabet = &a;
+  CHECK(is_observable({&g}, k, options).holds);
+  CHECK_FALSE(is_normal({&g}, k, options).holds);
+}
+
+TEST_CASE("observability: observing a tells s and s' apart") {
+  const Automaton g = plant_ab_b(), k = spec_ab();
+  const Alphabet a = attributes({"a", "b"}, {"a", "b"}, {"a", "b"});
+  ObservationOptions options;
+  options.alphabet = &a;
+  CHECK(is_observable({&g}, k, options).holds);
+}
+
+TEST_CASE("observability: a controllable unobservable event can be the one disabled") {
+  // L(G) = closure{uc, cu}, c controllable and unobservable; K = {e, u, c}. With u
+  // observable, the strings of K that look alike are e and c (projection e): c is enabled
+  // after e, and after c the plant has no c, so nothing is asked there; after u, c is
+  // disabled but u is the only string of K projecting to u: observable. With u hidden as
+  // well, e and u look alike: c enabled after e (c in K), disabled after u though uc is
+  // in L(G): not observable, witness uc, look-alike c.
+  const Automaton g = build("G", 4, {{0, "u", 1}, {1, "c", 3}, {0, "c", 2}, {2, "u", 3}}, {3});
+  const Automaton k = build("K", 3, {{0, "u", 1}, {0, "c", 2}}, {1, 2});
+  const Alphabet a = attributes({"u", "c"}, {"u"}, {"c"});
+  ObservationOptions options;
+  options.alphabet = &a;
+  CHECK(is_observable({&g}, k, options).holds);
+  const Alphabet hidden = attributes({"u", "c"}, {}, {"c"});
+  options.alphabet = &hidden;
+  const Verdict v = is_observable({&g}, k, options);
+  CHECK_FALSE(v.holds);
+  CHECK(v.witness == std::vector<std::string>{"u", "c"});
+  CHECK(v.look_alike == std::vector<std::string>{"c"});
+}
+
+TEST_CASE("observability: agrees with the definition on random small instances") {
+  // As for normality: a violation the bounded reference finds (s, s' of at most
+  // kLength - 1 events) is real, so the check must fail then; a violation the check
+  // reports is replayed against the definition, however long.
+  constexpr std::size_t kLength = 6;
+  const std::vector<std::string> events = {"a", "b", "c"};
+  std::mt19937_64 rng(16122026);
+  int fails = 0, holds = 0;
+  for (int round = 0; round < 400; ++round) {
+    des::test::RandomAutomatonOptions o;
+    o.event_names = events;
+    o.states = 3;
+    o.density = 0.7;
+    const Automaton g = des::test::random_automaton(rng, o);
+    o.density = 0.8;
+    const Automaton s = des::test::random_automaton(rng, o);
+    des::test::ObservationInstance instance{&g, &s, events, {}, {}};
+    for (const std::string& e : events) {
+      if (des::test::random_chance(rng, 0.5)) instance.observable.insert(e);
+      if (des::test::random_chance(rng, 0.6)) instance.controllable.insert(e);
+    }
+    const Alphabet a = attributes(events, instance.observable, instance.controllable);
+    ObservationOptions options;
+    options.alphabet = &a;
+    const Verdict v = is_observable({&g}, s, options);
+    INFO("round " << round);
+    if (instance.observability_violation(kLength)) CHECK_FALSE(v.holds);
+    if (v.holds) {
+      ++holds;
+      continue;
+    }
+    ++fails;
+    REQUIRE(!v.witness.empty());
+    REQUIRE(!v.look_alike.empty());
+    const std::string sigma = v.witness.back();
+    CHECK(v.look_alike.back() == sigma);
+    CHECK(instance.controllable.count(sigma) == 1);
+    const des::test::Word s_prime(v.witness.begin(), v.witness.end() - 1);
+    const des::test::Word s_plain(v.look_alike.begin(), v.look_alike.end() - 1);
+    CHECK(instance.in_k(s_prime));
+    CHECK(instance.in_k(s_plain));
+    CHECK(instance.project(s_prime) == instance.project(s_plain));
+    CHECK(instance.in_k(v.look_alike));
+    CHECK(instance.in_plant(v.witness));
+    CHECK_FALSE(instance.in_k(v.witness));
+  }
+  CHECK(fails > 50);
+  CHECK(holds > 50);
+}
