@@ -1,0 +1,97 @@
+// des check normal and des check observable: help, verdicts and their exit codes, the
+// look-alike string, --observable overriding the files, and input errors (exit 2).
+
+#include "cli/run_des.h"
+
+using namespace des::cli_test;
+using nlohmann::json;
+
+namespace {
+
+// L(G) = {e, a, ab, b}, a unobservable in the file, b controllable; K = {e, a, ab}.
+const char* const kPlant = R"({"name": "G",
+  "events": [{"name": "a", "controllable": false, "observable": false},
+             {"name": "b", "controllable": true}],
+  "states": ["0", "1", "2", "3"], "initial": "0", "marked": ["2", "3"],
+  "transitions": [["0", "a", "1"], ["1", "b", "2"], ["0", "b", "3"]]})";
+const char* const kSpec = R"({"name": "K",
+  "events": [{"name": "a"}, {"name": "b", "controllable": true}],
+  "states": ["0", "1", "2"], "initial": "0", "marked": ["2"],
+  "transitions": [["0", "a", "1"], ["1", "b", "2"]]})";
+
+}  // namespace
+
+TEST_CASE("check normal and observable: --help") {
+  for (const std::string sub : {"normal", "observable"}) {
+    const Run run = run_des({"check", sub, "--help"});
+    INFO(describe(run));
+    CHECK(run.code == 0);
+    CHECK_THAT(run.out, Catch::Contains("Usage:"));
+    CHECK_THAT(run.out, Catch::Contains("--observable"));
+    CHECK_THAT(run.out, Catch::Contains("--supervisor"));
+  }
+}
+
+TEST_CASE("check normal: exit 1 with witness and look-alike, 0 once a is observed") {
+  ScratchDir dir("normal");
+  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  Run run = run_des({"check", "normal", "--plant", g, "--supervisor", k});
+  INFO(describe(run));
+  REQUIRE(run.code == 1);
+  json verdict = stdout_json(run);
+  CHECK(verdict["property"] == "normal");
+  CHECK(verdict["holds"] == false);
+  CHECK(verdict["witness"] == json{"b"});
+  CHECK(verdict["look_alike"] == json{"a", "b"});
+  CHECK_THAT(run.err, Catch::StartsWith("des: normal: does not hold: "));
+  run = run_ok({"check", "normal", "--plant", g, "--supervisor", k, "--observable", "a,b"});
+  CHECK(stdout_json(run) == json{{"property", "normal"}, {"holds", true}});
+  // Repeated list options add up, as everywhere.
+  run_ok({"check", "normal", "--plant", g, "--supervisor", k, "--observable", "a", "--observable", "b"});
+  // Nothing observable: b and the empty string look alike.
+  run = run_des({"check", "normal", "--plant", g, "--supervisor", k, "--observable", ""});
+  REQUIRE(run.code == 1);
+  verdict = stdout_json(run);
+  CHECK(verdict["witness"] == json{"b"});
+  CHECK(verdict["look_alike"] == json::array());
+}
+
+TEST_CASE("check observable: exit 1 with the pair and the event, 0 when b is uncontrollable") {
+  ScratchDir dir("observable");
+  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  Run run = run_des({"check", "observable", "--plant", g, "--supervisor", k});
+  INFO(describe(run));
+  REQUIRE(run.code == 1);
+  const json verdict = stdout_json(run);
+  CHECK(verdict["property"] == "observable");
+  CHECK(verdict["witness"] == json{"b"});
+  CHECK(verdict["look_alike"] == json{"a", "b"});
+  CHECK_THAT(verdict["explanation"].get<std::string>(), Catch::Contains("'b'"));
+  run_ok({"check", "observable", "--plant", g, "--supervisor", k, "--controllable", "a"});
+  run_ok({"check", "observable", "--plant", g, "--supervisor", k, "--observable", "a,b"});
+  CHECK(run_des({"check", "observable", "--plant", g, "--supervisor", k, "--max-states", "1"}).code == 3);
+}
+
+TEST_CASE("check normal and observable: input errors exit 2") {
+  ScratchDir dir("observation_errors");
+  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  const std::string bad = dir.put("bad.json", "{\"name\": ");
+  const std::string foreign = dir.put("f.json", R"({"name": "F", "events": [{"name": "z"}],
+    "states": ["0"], "initial": "0", "marked": ["0"], "transitions": [["0", "z", "0"]]})");
+  for (const std::string sub : {"normal", "observable"}) {
+    Run run = run_des({"check", sub, "--plant", g, "--supervisor", k, "--observable", "a,zz"});
+    INFO(describe(run));
+    CHECK(run.code == 2);
+    CHECK(run.out.empty());
+    CHECK_THAT(run.err, Catch::Contains("--observable") && Catch::Contains("'zz'"));
+    run = run_des({"check", sub, "--plant", g, "--supervisor", bad});
+    CHECK(run.code == 2);
+    CHECK_THAT(run.err, Catch::StartsWith("des: error: "));
+    run = run_des({"check", sub, "--plant", g, "--supervisor", dir / "missing.json"});
+    CHECK(run.code == 2);
+    run = run_des({"check", sub, "--plant", g, "--supervisor", foreign});
+    CHECK(run.code == 2);
+    CHECK_THAT(run.err, Catch::Contains("'z'"));
+    CHECK(run_des({"check", sub, "--supervisor", k}).code == 2);  // --plant is required
+  }
+}
