@@ -38,9 +38,8 @@ Automaton spec_ab() { return build("K", 3, {{0, "a", 1}, {1, "b", 2}}, {2}); }
 }  // namespace
 
 TEST_CASE("normality: an unobservable a hides whether b leaves K") {
-  // With a unobservable, s = b (in L(G) \ K) projects to b, as t = ab in K does, so K is
-  // not normal; this is the shape of the definition's failure in Cassandras & Lafortune
-  // 2008, 3.7.2. The first such pair reached breadth-first is (b, ab).
+  // Derived by hand: with a unobservable, s = b (in L(G) \ K) projects to b, as t = ab in
+  // K does, so K is not normal. The first such pair reached breadth-first is (b, ab).
   const Automaton g = plant_ab_b(), k = spec_ab();
   const Alphabet a = attributes({"a", "b"}, {"b"}, {"b"});
   ObservationOptions options;
@@ -62,9 +61,9 @@ TEST_CASE("normality: with every event observable, every K inside L(G) is normal
 }
 
 TEST_CASE("normality: an unobservable event K never disables keeps K normal") {
-  // L(G) = {e, u, c, uc, cu, ...}: u unobservable, K cuts c after nothing. K = closure of
-  // {u} : after e and after u (same projection e) K disables c in both, so no string
-  // of L(G) \ K (all contain c) looks like a string of K (none contains c).
+  // L(G) = (u + c)*, u unobservable, c observable; K = u*. Every string of L(G) \ K
+  // contains c, so its projection does, while no projection of K does: normal. No
+  // string of K enables c, so observable too.
   const Automaton g = build("G", 1, {{0, "u", 0}, {0, "c", 0}}, {0});
   const Automaton k = build("K", 1, {{0, "u", 0}}, {0});
   const Alphabet a = attributes({"u", "c"}, {"c"}, {"c"});
@@ -138,7 +137,8 @@ TEST_CASE("normality: agrees with the definition on random small instances") {
     if (instance.normality_violation(kLength)) CHECK_FALSE(v.holds);
     if (v.holds) {
       ++holds;
-      // Normality implies observability (Cassandras & Lafortune 2008, 3.7.2).
+      // Normality implies observability: s, s' in K, P(s) = P(s'), s sigma in K and
+      // s' sigma in L(G) give P(s' sigma) = P(s sigma) in P(K), so s' sigma is in K.
       CHECK(is_observable({&g}, s, options).holds);
       continue;
     }

@@ -52,8 +52,7 @@ TEST_CASE("observability: b enabled after a, disabled after e, a unobservable") 
 
 TEST_CASE("observability: the same K is observable when b cannot be disabled") {
   // With b uncontrollable the definition asks nothing (only controllable sigma count),
-  // yet K is still not normal: observability is strictly weaker than normality
-  // (Cassandras & Lafortune 2008, 3.7.2).
+  // yet K is still not normal (b and ab look alike): observability is strictly weaker.
   const Automaton g = plant_ab_b(), k = spec_ab();
   const Alphabet a = attributes({"a", "b"}, {"b"}, {});
   ObservationOptions options;
