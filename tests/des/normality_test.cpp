@@ -1,5 +1,5 @@
 // is_normal on cases whose answers are derived by hand from the definition (Lin & Wonham
-// 1988; Cassandras & Lafortune 2008, 3.7.2), and against the definition on random small
+// 1988), and against the definition on random small
 // plants and supervisors, with every witness replayed.
 
 #include <catch2/catch.hpp>
