@@ -242,7 +242,8 @@ TEST_CASE("an automaton without initial state is accepted with a warning naming 
 
 TEST_CASE("every subcommand has --help; usage errors exit 2") {
   const std::vector<std::vector<std::string>> commands{
-      {}, {"synth"}, {"compose"}, {"check"}, {"check", "controllable"}, {"check", "nonblocking"},
+      {}, {"synth"}, {"compose"}, {"check"}, {"check", "controllable"}, {"check", "normal"},
+      {"check", "observable"}, {"check", "nonblocking"},
       {"check", "nonconflicting"}, {"check", "equivalent"}, {"minimize"}, {"project"},
       {"convert"}, {"condat"}, {"info"}, {"bisim"}, {"abstract"}, {"simulate"}, {"run"}, {"verify"}};
   for (std::vector<std::string> command : commands) {

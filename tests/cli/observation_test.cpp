@@ -93,5 +93,24 @@ TEST_CASE("check normal and observable: input errors exit 2") {
     CHECK(run.code == 2);
     CHECK_THAT(run.err, Catch::Contains("'z'"));
     CHECK(run_des({"check", sub, "--supervisor", k}).code == 2);  // --plant is required
+    const std::string nondet = dir.put("n.json", R"({"name": "N", "events": [{"name": "a"}, {"name": "b"}],
+      "states": ["0", "1"], "initial": "0", "marked": ["0"],
+      "transitions": [["0", "a", "0"], ["0", "a", "1"], ["1", "b", "0"]]})");
+    run = run_des({"check", sub, "--plant", nondet, "--supervisor", k});
+    CHECK(run.code == 2);
+    CHECK_THAT(run.err, Catch::Contains("deterministic"));
   }
+}
+
+TEST_CASE("check normal: the unobservable attribute of a .gen plant is read") {
+  // The plant converted to .gen keeps a unobservable (and uncontrollable: +co+), so the verdict is the JSON
+  // plant's; --observable still overrides it.
+  ScratchDir dir("observation_gen");
+  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  run_ok({"convert", g, dir / "g.gen"});
+  CHECK_THAT(read_text(dir / "g.gen"), Catch::Contains("a +co+"));
+  Run run = run_des({"check", "normal", "--plant", dir / "g.gen", "--supervisor", k});
+  INFO(describe(run));
+  CHECK(run.code == 1);
+  run_ok({"check", "normal", "--plant", dir / "g.gen", "--supervisor", k, "--observable", "a,b"});
 }

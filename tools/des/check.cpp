@@ -29,7 +29,7 @@ int report(const std::string& property, const Verdict& verdict) {
   if (!verdict.holds) {
     line["witness"] = verdict.witness;
     line["explanation"] = verdict.explanation;
-    if (!verdict.look_alike.empty() || property == "normal" || property == "observable")
+    if (property == "normal" || property == "observable")
       line["look_alike"] = verdict.look_alike;
     std::cerr << "des: " << property << ": does not hold: " << verdict.explanation << '\n';
   }
