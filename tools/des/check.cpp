@@ -69,16 +69,8 @@ int report_nonconflict(const std::vector<std::string>& paths, const NonconflictR
 // The normality and observability checks: plants and supervisor read, events' attributes
 // overridden by --controllable and --observable.
 Verdict check_observation(const CheckArgs& args, bool normality) {
-  std::vector<std::string> paths = args.plants;
-  paths.push_back(args.supervisor);
-  std::vector<Automaton> plants = read_automata(paths, args.format);
-  const Automaton supervisor = std::move(plants.back());
-  plants.pop_back();
-  require_plant_events(plants, supervisor, args.supervisor);
-  std::vector<const Automaton*> all = pointers(plants);
-  all.push_back(&supervisor);
-  Alphabet alphabet = union_alphabet(all);
-  if (!args.controllable.empty()) set_controllable(alphabet, args.controllable);
+  Supervision read = read_supervision(args.plants, args.supervisor, args.controllable, args.format);
+  require_plant_events(read.plants, read.supervisor, args.supervisor);
   bool observable_given = false;
   for (const CLI::Option* option : args.observable_options)
     observable_given = observable_given || option->count() > 0;
@@ -87,13 +79,13 @@ Verdict check_observation(const CheckArgs& args, bool normality) {
     std::vector<std::string> names;
     for (const std::string& name : args.observable)
       if (!name.empty()) names.push_back(name);
-    set_observable(alphabet, names);
+    set_observable(read.alphabet, names);
   }
   ObservationOptions options;
   options.max_states = args.max_states;
-  options.alphabet = &alphabet;
-  return normality ? is_normal(pointers(plants), supervisor, options)
-                   : is_observable(pointers(plants), supervisor, options);
+  options.alphabet = &read.alphabet;
+  return normality ? is_normal(pointers(read.plants), read.supervisor, options)
+                   : is_observable(pointers(read.plants), read.supervisor, options);
 }
 
 void add_observation_options(CLI::App& app, CheckArgs& args) {
@@ -161,19 +153,13 @@ Subcommand add_check(CLI::App& parent) {
 
   return {app, [=] {
             if (controllable->parsed()) {
-              std::vector<std::string> paths = args->plants;
-              paths.push_back(args->supervisor);
-              std::vector<Automaton> plants = read_automata(paths, args->format);
-              const Automaton supervisor = std::move(plants.back());
-              plants.pop_back();
-              std::vector<const Automaton*> all = pointers(plants);
-              all.push_back(&supervisor);
-              Alphabet alphabet = union_alphabet(all);
-              if (!args->controllable.empty()) set_controllable(alphabet, args->controllable);
+              const Supervision read =
+                  read_supervision(args->plants, args->supervisor, args->controllable, args->format);
               ControllabilityOptions options;
               options.max_states = args->max_states;
-              options.alphabet = &alphabet;
-              return report("controllable", is_controllable(pointers(plants), supervisor, options));
+              options.alphabet = &read.alphabet;
+              return report("controllable",
+                            is_controllable(pointers(read.plants), read.supervisor, options));
             }
             if (normal->parsed()) return report("normal", check_observation(*args, true));
             if (observable->parsed()) return report("observable", check_observation(*args, false));

@@ -106,6 +106,23 @@ void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
                   "Exactly these events are controllable (comma-separated, repeatable)");
 }
 
+Supervision read_supervision(const std::vector<std::string>& plants,
+                             const std::string& supervisor,
+                             const std::vector<std::string>& controllable,
+                             const std::string& format) {
+  std::vector<std::string> paths = plants;
+  paths.push_back(supervisor);
+  Supervision read;
+  read.plants = read_automata(paths, format);
+  read.supervisor = std::move(read.plants.back());
+  read.plants.pop_back();
+  std::vector<const Automaton*> all = pointers(read.plants);
+  all.push_back(&read.supervisor);
+  read.alphabet = union_alphabet(all);
+  if (!controllable.empty()) set_controllable(read.alphabet, controllable);
+  return read;
+}
+
 void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
                           const std::string& path) {
   for (const Event& e : automaton.alphabet()) {

@@ -82,6 +82,18 @@ CLI::Option* add_list_option(CLI::App& app, const std::string& name,
 void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
                              std::string& supervisor, std::vector<std::string>& controllable);
 
+/// What those options name, read: the plant components, the supervisor, and the union
+/// of their alphabets with --controllable applied (an empty list keeps the files').
+struct Supervision {
+  std::vector<Automaton> plants;
+  Automaton supervisor;
+  Alphabet alphabet;
+};
+Supervision read_supervision(const std::vector<std::string>& plants,
+                             const std::string& supervisor,
+                             const std::vector<std::string>& controllable,
+                             const std::string& format);
+
 /// Throws InputError naming `path` ("-": standard input) when `automaton` has an event
 /// that no plant component has: a supervisor of those plants cannot.
 void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,

@@ -27,19 +27,14 @@ Subcommand add_condat(CLI::App& parent) {
                         "Stop (exit 3) beyond this many supervisor x plant state pairs");
   add_format_option(*app, args->format, Stdio::input);
   return {app, [args] {
-            std::vector<std::string> paths = args->plants;
-            paths.push_back(args->supervisor);
-            std::vector<Automaton> plants = read_automata(paths, args->format);
-            Automaton supervisor = std::move(plants.back());
-            plants.pop_back();
-            std::vector<const Automaton*> all = pointers(plants);
-            all.push_back(&supervisor);
-            Alphabet alphabet = union_alphabet(all);
-            if (!args->controllable.empty()) set_controllable(alphabet, args->controllable);
+            Supervision read =
+                read_supervision(args->plants, args->supervisor, args->controllable, args->format);
+            const Alphabet& alphabet = read.alphabet;
+            Automaton& supervisor = read.supervisor;
             for (EventId e = 0; e < supervisor.alphabet().size(); ++e)
               supervisor.alphabet()[e].control =
                   alphabet[alphabet.find(supervisor.alphabet()[e].name)].control;
-            const ControlData data = control_data(pointers(plants), supervisor, args->max_states);
+            const ControlData data = control_data(pointers(read.plants), supervisor, args->max_states);
             nlohmann::json disabled = nlohmann::json::object();
             for (StateId s = 0; s < supervisor.num_states(); ++s) {
               if (data.disabled[s].empty()) continue;

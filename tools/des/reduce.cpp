@@ -19,21 +19,14 @@ struct ReduceArgs {
 
 int run_reduce(const ReduceArgs& args) {
   const Stopwatch clock;
-  std::vector<std::string> paths = args.plants;
-  paths.push_back(args.supervisor);
-  std::vector<Automaton> plants = read_automata(paths, args.format);
-  const Automaton supervisor = std::move(plants.back());
-  plants.pop_back();
-  require_plant_events(plants, supervisor, args.supervisor);
-  std::vector<const Automaton*> all = pointers(plants);
-  all.push_back(&supervisor);
-  Alphabet alphabet = union_alphabet(all);
-  if (!args.controllable.empty()) set_controllable(alphabet, args.controllable);
+  const Supervision read =
+      read_supervision(args.plants, args.supervisor, args.controllable, args.format);
+  require_plant_events(read.plants, read.supervisor, args.supervisor);
 
   ReductionOptions options;
   options.max_states = args.max_states;
-  options.alphabet = &alphabet;
-  const ReductionResult result = reduce_supervisor(pointers(plants), supervisor, options);
+  options.alphabet = &read.alphabet;
+  const ReductionResult result = reduce_supervisor(pointers(read.plants), read.supervisor, options);
   const double reduction_ms = clock.elapsed_ms();
   if (!args.output.empty()) write_result(args.output, result.supervisor, {}, args.format);
   if (args.stats) {
