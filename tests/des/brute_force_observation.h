@@ -2,7 +2,8 @@
 // Test references for the observation checks: the strings of a plant G and of the
 // supervised language K = L(G || S), enumerated up to a length bound, and normality and
 // observability decided on them by definition; plus replays of the checks' witnesses.
-// Exponential in the bound; for a handful of events only.
+// Exponential in the bound; for a handful of events only. Also the small fixtures that
+// the normality and observability tests share.
 
 #include <map>
 #include <set>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "des/automaton.h"
+#include "des/build_automaton.h"
 
 namespace des::test {
 
@@ -99,5 +101,25 @@ struct ObservationInstance {
     return false;
   }
 };
+
+/// Attributes for the checks: exactly `observable` observable, `controllable` controllable.
+inline Alphabet attributes(const std::vector<std::string>& events,
+                           const std::set<std::string>& observable,
+                           const std::set<std::string>& controllable) {
+  Alphabet alphabet;
+  for (const std::string& name : events) {
+    Event e{name};
+    e.observable = observable.count(name) != 0;
+    e.control = controllable.count(name) ? Control::controllable : Control::uncontrollable;
+    alphabet.add(e);
+  }
+  return alphabet;
+}
+
+/// L(G) = {e, a, ab, b} and K = {e, a, ab}.
+inline Automaton plant_ab_b() {
+  return build("G", 4, {{0, "a", 1}, {1, "b", 2}, {0, "b", 3}}, {2, 3});
+}
+inline Automaton spec_ab() { return build("K", 3, {{0, "a", 1}, {1, "b", 2}}, {2}); }
 
 }  // namespace des::test

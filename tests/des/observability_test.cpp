@@ -14,27 +14,10 @@
 #include "des/random_automata.h"
 
 using namespace des;
+using des::test::attributes;
 using des::test::build;
-
-namespace {
-
-Alphabet attributes(const std::vector<std::string>& events, const std::set<std::string>& observable,
-                    const std::set<std::string>& controllable) {
-  Alphabet alphabet;
-  for (const std::string& name : events) {
-    Event e{name};
-    e.observable = observable.count(name) != 0;
-    e.control = controllable.count(name) ? Control::controllable : Control::uncontrollable;
-    alphabet.add(e);
-  }
-  return alphabet;
-}
-
-// L(G) = {e, a, ab, b}; K = {e, a, ab}.
-Automaton plant_ab_b() { return build("G", 4, {{0, "a", 1}, {1, "b", 2}, {0, "b", 3}}, {2, 3}); }
-Automaton spec_ab() { return build("K", 3, {{0, "a", 1}, {1, "b", 2}}, {2}); }
-
-}  // namespace
+using des::test::plant_ab_b;
+using des::test::spec_ab;
 
 TEST_CASE("observability: b enabled after a, disabled after e, a unobservable") {
   // s = a and s' = e look alike (a unobservable); K enables the controllable b after s
