@@ -6,6 +6,7 @@
 
 #include "des/error.h"
 #include "des/synchronous_product.h"
+#include "hash_mix.h"
 
 namespace des::detail {
 
@@ -52,10 +53,14 @@ ClosedLoop::ClosedLoop(const std::vector<const Automaton*>& plants, const Automa
 }
 
 void RunPairSearch::reach(const RunPair& pair, StateId parent, EventId event, Mover mover) {
-  const auto [it, added] = ids_.emplace(pair, static_cast<StateId>(pairs_.size()));
-  if (!added) return;
+  std::uint64_t hash = kHashSeed;
+  for (StateId s : pair) hash = mix64(hash + s);
+  ids_.make_room(1);
+  const IdIndex::Position at = ids_.locate(hash, [&](IdIndex::Id id) { return pairs_[id] == pair; });
+  if (at.id != IdIndex::kAbsent) return;
   if (max_states_ != 0 && pairs_.size() >= max_states_)
     throw ResourceLimit("more than " + std::to_string(max_states_) + " pairs of runs");
+  ids_.place(at, hash, static_cast<IdIndex::Id>(pairs_.size()));
   pairs_.push_back(pair);
   steps_.push_back({parent, event, mover});
 }

@@ -2,17 +2,17 @@
 // The closed loop of a composed plant and a supervisor, stepped one event at a time,
 // and a breadth-first search over pairs of its runs that look alike to an observer
 // (the two runs agree on observable events). Shared by the normality and observability
-// checks; O(1) expected per pair interned, O(log d) per step.
+// checks; O(1) expected per pair interned (the id index), O(log d) per step.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "des/automaton.h"
+#include "des/id_index.h"
 
 namespace des::detail {
 
@@ -69,20 +69,13 @@ class RunPairSearch {
   std::pair<std::vector<EventId>, std::vector<EventId>> runs_to(StateId id) const;
 
  private:
-  struct Hash {
-    std::size_t operator()(const RunPair& p) const {
-      std::uint64_t h = 0x9e3779b97f4a7c15ull;
-      for (StateId s : p) h = (h ^ s) * 0xff51afd7ed558ccdull;
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
   struct Step {
     StateId parent;
     EventId event;
     Mover mover;
   };
   std::size_t max_states_;
-  std::unordered_map<RunPair, StateId, Hash> ids_;
+  IdIndex ids_;  // of pairs_
   std::vector<RunPair> pairs_;
   std::vector<Step> steps_;
   std::size_t expanded_ = 0;
