@@ -36,6 +36,9 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # Boost.Graph is header-only
 find_package(Threads REQUIRED)
+# BuDDy, the BDD package of the symbolic engine (docs/symbolic.md says why this one).
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(BuDDy REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(libdes)
@@ -66,4 +69,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/desConfigVersion.cm
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/desConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/desConfigVersion.cmake
+              cmake/FindBuDDy.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/des)

@@ -1,5 +1,6 @@
 file(GLOB DES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/platform/*.cpp)
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/platform/*.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/symbolic/*.cpp)
 add_library(des ${DES_SOURCES})
 add_library(des::des ALIAS des)
 target_include_directories(des PUBLIC
@@ -10,7 +11,7 @@ target_include_directories(des PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Boost.Graph is header-only and used only inside the library, so the installed package
 # neither links nor looks for it.
 target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                          PRIVATE $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:des_warnings>)
+                          PRIVATE BuDDy::bdd $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:des_warnings>)
 set_target_properties(des PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS des EXPORT desTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

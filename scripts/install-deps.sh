@@ -5,7 +5,7 @@
 # demo do not need.
 set -euo pipefail
 packages=(g++ cmake ninja-build libeigen3-dev libboost-graph-dev nlohmann-json3-dev catch2
-          libcli11-dev python3 python3-matplotlib graphviz time
+          libcli11-dev libbdd-dev python3 python3-matplotlib graphviz time
           pybind11-dev python3-dev python3-numpy python3-pytest)
 [ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-dev)
 missing=()

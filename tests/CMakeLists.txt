@@ -44,11 +44,15 @@ if(TARGET des_cli)
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, the id index, the
-# platform module (background paging, the tuning switch, failures of the atomic writer).
+# platform module (background paging, the tuning switch, failures of the atomic writer),
+# the symbolic engine's exact counts.
 foreach(target des_product_explorer_test des_fault_ahead_test des_id_index_test
-               des_atomic_write_test des_platform_tuning_test)
+               des_atomic_write_test des_platform_tuning_test des_symbolic_supcon_test)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 endforeach()
+
+# The symbolic engine is tested on the benchmark families, built by bench/families.h.
+target_include_directories(des_symbolic_supcon_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 
 # Without DES_FUZZ, the fuzz harnesses replay their seeds and past findings as tests.
 if(NOT DES_FUZZ)

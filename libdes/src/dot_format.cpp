@@ -13,11 +13,8 @@
 #include "des/error.h"
 
 namespace des {
-namespace {
 
-// A DOT double-quoted string. Backslashes are doubled so that label escapes such as
-// \N or \l cannot be triggered by a name.
-std::string quoted(std::string_view text) {
+std::string dot_quoted(std::string_view text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') {
@@ -34,6 +31,8 @@ std::string quoted(std::string_view text) {
   out += '"';
   return out;
 }
+
+namespace {
 
 std::string event_list(const Alphabet& alphabet, const std::vector<EventId>& events) {
   std::string list;
@@ -72,15 +71,15 @@ void write_dot(std::ostream& out, const Automaton& automaton, const DotOptions& 
   for (EventId e = 0; e < alphabet.size(); ++e)
     dashed[e] = any_declared && !alphabet[e].controllable() ? 1 : 0;
 
-  out << "digraph " << quoted(automaton.name()) << " {\n  rankdir=LR;\n";
+  out << "digraph " << dot_quoted(automaton.name()) << " {\n  rankdir=LR;\n";
   if (options.disabled != nullptr) out << "  forcelabels=true;\n";
   out << "  node [shape=circle];\n";
   if (!automaton.initial_states().empty()) out << "  start [shape=point, style=invis];\n";
   for (StateId s = 0; s < n; ++s) {
-    out << "  s" << s << " [label=" << quoted(automaton.state_label(s));
+    out << "  s" << s << " [label=" << dot_quoted(automaton.state_label(s));
     if (automaton.is_marked(s)) out << ", shape=doublecircle";
     if (options.disabled != nullptr && !(*options.disabled)[s].empty())
-      out << ", xlabel=" << quoted("disabled: " + event_list(alphabet, (*options.disabled)[s]));
+      out << ", xlabel=" << dot_quoted("disabled: " + event_list(alphabet, (*options.disabled)[s]));
     out << "];\n";
   }
   for (StateId s : automaton.initial_states()) out << "  start -> s" << s << ";\n";
@@ -106,7 +105,7 @@ void write_dot(std::ostream& out, const Automaton& automaton, const DotOptions& 
              edges[j].dashed == edges[i].dashed)
         group.push_back(edges[j++].event);
       out << "  s" << s << " -> s" << edges[i].target
-          << " [label=" << quoted(event_list(alphabet, group));
+          << " [label=" << dot_quoted(event_list(alphabet, group));
       if (edges[i].dashed != 0) out << ", style=dashed";
       out << "];\n";
       i = j;

@@ -79,7 +79,10 @@ TEST_CASE("synth --stats prints one line with sizes, rounds, time and memory") {
   CHECK(s["time_ms"].get<double>() >= s["synthesis_ms"].get<double>());  // writing included
   REQUIRE(s["peak_rss_mib"].is_number());
   CHECK(s["peak_rss_mib"].get<double>() > 0.0);
-  CHECK(s.size() == 12);
+  CHECK(s["engine"] == "explicit");
+  CHECK(s["reachable_states"] == 15);
+  CHECK(s["supervisor_states"] == 12);
+  CHECK(s.size() == 15);
 }
 
 TEST_CASE("synth -o writes the supervisor by extension; --dot adds a drawing with disabled events") {

@@ -10,12 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "des/automaton_difference.h"
 #include "des/brute_force_supervisor.h"
 #include "des/controllability.h"
 #include "des/nonblocking.h"
 #include "des/random_automata.h"
 #include "des/supcon.h"
+#include "des/symbolic_checks.h"
+#include "des/symbolic_supcon.h"
 #include "des/synchronous_product.h"
+#include "des/trim.h"
 
 using namespace des;
 using namespace des::test;
@@ -350,6 +354,58 @@ TEST_CASE("closed supcon equals the union of all controllable, accessible state 
   CHECK(blocking_kept >= 200);
 }
 
+TEST_CASE("the symbolic engine gives supcon's supervisor on every instance, in every order and schedule") {
+  std::size_t index = 0;
+  for_each_instance([&](const Instance& in) {
+    for (const bool closed : {false, true}) {
+      CAPTURE(closed);
+      const SupconResult expected = run_supcon(in, closed);
+      SymbolicSupconOptions options;
+      options.prefix_closed = closed;
+      options.naming = StateNaming::always;
+      options.explicit_states = kMaxProductStates;
+      options.engine.order = index % 2 == 0 ? VariableOrder::force : VariableOrder::given;
+      options.engine.schedule = index / 2 % 2 == 0 ? ImageSchedule::chaining : ImageSchedule::breadth_first;
+      const SymbolicSupconResult got = symbolic_supcon(in.plant_list(), in.spec_list(), options);
+      REQUIRE(got.explicit_supervisor.has_value());
+      CHECK(first_difference_up_to_numbering(expected.supervisor, *got.explicit_supervisor) == "");
+      CHECK(got.stats.states == std::to_string(expected.supervisor.num_states()));
+      CHECK(got.stats.transitions == std::to_string(expected.supervisor.num_transitions()));
+      CHECK(got.stats.product_states == std::to_string(expected.stats.product_states));
+      CHECK(got.stats.product_transitions == std::to_string(expected.stats.product_transitions));
+      CHECK(got.stats.bad_states == std::to_string(expected.stats.bad_states));
+      CHECK(got.stats.rounds == expected.stats.rounds);
+    }
+    ++index;
+  });
+}
+
+TEST_CASE("the symbolic nonconflict check agrees with the explicit one, with a shortest witness") {
+  std::size_t holds = 0, fails = 0;
+  for_each_instance([&](const Instance& in) {
+    const Verdict expected = is_nonconflicting(in.components());
+    const Verdict got = symbolic_is_nonconflicting(in.components());
+    CAPTURE(expected.witness, got.witness);
+    REQUIRE(got.holds == expected.holds);
+    (got.holds ? holds : fails) += 1;
+    if (got.holds) return;
+    CHECK(got.witness.size() == expected.witness.size());
+    // The witness is a string of the product that ends where no marked state is reachable.
+    ProductOptions options;
+    options.naming = StateNaming::always;
+    const Automaton product = synchronous_product(in.components(), options);
+    StateId s = product.initial_state();
+    for (const std::string& event : got.witness) {
+      s = product.successor(s, product.alphabet().find(event));
+      REQUIRE(s != kNoState);
+    }
+    CHECK(coaccessible_states(product)[s] == 0);
+    CHECK(got.explanation.find(product.state_names()[s]) != std::string::npos);
+  });
+  CHECK(holds >= 200);
+  CHECK(fails >= 200);
+}
+
 TEST_CASE("is_controllable agrees with enumerating the product, and its witness is a shortest one") {
   std::size_t holds = 0, fails = 0;
   std::size_t accepted = 0;
@@ -368,26 +424,29 @@ TEST_CASE("is_controllable agrees with enumerating the product, and its witness 
     for (StateId s = 0; s < p.size(); ++s)
       if (p.bad[s] && p.depth[s] < shortest) shortest = p.depth[s];
     const bool brute_holds = shortest == static_cast<std::size_t>(-1);
-    CAPTURE(v.witness);
-    REQUIRE(v.holds == brute_holds);
-    if (v.holds) {
-      ++holds;
-      continue;
+    // The explicit check and the symbolic one, each against the brute force.
+    SymbolicOptions engine;
+    engine.order = accepted % 2 == 0 ? VariableOrder::force : VariableOrder::given;
+    const Verdict symbolic = symbolic_is_controllable(in.plant_list(), supervisor, {}, engine);
+    for (const Verdict* w : {&v, &symbolic}) {
+      CAPTURE(w->witness);
+      REQUIRE(w->holds == brute_holds);
+      if (w->holds) continue;
+      REQUIRE(w->witness.size() == shortest + 1);
+      StateId s = 0;
+      for (std::size_t i = 0; i + 1 < w->witness.size(); ++i) {
+        const std::size_t g = event_index(p, w->witness[i]);
+        REQUIRE(g < p.events.size());
+        s = p.next[s][g];
+        REQUIRE(s != kNoState);  // a string of plant and supervisor
+      }
+      const std::size_t last = event_index(p, w->witness.back());
+      REQUIRE(last < p.events.size());
+      CHECK(p.uncontrollable[last]);
+      CHECK(p.plant_can[s][last]);
+      CHECK(p.next[s][last] == kNoState);  // so the supervisor refuses it
     }
-    ++fails;
-    REQUIRE(v.witness.size() == shortest + 1);
-    StateId s = 0;
-    for (std::size_t i = 0; i + 1 < v.witness.size(); ++i) {
-      const std::size_t g = event_index(p, v.witness[i]);
-      REQUIRE(g < p.events.size());
-      s = p.next[s][g];
-      REQUIRE(s != kNoState);  // a string of plant and supervisor
-    }
-    const std::size_t last = event_index(p, v.witness.back());
-    REQUIRE(last < p.events.size());
-    CHECK(p.uncontrollable[last]);
-    CHECK(p.plant_can[s][last]);
-    CHECK(p.next[s][last] == kNoState);  // so the supervisor refuses it
+    (v.holds ? holds : fails) += 1;
   }
   CHECK(holds >= 200);
   CHECK(fails >= 200);

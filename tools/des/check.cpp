@@ -13,6 +13,7 @@
 #include "des/nonconflict.h"
 #include "des/normality.h"
 #include "des/observability.h"
+#include "des/symbolic_checks.h"
 
 namespace des::cli {
 
@@ -23,6 +24,7 @@ struct CheckArgs {
   std::vector<CLI::Option*> observable_options;  // --observable of normal and observable
   std::string supervisor, reduced, format;
   std::size_t max_states = 0;
+  EngineArgs engine;
 };
 
 int report(const std::string& property, const Verdict& verdict) {
@@ -149,6 +151,7 @@ Subcommand add_check(CLI::App& parent) {
                         "Stop (exit 3) beyond this many states of either closed loop");
   for (CLI::App* sub : {controllable, normal, observable, nonblocking, nonconflicting, equivalent, control_equivalent_app})
     add_format_option(*sub, args->format, Stdio::input);
+  for (CLI::App* sub : {controllable, nonblocking, nonconflicting}) add_engine_options(*sub, args->engine);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
   return {app, [=] {
@@ -158,6 +161,12 @@ Subcommand add_check(CLI::App& parent) {
               ControllabilityOptions options;
               options.max_states = args->max_states;
               options.alphabet = &read.alphabet;
+              std::vector<const Automaton*> components = pointers(read.plants);
+              components.push_back(&read.supervisor);
+              if (use_symbolic(args->engine, components, "check controllable"))
+                return report("controllable",
+                              symbolic_is_controllable(pointers(read.plants), read.supervisor, options,
+                                                       symbolic_options(args->engine)));
               return report("controllable",
                             is_controllable(pointers(read.plants), read.supervisor, options));
             }
@@ -178,7 +187,23 @@ Subcommand add_check(CLI::App& parent) {
                             control_equivalent(pointers(plants), supervisor, reduced, args->max_states));
             }
             const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
-            if (nonblocking->parsed()) return report("nonblocking", is_nonblocking(inputs.front()));
+            const bool symbolic = use_symbolic(args->engine, pointers(inputs), "check");
+            if (nonblocking->parsed())
+              return report("nonblocking", symbolic ? symbolic_is_nonconflicting(pointers(inputs),
+                                                                                 symbolic_options(args->engine))
+                                                    : is_nonblocking(inputs.front()));
+            if (nonconflicting->parsed() && symbolic) {
+              // The symbolic check decides the whole set; its conflicting subset is the set.
+              NonconflictResult result;
+              result.detail = symbolic_is_nonconflicting(pointers(inputs), symbolic_options(args->engine));
+              result.method = "symbolic";
+              if (!result.detail.holds) {
+                result.verdict = ConflictVerdict::conflicting;
+                for (std::size_t i = 0; i < inputs.size(); ++i) result.subset.push_back(i);
+                result.subset_detail = result.detail;
+              }
+              return report_nonconflict(args->inputs, result);
+            }
             if (nonconflicting->parsed()) {
               NonconflictOptions options;
               options.max_states = args->max_states;

@@ -224,6 +224,57 @@ void add_max_states_option(CLI::App& app, std::size_t& value, const std::string&
   app.add_option("--max-states", value, description)->check(CLI::NonNegativeNumber);
 }
 
+void add_engine_options(CLI::App& app, EngineArgs& args) {
+  app.add_option("--engine", args.engine,
+                 "explicit (states), symbolic (BDDs), or auto: symbolic when the product of "
+                 "the components' state counts exceeds 2^26")
+      ->check(CLI::IsMember({"explicit", "symbolic", "auto"}))
+      ->capture_default_str();
+  app.add_option("--bdd-order", args.order,
+                 "Symbolic engine: component order, given (input order) or force (FORCE heuristic)")
+      ->check(CLI::IsMember({"given", "force"}))
+      ->capture_default_str();
+  app.add_option("--bdd-schedule", args.schedule,
+                 "Symbolic engine: image schedule, chaining or breadth-first")
+      ->check(CLI::IsMember({"chaining", "breadth-first"}))
+      ->capture_default_str();
+  app.add_flag("--bdd-reorder", args.reorder,
+               "Symbolic engine: dynamic reordering (sifting of components) as the table grows");
+  app.add_option("--bdd-nodes", args.max_nodes,
+                 "Symbolic engine: most BDD nodes (0: 2^25, under 1 GiB); beyond it exit 3")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+SymbolicOptions symbolic_options(const EngineArgs& args) {
+  SymbolicOptions options;
+  options.order = args.order == "given" ? VariableOrder::given : VariableOrder::force;
+  options.schedule =
+      args.schedule == "breadth-first" ? ImageSchedule::breadth_first : ImageSchedule::chaining;
+  options.reorder = args.reorder;
+  options.max_nodes = args.max_nodes;
+  return options;
+}
+
+bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
+                  const std::string& command) {
+  if (args.engine != "auto") return args.engine == "symbolic";
+  double tuples = 1;
+  for (const Automaton* a : components) tuples *= static_cast<double>(a->num_states());
+  const bool symbolic = tuples > 67108864.0;  // 2^26
+  if (symbolic)
+    std::cerr << "des: " << command << ": the symbolic engine runs: the components' state counts "
+              << "multiply to " << tuples << " > 2^26\n";
+  return symbolic;
+}
+
+nlohmann::json count_json(const std::string& decimal) {
+  // 2^53 = 9007199254740992 has 16 digits.
+  if (decimal.size() < 16 || (decimal.size() == 16 && decimal <= "9007199254740992"))
+    return std::stoull(decimal);
+  return decimal;
+}
+
 void add_naming_option(CLI::App& app, std::string& value) {
   app.add_option("--names", value,
                  "State names of the result: auto (names up to 100000 states), always, never")

@@ -14,6 +14,7 @@
 #include "des/atomic_write.h"
 #include "des/automaton_io.h"
 #include "des/automaton_json.h"
+#include "des/symbolic_options.h"
 #include "des/synchronous_product.h"
 
 namespace des::cli {
@@ -134,6 +135,23 @@ void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events
 
 /// Makes exactly `events` observable; throws InputError naming an unknown event.
 void set_observable(Alphabet& alphabet, const std::vector<std::string>& events);
+
+/// --engine explicit|symbolic|auto and the symbolic engine's settings (--bdd-order,
+/// --bdd-schedule, --bdd-reorder, --bdd-nodes), shared by des synth and des check.
+struct EngineArgs {
+  std::string engine = "explicit";
+  std::string order = "force", schedule = "chaining";
+  bool reorder = false;
+  std::size_t max_nodes = 0;
+};
+void add_engine_options(CLI::App& app, EngineArgs& args);
+SymbolicOptions symbolic_options(const EngineArgs& args);
+/// Whether the symbolic engine runs: as --engine says, or with auto when the product of
+/// the components' state counts exceeds 2^26 (said on stderr, naming `command`).
+bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
+                  const std::string& command);
+/// An exact count given in decimal, as JSON: a number below 2^53, else the string.
+nlohmann::json count_json(const std::string& decimal);
 
 /// Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();

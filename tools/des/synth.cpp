@@ -12,11 +12,13 @@
 #include "des/control_data.h"
 #include "des/dot_format.h"
 #include "des/error.h"
+#include "des/guards_format.h"
 #include "des/minimize.h"
 #include "des/modular_synthesis.h"
 #include "des/nonconflict.h"
 #include "des/supcon.h"
 #include "des/supervisor_reduction.h"
+#include "des/symbolic_supcon.h"
 #include "des/synthesis_problem.h"
 
 namespace des::cli {
@@ -26,7 +28,8 @@ namespace {
 struct SynthArgs {
   std::string problem;
   std::vector<std::string> plants, specs, controllable;
-  std::string output, dot, names = "auto", format;
+  std::string output, dot, names = "auto", format, guards, guards_dot;
+  EngineArgs engine;
   bool stats = false, closed = false, minimize = false, reduce = false, modular = false;
   unsigned threads = 1;
   std::size_t max_states = 0;
@@ -221,40 +224,77 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
   return kSuccess;
 }
 
+// With the symbolic engine, -o writes the supervisor as an automaton only up to this many
+// states when --max-states does not say.
+constexpr std::size_t kDefaultExplicitStates = 10000000;
+
 int run_synth(const SynthArgs& args) {
   const Stopwatch clock;
   Problem problem = read_problem(args);
-  if (args.modular) return run_modular(args, problem, clock);
-  const std::vector<Automaton>& plants = problem.plants;
+  const bool wants_guards = !args.guards.empty() || !args.guards_dot.empty();
+  if (args.modular) {
+    if (args.engine.engine == "symbolic" || wants_guards)
+      throw InputError("--modular", "", "local supervisors come from the explicit engine; not with "
+                                        "--engine symbolic or --guards");
+    return run_modular(args, problem, clock);
+  }
+  if (wants_guards && args.engine.engine == "explicit")
+    throw InputError("--guards", "", "guards come from the symbolic engine: add --engine symbolic");
   const std::vector<const Automaton*> plant_ptrs = pointers(problem.plants),
                                       spec_ptrs = pointers(problem.specs);
+  std::vector<const Automaton*> components = plant_ptrs;
+  components.insert(components.end(), spec_ptrs.begin(), spec_ptrs.end());
+  const bool symbolic = wants_guards || use_symbolic(args.engine, components, "synth");
   const bool closed = problem.closed, minimize_result = problem.minimize;
   const std::size_t max_states = problem.max_states;
   Alphabet& alphabet = problem.alphabet;
-  std::vector<ForbiddenStates>& forbidden = problem.forbidden;
+  // The supervisor as an automaton is wanted unless only guards or statistics are.
+  const bool needs_automaton = !args.output.empty() || !args.dot.empty() || args.reduce ||
+                               minimize_result || (!args.stats && !wants_guards);
 
-  SupconOptions options;
-  options.prefix_closed = closed;
-  options.max_states = max_states;
-  options.naming = parse_naming(args.names);
-  options.alphabet = &alphabet;
-  options.forbidden = std::move(forbidden);
-  SupconResult result = supcon(plant_ptrs, spec_ptrs, options);
-  Automaton supervisor = std::move(result.supervisor);
-  if (minimize_result && supervisor.num_states() > 0) {
-    std::string name = supervisor.name();
-    supervisor = minimize(supervisor);
-    supervisor.set_name(std::move(name));
+  std::optional<SupconResult> explicit_result;
+  std::optional<SymbolicSupconResult> symbolic_result;
+  std::optional<Automaton> supervisor;
+  if (symbolic) {
+    SymbolicSupconOptions options;
+    options.prefix_closed = closed;
+    options.alphabet = &alphabet;
+    options.forbidden = std::move(problem.forbidden);
+    options.engine = symbolic_options(args.engine);
+    options.naming = parse_naming(args.names);
+    const std::size_t limit = max_states != 0 ? max_states : kDefaultExplicitStates;
+    options.explicit_states = needs_automaton ? limit : 0;
+    symbolic_result = symbolic_supcon(plant_ptrs, spec_ptrs, options);
+    if (needs_automaton && !symbolic_result->explicit_supervisor)
+      throw ResourceLimit("the supervisor has " + symbolic_result->stats.states +
+                          " states, more than the " + std::to_string(limit) +
+                          " that --max-states allows as an automaton: write it as guards with "
+                          "--guards FILE (and no -o)");
+    if (needs_automaton) supervisor = std::move(*symbolic_result->explicit_supervisor);
+  } else {
+    SupconOptions options;
+    options.prefix_closed = closed;
+    options.max_states = max_states;
+    options.naming = parse_naming(args.names);
+    options.alphabet = &alphabet;
+    options.forbidden = std::move(problem.forbidden);
+    explicit_result = supcon(plant_ptrs, spec_ptrs, options);
+    supervisor = std::move(explicit_result->supervisor);
+  }
+  if (minimize_result && supervisor && supervisor->num_states() > 0) {
+    std::string name = supervisor->name();
+    supervisor = minimize(*supervisor);
+    supervisor->set_name(std::move(name));
   }
   std::optional<ReductionResult> reduced;
   if (args.reduce) {
     ReductionOptions reduction;
     reduction.max_states = max_states;
     reduction.alphabet = &alphabet;
-    reduced = reduce_supervisor(plant_ptrs, supervisor, reduction);
-    std::swap(supervisor, reduced->supervisor);  // the original stays for --stats
+    reduced = reduce_supervisor(plant_ptrs, *supervisor, reduction);
+    std::swap(*supervisor, reduced->supervisor);  // the original stays for --stats
   }
-  if (supervisor.num_states() == 0)
+  if (symbolic ? symbolic_result->empty : supervisor->num_states() == 0)
     std::cerr << "des: warning: the supervisor is empty: no controllable, nonblocking behaviour "
                  "satisfies the specification\n";
 
@@ -268,45 +308,79 @@ int run_synth(const SynthArgs& args) {
     for (const std::vector<EventId>& events : reduced->disabled) {
       std::vector<EventId>& kept = disabled->disabled.emplace_back();
       for (EventId e : events)
-        if (supervisor.alphabet()[e].controllable()) kept.push_back(e);
+        if (supervisor->alphabet()[e].controllable()) kept.push_back(e);
     }
   } else if (!args.dot.empty()) {
     // Plant events the inputs declare controllable are what condat may report disabled.
-    std::vector<Automaton> controlled_plants(plants);
+    std::vector<Automaton> controlled_plants(problem.plants);
     for (Automaton& p : controlled_plants)
       for (EventId e = 0; e < p.alphabet().size(); ++e)
         p.alphabet()[e].control = alphabet[alphabet.find(p.alphabet()[e].name)].control;
-    disabled = control_data(pointers(controlled_plants), supervisor, max_states);
+    disabled = control_data(pointers(controlled_plants), *supervisor, max_states);
   }
   nlohmann::json stats;
   if (args.stats) {
-    const ProductSize plant_size = product_size(plant_ptrs, max_states);
-    stats = {{"plant_states", plant_size.states},
-             {"plant_transitions", plant_size.transitions},
-             {"product_states", result.stats.product_states},
-             {"product_transitions", result.stats.product_transitions},
-             {"bad_states", result.stats.bad_states},
-             {"states", supervisor.num_states()},
-             {"transitions", supervisor.num_transitions()},
-             {"marked", supervisor.num_marked()},
-             {"rounds", result.stats.rounds}};
+    if (symbolic) {
+      const SymbolicSupconStats& s = symbolic_result->stats;
+      const SymbolicProductSize plant_size = symbolic_product_size(plant_ptrs, symbolic_options(args.engine));
+      stats = {{"plant_states", count_json(plant_size.states)},
+               {"plant_transitions", count_json(plant_size.transitions)},
+               {"product_states", count_json(s.product_states)},
+               {"product_transitions", count_json(s.product_transitions)},
+               {"bad_states", count_json(s.bad_states)},
+               {"states", supervisor ? nlohmann::json(supervisor->num_states()) : count_json(s.states)},
+               {"transitions", supervisor ? nlohmann::json(supervisor->num_transitions()) : count_json(s.transitions)},
+               {"marked", supervisor ? nlohmann::json(supervisor->num_marked()) : count_json(s.marked)},
+               {"rounds", s.rounds},
+               {"engine", "symbolic"},
+               {"reachable_states", count_json(s.product_states)},
+               {"supervisor_states", count_json(s.states)},
+               {"bdd_nodes_peak", s.bdd_nodes_peak},
+               {"bdd_vars", s.bdd_vars},
+               {"guard_nodes", s.guard_nodes}};
+      nlohmann::json& order = stats["bdd_order"] = nlohmann::json::array();
+      for (std::size_t c : s.order) order.push_back(components[c]->name());
+    } else {
+      const SupconStats& s = explicit_result->stats;
+      const ProductSize plant_size = product_size(plant_ptrs, max_states);
+      stats = {{"plant_states", plant_size.states},
+               {"plant_transitions", plant_size.transitions},
+               {"product_states", s.product_states},
+               {"product_transitions", s.product_transitions},
+               {"bad_states", s.bad_states},
+               {"states", supervisor->num_states()},
+               {"transitions", supervisor->num_transitions()},
+               {"marked", supervisor->num_marked()},
+               {"rounds", s.rounds},
+               {"engine", "explicit"},
+               {"reachable_states", s.product_states},
+               {"supervisor_states", (reduced ? reduced->supervisor : *supervisor).num_states()}};
+    }
     if (reduced) stats["unreduced_states"] = reduced->supervisor.num_states();
     stats["synthesis_ms"] = clock.elapsed_ms();
   }
 
-  if (!args.output.empty()) write_result(args.output, supervisor, {}, args.format);
+  if (!args.output.empty()) write_result(args.output, *supervisor, {}, args.format);
   if (disabled) {
     DotOptions dot;
     dot.disabled = &disabled->disabled;
-    write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, supervisor, dot); });
+    write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, *supervisor, dot); });
   }
+  if (!args.guards.empty())
+    write_file_atomically(args.guards, [&](std::ostream& out) {
+      write_guards_json(out, symbolic_result->supervisor, components);
+    });
+  if (!args.guards_dot.empty())
+    write_file_atomically(args.guards_dot, [&](std::ostream& out) {
+      write_guards_dot(out, symbolic_result->supervisor);
+    });
   if (args.stats) {
     stats["time_ms"] = clock.elapsed_ms();
     stats["peak_rss_mib"] = peak_rss_mib();
     std::cout << stats.dump() << '\n';
+  } else if (args.output.empty() && supervisor) {
+    write_result(kStdio, *supervisor, {}, args.format);
   }
-  else if (args.output.empty())
-    write_result(kStdio, supervisor, {}, args.format);
   return kSuccess;
 }
 
@@ -334,13 +408,20 @@ Subcommand add_synth(CLI::App& parent) {
   app->add_flag("--minimize", args->minimize, "Write the minimal automaton of the supervisor");
   app->add_flag("--reduce", args->reduce,
                 "Write a control-equivalent reduced supervisor (see des reduce); after --minimize");
-  add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many product states");
+  add_max_states_option(*app, args->max_states,
+                        "Stop (exit 3) beyond this many product states; with the symbolic engine, "
+                        "beyond this many supervisor states in an automaton (default 10^7)");
   app->add_flag("--modular", args->modular,
                 "Local modular synthesis: one supervisor per spec over the plants sharing its "
                 "events, written to -o DIR, then a nonconflict check (exit 1 on conflict)");
   app->add_option("--threads", args->threads, "Worker threads of --modular (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  add_engine_options(*app, args->engine);
+  app->add_option("--guards", args->guards,
+                  "Symbolic engine: write the supervisor as control data, per controllable event "
+                  "the guard BDD over the components' state bits (JSON; docs/formats.md)");
+  app->add_option("--guards-dot", args->guards_dot, "Symbolic engine: the guard BDDs as Graphviz DOT");
   add_naming_option(*app, args->names);
   add_format_option(*app, args->format, Stdio::input_and_output);
   return {app, [args] { return run_synth(*args); }};

@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "des/automaton.h"
@@ -25,5 +27,9 @@ struct DotOptions {
 /// is solid, otherwise unspecified events count as uncontrollable (as in synthesis).
 /// Throws ModelError when `disabled` does not fit the automaton.
 void write_dot(std::ostream& out, const Automaton& automaton, const DotOptions& options = {});
+
+/// A DOT double-quoted string. Backslashes are doubled so that label escapes such as \N
+/// or \l cannot be triggered by a name.
+std::string dot_quoted(std::string_view text);
 
 }  // namespace des
