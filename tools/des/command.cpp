@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "des/error.h"
+#include "des/supervision.h"
 
 namespace des::cli {
 
@@ -125,13 +126,7 @@ Supervision read_supervision(const std::vector<std::string>& plants,
 
 void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
                           const std::string& path) {
-  for (const Event& e : automaton.alphabet()) {
-    bool found = false;
-    for (const Automaton& p : plants) found = found || p.alphabet().contains(e.name);
-    if (!found)
-      throw InputError(path == kStdio ? kStdinName : path, "",
-                       "event '" + e.name + "' is in no plant component's alphabet");
-  }
+  des::require_plant_events(pointers(plants), automaton, path == kStdio ? kStdinName : path);
 }
 
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
@@ -232,19 +227,11 @@ void add_naming_option(CLI::App& app, std::string& value) {
 }
 
 void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  for (const std::string& name : events)
-    if (!alphabet.contains(name))
-      throw InputError("--controllable", "", "event '" + name + "' occurs in no input");
-  for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].control = Control::uncontrollable;
-  for (const std::string& name : events) alphabet[alphabet.find(name)].control = Control::controllable;
+  des::set_controllable(alphabet, events, "--controllable");
 }
 
 void set_observable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  for (const std::string& name : events)
-    if (!alphabet.contains(name))
-      throw InputError("--observable", "", "event '" + name + "' occurs in no input");
-  for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].observable = false;
-  for (const std::string& name : events) alphabet[alphabet.find(name)].observable = true;
+  des::set_observable(alphabet, events, "--observable");
 }
 
 double peak_rss_mib() {
