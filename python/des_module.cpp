@@ -7,44 +7,68 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "bindings.h"
 #include "des/automaton.h"
 #include "des/automaton_io.h"
+#include "des/bisimulation.h"
+#include "des/control_data.h"
+#include "des/control_equivalence.h"
+#include "des/controllability.h"
+#include "des/determinize.h"
+#include "des/dot_format.h"
 #include "des/error.h"
+#include "des/language.h"
+#include "des/minimize.h"
+#include "des/nonblocking.h"
+#include "des/nonconflict.h"
+#include "des/normality.h"
+#include "des/observability.h"
+#include "des/projection.h"
 #include "des/supcon.h"
+#include "des/supervision.h"
+#include "des/supervisor_reduction.h"
 #include "des/synchronous_product.h"
 
 namespace py = pybind11;
+using des::python::automaton_list;
+using des::python::AutomatonList;
+using des::python::path_string;
 
-namespace {
+namespace des::python {
 
-// A path given as str or os.PathLike.
 std::string path_string(const py::object& path) {
   return py::str(py::module_::import("os").attr("fspath")(path));
 }
 
-// The automata of a Python sequence, with the objects kept alive (and their references
-// held) while the library runs without the GIL.
-struct AutomatonList {
-  std::vector<py::object> owners;
-  std::vector<const des::Automaton*> pointers;
-};
-
-AutomatonList automaton_list(const py::sequence& automata, const char* argument) {
+AutomatonList automaton_list(const py::object& automata, const char* argument) {
   AutomatonList list;
-  for (std::size_t i = 0; i < automata.size(); ++i) {
-    const py::object item = automata[i];
-    if (!py::isinstance<des::Automaton>(item))
-      throw py::type_error(std::string(argument) + ": expected a sequence of des.Automaton");
-    list.owners.push_back(item);
-    list.pointers.push_back(&item.cast<const des::Automaton&>());
-  }
+  const auto add = [&](const py::handle item) {
+    if (!py::isinstance<Automaton>(item))
+      throw py::type_error(std::string(argument) +
+                           ": expected a des.Automaton or a sequence of them");
+    list.owners.push_back(py::reinterpret_borrow<py::object>(item));
+    list.pointers.push_back(&item.cast<const Automaton&>());
+  };
+  if (py::isinstance<py::sequence>(automata) && !py::isinstance<py::str>(automata))
+    for (const py::handle item : automata.cast<py::sequence>()) add(item);
+  else
+    add(automata);
   return list;
 }
+
+py::object to_python(const nlohmann::ordered_json& value) {
+  return py::module_::import("json").attr("loads")(value.dump());
+}
+
+}  // namespace des::python
+
+namespace {
 
 std::string json_text(const des::Automaton& automaton) {
   std::ostringstream out;
@@ -89,16 +113,223 @@ std::string automaton_repr(const des::Automaton& automaton) {
   return out.str();
 }
 
+// The plant components, the supervisor and the alphabet they are checked in: the union
+// of theirs, with the caller's lists of controllable and observable events applied (None
+// keeps the files' attributes), as the des command's --controllable and --observable do.
+struct Supervision {
+  AutomatonList plants;
+  py::object supervisor_owner;
+  const des::Automaton* supervisor = nullptr;
+  des::Alphabet alphabet;
+};
+
+using EventList = std::optional<std::vector<std::string>>;
+
+Supervision supervision(const py::object& plant, const py::object& supervisor,
+                        const EventList& controllable, const EventList& observable = {}) {
+  Supervision read;
+  read.plants = automaton_list(plant, "plant");
+  if (!py::isinstance<des::Automaton>(supervisor))
+    throw py::type_error("supervisor: expected a des.Automaton");
+  read.supervisor_owner = supervisor;
+  read.supervisor = &supervisor.cast<const des::Automaton&>();
+  std::vector<const des::Automaton*> all = read.plants.pointers;
+  all.push_back(read.supervisor);
+  read.alphabet = des::union_alphabet(all);
+  if (controllable) des::set_controllable(read.alphabet, *controllable, "controllable");
+  if (observable) des::set_observable(read.alphabet, *observable, "observable");
+  return read;
+}
+
+// The dict of des check's JSON line for a verdict.
+py::dict verdict_dict(const std::string& property, const des::Verdict& verdict) {
+  py::dict line(py::arg("property") = property, py::arg("holds") = verdict.holds);
+  if (!verdict.holds) {
+    line["witness"] = verdict.witness;
+    line["explanation"] = verdict.explanation;
+    if (property == "normal" || property == "observable") line["look_alike"] = verdict.look_alike;
+  }
+  return line;
+}
+
+// The nonconflict line: what decided it and, on a conflict, the smallest conflicting
+// subset found, as positions in the inputs; undecided within max_states is a resource
+// limit, as for the command (exit 3).
+py::dict nonconflict_dict(const des::NonconflictResult& result) {
+  if (result.verdict == des::ConflictVerdict::unknown)
+    throw des::ResourceLimit("nonconflicting: " + result.detail.explanation);
+  py::dict line(py::arg("property") = "nonconflicting",
+                py::arg("holds") = result.verdict == des::ConflictVerdict::nonconflicting,
+                py::arg("method") = result.method);
+  if (result.verdict == des::ConflictVerdict::conflicting) {
+    line["witness"] = result.witness_known ? py::cast(result.detail.witness) : py::none();
+    line["explanation"] = result.detail.explanation;
+    line["conflicting_subset"] = result.subset;
+    line["subset_witness"] = result.subset_detail.witness;
+  }
+  return line;
+}
+
+// The arguments of des.check, of which each property takes its own.
+struct CheckArgs {
+  py::tuple inputs;
+  py::object plant, supervisor, reduced;
+  EventList controllable, observable;
+  std::size_t max_states = 0;
+};
+
+// What a property takes, as the options of its des check subcommand.
+struct CheckShape {
+  const char* property;
+  std::size_t min_inputs, max_inputs;
+  bool supervision, reduced, controllable, observable, bounded;
+};
+
+constexpr std::size_t kAnyNumber = static_cast<std::size_t>(-1);
+constexpr CheckShape kCheckShapes[] = {
+    {"controllable", 0, 0, true, false, true, false, true},
+    {"normal", 0, 0, true, false, true, true, true},
+    {"observable", 0, 0, true, false, true, true, true},
+    {"nonblocking", 1, 1, false, false, false, false, false},
+    {"nonconflicting", 1, kAnyNumber, false, false, false, false, true},
+    {"equivalent", 2, 2, false, false, false, false, true},
+    {"control-equivalent", 0, 0, true, true, false, false, true},
+};
+
+// Refuses, with TypeError, the arguments the property does not take and the missing ones.
+void require_shape(const std::string& property, const CheckArgs& args) {
+  const CheckShape* shape = nullptr;
+  for (const CheckShape& s : kCheckShapes)
+    if (property == s.property) shape = &s;
+  if (!shape)
+    throw py::value_error("check: unknown property '" + property +
+                          "' (expected controllable, normal, observable, nonblocking, "
+                          "nonconflicting, equivalent or control-equivalent)");
+  const auto refuse = [&](bool wrong, const std::string& what) {
+    if (wrong) throw py::type_error("check('" + property + "'): " + what);
+  };
+  const std::size_t n = args.inputs.size();
+  refuse(n < shape->min_inputs || n > shape->max_inputs,
+         shape->max_inputs == 0 ? "takes no positional automata (give plant= and supervisor=)"
+         : shape->min_inputs == shape->max_inputs
+             ? "takes exactly " + std::to_string(shape->min_inputs) + " automata"
+             : "takes one or more automata");
+  const bool plant_given = !args.plant.is_none() || !args.supervisor.is_none();
+  refuse(shape->supervision && (args.plant.is_none() || args.supervisor.is_none()),
+         "needs plant= and supervisor=");
+  refuse(!shape->supervision && plant_given, "takes no plant= or supervisor=");
+  refuse(shape->reduced == args.reduced.is_none(),
+         shape->reduced ? "needs reduced=" : "takes no reduced=");
+  refuse(!shape->controllable && args.controllable, "takes no controllable=");
+  refuse(!shape->observable && args.observable, "takes no observable=");
+  refuse(!shape->bounded && args.max_states != 0, "takes no max_states=");
+}
+
+py::dict run_check(const std::string& property, const CheckArgs& args) {
+  require_shape(property, args);
+  if (property == "controllable" || property == "normal" || property == "observable") {
+    const Supervision read =
+        supervision(args.plant, args.supervisor, args.controllable, args.observable);
+    des::Verdict verdict;
+    {
+      py::gil_scoped_release release;
+      if (property == "controllable") {
+        des::ControllabilityOptions options;
+        options.max_states = args.max_states;
+        options.alphabet = &read.alphabet;
+        verdict = des::is_controllable(read.plants.pointers, *read.supervisor, options);
+      } else {
+        des::require_plant_events(read.plants.pointers, *read.supervisor, "supervisor");
+        des::ObservationOptions options;
+        options.max_states = args.max_states;
+        options.alphabet = &read.alphabet;
+        verdict = property == "normal"
+                      ? des::is_normal(read.plants.pointers, *read.supervisor, options)
+                      : des::is_observable(read.plants.pointers, *read.supervisor, options);
+      }
+    }
+    return verdict_dict(property, verdict);
+  }
+  if (property == "control-equivalent") {
+    const AutomatonList plants = automaton_list(args.plant, "plant");
+    const AutomatonList pair =
+        automaton_list(py::make_tuple(args.supervisor, args.reduced), "supervisor and reduced");
+    des::Verdict verdict;
+    {
+      py::gil_scoped_release release;
+      des::require_plant_events(plants.pointers, *pair.pointers[0], "supervisor");
+      des::require_plant_events(plants.pointers, *pair.pointers[1], "reduced");
+      verdict = des::control_equivalent(plants.pointers, *pair.pointers[0], *pair.pointers[1],
+                                        args.max_states);
+    }
+    return verdict_dict(property, verdict);
+  }
+  const AutomatonList inputs = automaton_list(args.inputs, "check");
+  if (property == "nonconflicting") {
+    des::NonconflictOptions options;
+    options.max_states = args.max_states;
+    des::NonconflictResult result;
+    {
+      py::gil_scoped_release release;
+      result = des::check_nonconflict(inputs.pointers, options);
+    }
+    return nonconflict_dict(result);
+  }
+  des::Verdict verdict;
+  {
+    py::gil_scoped_release release;
+    if (property == "nonblocking") {
+      verdict = des::is_nonblocking(*inputs.pointers[0]);
+    } else {
+      des::LanguageOptions options;
+      options.max_states = args.max_states;
+      verdict = des::languages_equal(*inputs.pointers[0], *inputs.pointers[1], options);
+    }
+  }
+  return verdict_dict(property, verdict);
+}
+
+// Graphviz is a program, not a library of ours: it runs as a child process, its absence
+// an error that says what to install.
+std::string automaton_svg(const des::Automaton& automaton) {
+  std::ostringstream dot;
+  des::write_dot(dot, automaton);
+  const py::object program = py::module_::import("shutil").attr("which")("dot");
+  if (program.is_none())
+    throw std::runtime_error(
+        "_repr_svg_: Graphviz's dot is not on PATH (Debian: apt-get install graphviz)");
+  const py::object done = py::module_::import("subprocess").attr("run")(
+      py::make_tuple(program, "-Tsvg"), py::arg("input") = dot.str(), py::arg("text") = true,
+      py::arg("capture_output") = true);
+  if (done.attr("returncode").cast<int>() != 0)
+    throw std::runtime_error("_repr_svg_: dot -Tsvg failed: " +
+                             done.attr("stderr").cast<std::string>());
+  return done.attr("stdout").cast<std::string>();
+}
+
 }  // namespace
 
 PYBIND11_MODULE(des, m) {
-  m.doc() = "Discrete-event systems: automata, synchronous product and supervisor synthesis";
+  m.doc() =
+      "Discrete-event systems: automata, their operations and checks, supervisor synthesis";
 
   // The library's exceptions, with the library's message (file, place and reason for
-  // input errors).
-  py::register_exception<des::InputError>(m, "InputError", PyExc_ValueError);
+  // input errors). InputError also carries the three apart, as attributes file, place
+  // and reason, for a caller that points at the place (a notebook, an editor).
+  static py::exception<des::InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception<des::ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_exception<des::ResourceLimit>(m, "ResourceLimit", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const des::InputError& e) {
+      py::object error = py::handle(input_error.ptr())(e.what());
+      error.attr("file") = e.file();
+      error.attr("place") = e.place();
+      error.attr("reason") = e.reason();
+      PyErr_SetObject(input_error.ptr(), error.ptr());
+    }
+  });
 
   py::class_<des::Automaton>(m, "Automaton",
                              "A finite automaton; states and events are numbered from 0.")
@@ -153,7 +384,10 @@ PYBIND11_MODULE(des, m) {
             return from_json_text(text, "<dict>");
           },
           py::arg("d"), "An automaton from a dict in the JSON file form.")
-      .def("__repr__", &automaton_repr);
+      .def("__repr__", &automaton_repr)
+      .def("_repr_svg_", &automaton_svg,
+           "The automaton drawn by Graphviz (dot -Tsvg) from the library's DOT writer, as "
+           "SVG text: what a notebook shows.");
 
   m.def(
       "read",
@@ -210,4 +444,127 @@ PYBIND11_MODULE(des, m) {
       py::arg("plants"), py::arg("specs"), py::arg("closed") = false, py::arg("max_states") = 0,
       "The maximally permissive (nonblocking unless closed) supervisor of the composed "
       "plants under the composed specs, and statistics of the synthesis.");
+
+  m.def(
+      "check",
+      [](const std::string& property, const py::args& inputs, const py::object& plant,
+         const py::object& supervisor, const py::object& reduced, const EventList& controllable,
+         const EventList& observable, std::size_t max_states) {
+        return run_check(property, {inputs, plant, supervisor, reduced, controllable, observable,
+                                    max_states});
+      },
+      py::arg("property"), py::arg("plant") = py::none(),
+      py::arg("supervisor") = py::none(), py::arg("reduced") = py::none(),
+      py::arg("controllable") = py::none(), py::arg("observable") = py::none(),
+      py::arg("max_states") = 0,
+      "des check PROPERTY: a dict of its JSON line (property, holds and, when it fails, "
+      "witness and explanation; look_alike for normal and observable; method, "
+      "conflicting_subset and subset_witness for nonconflicting). controllable, normal, "
+      "observable: plant=, supervisor=, controllable=, observable= (normal, observable); "
+      "nonblocking: one automaton; nonconflicting: one or more; equivalent: two; "
+      "control-equivalent: plant=, supervisor=, reduced=.");
+
+  m.def(
+      "minimize",
+      [](const des::Automaton& input, bool bisim, std::size_t max_states) {
+        py::gil_scoped_release release;
+        des::Automaton result = bisim                     ? des::bisimulation_quotient(input)
+                                : input.is_deterministic() ? des::minimize(input)
+                                                           : des::minimize(des::determinize(input, max_states));
+        result.set_name(input.name());
+        return result;
+      },
+      py::arg("automaton"), py::kw_only(), py::arg("bisim") = false, py::arg("max_states") = 0,
+      "des minimize: the minimal deterministic automaton of the same closed and marked "
+      "languages (a nondeterministic input determinized first, max_states bounding its "
+      "subsets); bisim=True: the bisimulation quotient instead.");
+
+  m.def(
+      "project",
+      [](const des::Automaton& input, const std::vector<std::string>& keep, std::size_t max_states) {
+        py::gil_scoped_release release;
+        return des::project(input, keep, max_states);
+      },
+      py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("max_states") = 0,
+      "des project --keep: the natural projection onto the kept events, determinized.");
+
+  m.def(
+      "bisimilar",
+      [](const des::Automaton& a, const des::Automaton& b) {
+        des::BisimulationVerdict verdict;
+        {
+          py::gil_scoped_release release;
+          verdict = des::bisimilar(a, b);
+        }
+        py::dict line(py::arg("bisimilar") = verdict.bisimilar);
+        line["formula"] = verdict.formula ? py::cast(des::to_string(*verdict.formula)) : py::none();
+        line["witness"] = verdict.witness ? py::cast(*verdict.witness) : py::none();
+        if (!verdict.bisimilar) line["explanation"] = verdict.explanation;
+        line["states_a"] = a.num_states();
+        line["states_b"] = b.num_states();
+        line["blocks"] = verdict.blocks;
+        return line;
+      },
+      py::arg("a"), py::arg("b"),
+      "des bisim --json: a dict of bisimilar, formula, witness, explanation (when not "
+      "bisimilar), states_a, states_b, blocks.");
+
+  m.def(
+      "condat",
+      [](const py::object& plant, const py::object& supervisor, const EventList& controllable,
+         std::size_t max_states) {
+        const Supervision read = supervision(plant, supervisor, controllable);
+        // The supervisor's own events take the controllability of the union alphabet.
+        des::Automaton controlled = *read.supervisor;
+        for (des::EventId e = 0; e < controlled.alphabet().size(); ++e)
+          controlled.alphabet()[e].control =
+              read.alphabet[read.alphabet.find(controlled.alphabet()[e].name)].control;
+        des::ControlData data;
+        {
+          py::gil_scoped_release release;
+          data = des::control_data(read.plants.pointers, controlled, max_states);
+        }
+        py::dict disabled;
+        for (des::StateId s = 0; s < controlled.num_states(); ++s) {
+          if (data.disabled[s].empty()) continue;
+          py::list events;
+          for (des::EventId e : data.disabled[s]) events.append(controlled.alphabet()[e].name);
+          disabled[py::str(controlled.state_label(s))] = events;
+        }
+        return py::dict(py::arg("supervisor") = controlled.name(), py::arg("disabled") = disabled);
+      },
+      py::arg("plant"), py::arg("supervisor"), py::kw_only(), py::arg("controllable") = py::none(),
+      py::arg("max_states") = 0,
+      "des condat: {'supervisor': name, 'disabled': {state: [controllable events it "
+      "disables]}} for the states that disable any.");
+
+  m.def(
+      "reduce",
+      [](const py::object& plant, const py::object& supervisor, const EventList& controllable,
+         std::size_t max_states) {
+        const Supervision read = supervision(plant, supervisor, controllable);
+        des::ReductionResult result;
+        {
+          py::gil_scoped_release release;
+          des::require_plant_events(read.plants.pointers, *read.supervisor, "supervisor");
+          des::ReductionOptions options;
+          options.max_states = max_states;
+          options.alphabet = &read.alphabet;
+          result = des::reduce_supervisor(read.plants.pointers, *read.supervisor, options);
+        }
+        py::dict stats(py::arg("supervisor_states") = result.stats.supervisor_states,
+                       py::arg("live_states") = result.stats.live_states,
+                       py::arg("product_states") = result.stats.product_states,
+                       py::arg("states") = result.supervisor.num_states(),
+                       py::arg("transitions") = result.supervisor.num_transitions(),
+                       py::arg("marked") = result.supervisor.num_marked(),
+                       py::arg("merge_tests") = result.stats.merge_tests,
+                       py::arg("merges") = result.stats.merges);
+        return py::make_tuple(std::move(result.supervisor), std::move(stats));
+      },
+      py::arg("plant"), py::arg("supervisor"), py::kw_only(), py::arg("controllable") = py::none(),
+      py::arg("max_states") = 0,
+      "des reduce: a control-equivalent supervisor with fewer states and the --stats dict "
+      "(without its times and memory).");
+
 }
