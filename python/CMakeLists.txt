@@ -39,14 +39,14 @@ message(STATUS "Python module: built for ${Python3_EXECUTABLE} (${Python3_VERSIO
 
 # NO_EXTRAS: no link-time optimisation, which gains a thin layer nothing (libdes is not
 # built for it) and costs a serial LTO pass at every link.
-pybind11_add_module(des_python NO_EXTRAS des_module.cpp)
+pybind11_add_module(des_python NO_EXTRAS des_module.cpp formation_bindings.cpp)
 set_target_properties(des_python PROPERTIES
   OUTPUT_NAME des
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 # pybind11's and Python's headers are not ours to keep free of warnings.
 target_include_directories(des_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS}
                            ${Python3_INCLUDE_DIRS})
-target_link_libraries(des_python PRIVATE des::des des_warnings)
+target_link_libraries(des_python PRIVATE des::des des::abstraction des_warnings)
 
 if(DES_BUILD_TESTS AND TARGET des_cli)
   add_test(NAME python_bindings
@@ -55,3 +55,4 @@ if(DES_BUILD_TESTS AND TARGET des_cli)
   set_tests_properties(python_bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DES_BINARY=$<TARGET_FILE:des_cli>;DES_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+

@@ -1,6 +1,6 @@
 #pragma once
-// What the files of the Python module des share: argument conversion and the JSON of
-// the libraries as Python values.
+// What the two halves of the Python module des share: argument conversion, the JSON of
+// the libraries as Python values, and the registration of the formation half.
 
 #include <pybind11/pybind11.h>
 
@@ -30,5 +30,8 @@ AutomatonList automaton_list(const py::object& automata, const char* argument);
 /// The JSON value as the Python value json.loads gives for its text: the libraries'
 /// reports become dicts with the keys and values the des command prints.
 py::object to_python(const nlohmann::ordered_json& value);
+
+/// The formation half (formation_bindings.cpp): Scenario, certify, abstract, run, verify.
+void bind_formation(py::module_& m);
 
 }  // namespace des::python

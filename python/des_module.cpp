@@ -311,7 +311,8 @@ std::string automaton_svg(const des::Automaton& automaton) {
 
 PYBIND11_MODULE(des, m) {
   m.doc() =
-      "Discrete-event systems: automata, their operations and checks, supervisor synthesis";
+      "Discrete-event systems: automata, their operations and checks, supervisor synthesis, "
+      "and the leader-follower formation of libabstraction";
 
   // The library's exceptions, with the library's message (file, place and reason for
   // input errors). InputError also carries the three apart, as attributes file, place
@@ -567,4 +568,5 @@ PYBIND11_MODULE(des, m) {
       "des reduce: a control-equivalent supervisor with fewer states and the --stats dict "
       "(without its times and memory).");
 
+  des::python::bind_formation(m);
 }

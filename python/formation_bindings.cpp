@@ -1,0 +1,253 @@
+// The formation half of the Python module des (docs/python.md): scenarios, their
+// certification and abstraction, the closed-loop run and the sampled verifier of
+// libabstraction, called as the des command's abstract, run and verify call them. The
+// reports are the libraries' own JSON, converted once by to_python.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "abstraction/certification_report.h"
+#include "abstraction/controller.h"
+#include "abstraction/formation_design.h"
+#include "abstraction/formation_model.h"
+#include "abstraction/run_summary.h"
+#include "abstraction/scenario.h"
+#include "abstraction/simulation.h"
+#include "abstraction/verifier.h"
+#include "bindings.h"
+#include "des/error.h"
+#include "des/json_input.h"
+
+namespace des::python {
+
+namespace {
+
+namespace ab = abstraction;
+
+ab::ModelOptions model_options(bool assume_certified) {
+  ab::ModelOptions options;
+  options.assume_certified = assume_certified;
+  return options;
+}
+
+// One column of the trajectory per quantity: (n,) for scalars, (n, 2) for vectors.
+template <typename Value>
+py::array_t<double> column(const ab::SimulationResult& run, Value value) {
+  py::array_t<double> array(static_cast<py::ssize_t>(run.samples.size()));
+  auto cells = array.mutable_unchecked<1>();
+  for (std::size_t k = 0; k < run.samples.size(); ++k)
+    cells(static_cast<py::ssize_t>(k)) = value(run.samples[k]);
+  return array;
+}
+
+template <typename Vector>
+py::array_t<double> columns(const ab::SimulationResult& run, Vector vector) {
+  py::array_t<double> array({static_cast<py::ssize_t>(run.samples.size()), py::ssize_t{2}});
+  auto cells = array.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const ab::Vec2 v = vector(run.samples[k]);
+    cells(static_cast<py::ssize_t>(k), 0) = v.x();
+    cells(static_cast<py::ssize_t>(k), 1) = v.y();
+  }
+  return array;
+}
+
+// The samples of a run as NumPy arrays, the quantities of the CSV of des simulate:
+// regions as ids into Scenario.region_names (-1 beyond the horizon), labels as indices
+// into des.LABELS.
+py::dict trajectory(const ab::SimulationResult& run) {
+  const auto n = static_cast<py::ssize_t>(run.samples.size());
+  py::array_t<std::int64_t> region(n), label(n);
+  auto regions = region.mutable_unchecked<1>();
+  auto labels = label.mutable_unchecked<1>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const ab::Sample& s = run.samples[static_cast<std::size_t>(k)];
+    regions(k) = s.region ? static_cast<std::int64_t>(*s.region) : -1;
+    labels(k) = static_cast<std::int64_t>(s.label);
+  }
+  py::dict arrays;
+  arrays["t"] = column(run, [](const ab::Sample& s) { return s.t; });
+  arrays["leader"] = columns(run, [](const ab::Sample& s) { return s.leader; });
+  arrays["follower"] = columns(run, [](const ab::Sample& s) { return s.follower; });
+  arrays["relative"] = columns(run, [](const ab::Sample& s) { return s.relative; });
+  arrays["r"] = column(run, [](const ab::Sample& s) { return s.r; });
+  arrays["theta"] = column(run, [](const ab::Sample& s) { return s.theta; });
+  arrays["region"] = region;
+  arrays["label"] = label;
+  arrays["u"] = columns(run, [](const ab::Sample& s) { return s.u; });
+  arrays["follower_velocity"] =
+      columns(run, [](const ab::Sample& s) { return s.follower_velocity; });
+  return arrays;
+}
+
+// des run without its files: the model, the supervisor, the runs with and without
+// smoothing, and the summary.json object with the keys des run adds to the library's.
+py::tuple run_scenario(const ab::Scenario& scenario, bool fig3, bool assume_certified) {
+  std::optional<ab::FormationModel> model;
+  ab::FormationSupervisor design;
+  ab::SimulationResult smoothed, unsmoothed;
+  nlohmann::ordered_json summary;
+  {
+    py::gil_scoped_release release;
+    model.emplace(scenario, model_options(assume_certified));
+    design = ab::design_supervisor(
+        *model, fig3 ? ab::SupervisorSource::fig3 : ab::SupervisorSource::synthesis);
+    if (design.supervisor.num_states() == 0)
+      throw des::ModelError(
+          "the supervisor is empty: from some start region the formation cannot be forced "
+          "while avoiding the leader");
+    ab::Controller controller(model->plant(), design.supervisor);
+    ab::SimulationOptions options = ab::simulation_options(scenario);
+    smoothed = ab::simulate(*model, controller, scenario.follower_start, options);
+    options.smoothing = false;
+    unsmoothed = ab::simulate(*model, controller, scenario.follower_start, options);
+    summary = ab::to_json(ab::summarize_run(*model, smoothed, unsmoothed));
+    summary["scenario"] = scenario.name;
+    summary["supervisor"] = fig3 ? "fig3" : "synthesis";
+    summary["supervisor_states"] = design.supervisor.num_states();
+    summary["supervisor_transitions"] = design.supervisor.num_transitions();
+    summary["plant_states"] = model->plant().num_states();
+    summary["plant_transitions"] = model->plant().num_transitions();
+  }
+  return py::make_tuple(to_python(summary), trajectory(smoothed));
+}
+
+py::object verify_scenario(const ab::Scenario& scenario, const py::object& supervisor,
+                           const py::object& plant, std::size_t samples, std::uint64_t seed,
+                           unsigned threads, bool assume_certified) {
+  if (!plant.is_none() && supervisor.is_none())
+    throw des::InputError("plant", "", "a given plant needs the supervisor made for it (supervisor=)");
+  const AutomatonList given = automaton_list(
+      plant.is_none() ? py::list() : py::list(py::make_tuple(plant)), "plant");
+  const AutomatonList chosen = automaton_list(
+      supervisor.is_none() ? py::list() : py::list(py::make_tuple(supervisor)), "supervisor");
+  nlohmann::ordered_json report;
+  {
+    py::gil_scoped_release release;
+    const ab::ModelOptions options = model_options(assume_certified);
+    // A given plant is checked against the scenario, not rebuilt; the verifier still
+    // needs the certificates.
+    const ab::FormationModel model =
+        given.pointers.empty()
+            ? ab::FormationModel(scenario, options)
+            : ab::FormationModel(scenario, *given.pointers[0], "plant",
+                                 ab::certify_scenario(scenario, options));
+    Automaton designed;
+    const Automaton* used = &designed;
+    if (chosen.pointers.empty()) {
+      designed = ab::design_supervisor(model).supervisor;
+    } else {
+      used = chosen.pointers[0];
+      for (const Event& e : used->alphabet())
+        if (!model.plant().alphabet().contains(e.name))
+          throw des::InputError("supervisor", "/events",
+                                "event \"" + e.name + "\" is not an event of the abstraction");
+    }
+    ab::VerifyOptions verify_options;
+    verify_options.samples = samples;
+    verify_options.threads = threads;
+    verify_options.seed = seed;
+    const auto start = std::chrono::steady_clock::now();
+    const ab::VerifyResult result = ab::verify(model, used, verify_options);
+    report = ab::verify_report(model, verify_options, result);
+    report["assume_certified"] = assume_certified;
+    report["threads"] = threads;
+    report["seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return to_python(report);
+}
+
+}  // namespace
+
+void bind_formation(py::module_& m) {
+  py::tuple labels(ab::kNumLabels);
+  for (int i = 0; i < ab::kNumLabels; ++i)
+    labels[static_cast<std::size_t>(i)] = std::string(ab::label_name(ab::kLabels[static_cast<std::size_t>(i)]));
+  m.attr("LABELS") = labels;
+
+  py::class_<ab::Scenario>(m, "Scenario",
+                           "A leader-follower formation scenario (docs/formats.md), read and "
+                           "validated in full.")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::string file = path_string(path);
+            py::gil_scoped_release release;
+            return ab::read_scenario_file(file);
+          },
+          py::arg("path"), "Reads a scenario file (.json).")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d) {
+            const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+            return ab::read_scenario(des::parse_json(text, "<dict>"), "<dict>");
+          },
+          py::arg("d"), "A scenario from a dict of the file's form.")
+      .def_readonly("name", &ab::Scenario::name)
+      .def_property_readonly(
+          "region_names",
+          [](const ab::Scenario& s) {
+            std::vector<std::string> names;
+            for (ab::RegionId id = 0; id < s.partition.num_regions(); ++id)
+              names.push_back(s.partition.region_name(id));
+            return names;
+          },
+          "The names R_i_j of the partition's regions by id, as run's region column counts "
+          "them.")
+      .def("__repr__", [](const ab::Scenario& s) {
+        return "<des.Scenario " + py::repr(py::str(s.name)).cast<std::string>() + ": " +
+               std::to_string(s.partition.num_regions()) + " regions>";
+      });
+
+  m.def(
+      "certify",
+      [](const ab::Scenario& scenario, bool assume_certified) {
+        nlohmann::ordered_json report;
+        {
+          py::gil_scoped_release release;
+          report = ab::certification_report(
+              scenario.partition, ab::certify_scenario(scenario, model_options(assume_certified)));
+        }
+        return to_python(report);
+      },
+      py::arg("scenario"), py::kw_only(), py::arg("assume_certified") = false,
+      "The certification report of des abstract --report, as a dict.");
+
+  m.def(
+      "abstract",
+      [](const ab::Scenario& scenario, bool assume_certified) {
+        std::optional<ab::FormationModel> model;
+        nlohmann::ordered_json report;
+        {
+          py::gil_scoped_release release;
+          model.emplace(scenario, model_options(assume_certified));
+          report = ab::certification_report(model->partition(), model->certification());
+        }
+        return py::make_tuple(model->plant(), to_python(report));
+      },
+      py::arg("scenario"), py::kw_only(), py::arg("assume_certified") = false,
+      "des abstract: the plant automaton (-o) and the certification report (--report).");
+
+  m.def("run", &run_scenario, py::arg("scenario"), py::kw_only(), py::arg("fig3") = false,
+        py::arg("assume_certified") = false,
+        "des run without its files: the summary.json dict and the smoothed run's "
+        "trajectory as a dict of NumPy arrays t, leader, follower, relative, r, theta, "
+        "region, label, u, follower_velocity.");
+
+  m.def("verify", &verify_scenario, py::arg("scenario"), py::kw_only(),
+        py::arg("supervisor") = py::none(), py::arg("plant") = py::none(),
+        py::arg("samples") = 1000, py::arg("seed") = 1, py::arg("threads") = 1,
+        py::arg("assume_certified") = false,
+        "des verify --report: the report dict (supervisor: synthesised when None; plant: "
+        "one written before, which needs its supervisor).");
+}
+
+}  // namespace des::python

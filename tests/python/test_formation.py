@@ -1,0 +1,155 @@
+"""Tests of the formation half of des (Scenario, certify, abstract, run, verify) against
+the des command's abstract, run and verify on the same scenarios (see test_des.py for
+how ctest runs them)."""
+
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import des
+
+DES_BINARY = os.environ["DES_BINARY"]
+UAV = pathlib.Path(os.environ["DES_SOURCE_DIR"]) / "specs" / "uav"
+PAPER = UAV / "paper_flight_test.json"
+ON_PATH = UAV / "leader_on_path.json"
+
+
+def run_des(*args, expect=0):
+    done = subprocess.run([DES_BINARY, *map(str, args)], capture_output=True, text=True)
+    assert done.returncode == expect, done.stderr
+    return done.stdout
+
+
+@pytest.fixture(name="paper_run", scope="module")
+def fixture_paper_run(tmp_path_factory):
+    """The directory des run writes for the paper's flight test."""
+    out = tmp_path_factory.mktemp("paper") / "out"
+    run_des("run", PAPER, "--out", out, "--no-figures")
+    return out
+
+
+def test_scenario_load_and_from_dict_agree():
+    loaded = des.Scenario.load(PAPER)
+    assert loaded.name == "paper_flight_test"
+    assert repr(loaded) == "<des.Scenario 'paper_flight_test': 171 regions>"
+    assert len(loaded.region_names) == 171 and loaded.region_names[0] == "R_1_1"
+    from_dict = des.Scenario.from_dict(json.loads(PAPER.read_text()))
+    assert des.certify(from_dict) == des.certify(loaded)
+
+
+def test_certify_and_abstract_match_des_abstract(tmp_path):
+    plant_file, report_file = tmp_path / "plant.json", tmp_path / "report.json"
+    line = json.loads(run_des("abstract", PAPER, "-o", plant_file, "--report", report_file))
+    scenario = des.Scenario.load(PAPER)
+    report = json.loads(report_file.read_text())
+    assert des.certify(scenario) == report
+    plant, abstract_report = des.abstract(scenario)
+    assert abstract_report == report
+    assert plant.to_dict() == json.loads(plant_file.read_text())
+    assert plant.num_states == line["plant_states"]
+    assert plant.num_transitions == line["plant_transitions"]
+
+
+@pytest.mark.parametrize("assume", [False, True])
+def test_certify_of_a_broken_scenario_matches_des(tmp_path, assume):
+    broken = UAV / "broken_coarse_sectors.json"
+    report_file = tmp_path / "report.json"
+    run_des("abstract", broken, "-o", tmp_path / "plant.json", "--report", report_file,
+            *(["--assume-certified"] if assume else []))
+    report = des.certify(des.Scenario.load(broken), assume_certified=assume)
+    assert report == json.loads(report_file.read_text())
+    # Assumed certified, every label is offered and none fails.
+    assert (report["labels_failed"] == 0) == assume
+
+
+def test_run_matches_des_run(paper_run):
+    summary, trajectory = des.run(des.Scenario.load(PAPER))
+    assert summary == json.loads((paper_run / "summary.json").read_text())
+    assert summary["status"] == "completed" and summary["formation_kept"] is True
+    # run.json holds every double in full (shortest round trip): the arrays equal it.
+    samples = json.loads((paper_run / "run.json").read_text())["samples"]
+    n = len(samples)
+    assert n == 6001
+    column = {key: np.array([s[key] for s in samples]) for key in samples[0]}
+    assert trajectory["t"].shape == (n,) and trajectory["t"].dtype == np.float64
+    assert np.array_equal(trajectory["t"], column["t"])
+    for name, prefix in (("leader", "leader"), ("follower", "follower"), ("relative", "rel"),
+                         ("u", "u"), ("follower_velocity", "vf")):
+        assert trajectory[name].shape == (n, 2), name
+        assert np.array_equal(trajectory[name][:, 0], column[prefix + "_x"]), name
+        assert np.array_equal(trajectory[name][:, 1], column[prefix + "_y"]), name
+    assert np.array_equal(trajectory["r"], column["r"])
+    assert np.array_equal(trajectory["theta"], column["theta"])
+    names = des.Scenario.load(PAPER).region_names
+    regions = [names[i] if i >= 0 else "outside" for i in trajectory["region"].tolist()]
+    assert regions == column["region"].tolist()
+    assert [des.LABELS[i] for i in trajectory["label"].tolist()] == column["label"].tolist()
+
+
+def test_run_fig3_on_a_moving_leader_matches_des_run(tmp_path):
+    out = tmp_path / "out"
+    run_des("run", ON_PATH, "--out", out, "--no-figures", "--fig3")
+    summary, trajectory = des.run(des.Scenario.load(ON_PATH), fig3=True)
+    assert summary == json.loads((out / "summary.json").read_text())
+    assert summary["supervisor"] == "fig3"
+    csv = np.genfromtxt(out / "run.csv", delimiter=",", names=True, dtype=None, encoding=None)
+    # The CSV rounds to 10 significant digits.
+    assert np.allclose(trajectory["relative"][:, 0], csv["rel_x"], rtol=1e-9, atol=1e-12)
+    assert np.allclose(trajectory["u"][:, 1], csv["u_y"], rtol=1e-9, atol=1e-12)
+
+
+def test_verify_matches_des_verify(tmp_path, paper_run):
+    report_file = tmp_path / "report.json"
+    run_des("verify", PAPER, "--samples", 4, "--seed", 7, "--report", report_file)
+    expected = json.loads(report_file.read_text())
+    got = des.verify(des.Scenario.load(PAPER), samples=4, seed=7)
+    assert got.pop("seconds") >= 0
+    expected.pop("seconds")
+    assert got == expected
+    # Over the plant and supervisor des run wrote: the same report.
+    given = des.verify(des.Scenario.load(PAPER), samples=4, seed=7,
+                       plant=des.read(paper_run / "plant.json"),
+                       supervisor=des.read(paper_run / "supervisor.json"), threads=2)
+    given.pop("seconds")
+    assert given["verdict"] == expected["verdict"]
+    assert given["threads"] == 2
+
+
+def test_bad_scenarios_raise_input_error_with_file_place_and_reason(tmp_path):
+    bad = json.loads(PAPER.read_text())
+    bad["nr"] = 1
+    with pytest.raises(des.InputError) as caught:
+        des.Scenario.from_dict(bad)
+    assert (caught.value.file, caught.value.place) == ("<dict>", "/nr")
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps({**json.loads(PAPER.read_text()), "speed": 2}))
+    with pytest.raises(des.InputError) as caught:
+        des.Scenario.load(path)
+    assert caught.value.file == str(path)
+    assert caught.value.place == "/speed"
+    path.write_text('{"Rm": 50,')
+    with pytest.raises(des.InputError, match="line 1"):
+        des.Scenario.load(path)
+    with pytest.raises(des.InputError, match="missing.json"):
+        des.Scenario.load(tmp_path / "missing.json")
+
+
+def test_bad_verify_arguments_raise():
+    scenario = des.Scenario.load(PAPER)
+    plant, _ = des.abstract(scenario)
+    with pytest.raises(des.InputError, match="supervisor="):
+        des.verify(scenario, plant=plant)
+    foreign = des.Automaton.from_dict({"name": "S", "events": ["zz"], "states": ["s"],
+                                       "initial": "s", "marked": ["s"], "transitions": []})
+    with pytest.raises(des.InputError, match="zz") as caught:
+        des.verify(scenario, supervisor=foreign, samples=1)
+    assert caught.value.place == "/events"
+    with pytest.raises(ValueError):
+        des.verify(scenario, samples=0)
+    other = des.abstract(des.Scenario.load(ON_PATH))[0]
+    with pytest.raises(des.InputError, match="plant"):
+        des.verify(scenario, plant=other, supervisor=foreign)
