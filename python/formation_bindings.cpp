@@ -24,6 +24,7 @@
 #include "bindings.h"
 #include "des/error.h"
 #include "des/json_input.h"
+#include "des/supervision.h"
 
 namespace des::python {
 
@@ -145,10 +146,7 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
       designed = ab::design_supervisor(model).supervisor;
     } else {
       used = chosen.pointers[0];
-      for (const Event& e : used->alphabet())
-        if (!model.plant().alphabet().contains(e.name))
-          throw des::InputError("supervisor", "/events",
-                                "event \"" + e.name + "\" is not an event of the abstraction");
+      des::require_plant_events({&model.plant()}, *used, "supervisor");
     }
     ab::VerifyOptions verify_options;
     verify_options.samples = samples;

@@ -145,9 +145,9 @@ def test_bad_verify_arguments_raise():
         des.verify(scenario, plant=plant)
     foreign = des.Automaton.from_dict({"name": "S", "events": ["zz"], "states": ["s"],
                                        "initial": "s", "marked": ["s"], "transitions": []})
-    with pytest.raises(des.InputError, match="zz") as caught:
+    with pytest.raises(des.InputError, match="'zz' is in no plant") as caught:
         des.verify(scenario, supervisor=foreign, samples=1)
-    assert caught.value.place == "/events"
+    assert caught.value.file == "supervisor"
     with pytest.raises(ValueError):
         des.verify(scenario, samples=0)
     other = des.abstract(des.Scenario.load(ON_PATH))[0]
