@@ -56,3 +56,12 @@ if(DES_BUILD_TESTS AND TARGET des_cli)
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DES_BINARY=$<TARGET_FILE:des_cli>;DES_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+
+# Installed where Python looks for the modules of a prefix, lib/pythonX.Y/site-packages
+# (Python's own layout, not CMAKE_INSTALL_LIBDIR, which may be multiarch): then
+# PYTHONPATH=<prefix>/lib/pythonX.Y/site-packages imports it. libdes and libabstraction
+# are linked in statically, so the module stands alone there.
+set(DES_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where cmake --install puts the Python module des, relative to the prefix")
+install(TARGETS des_python LIBRARY DESTINATION ${DES_PYTHON_INSTALL_DIR})

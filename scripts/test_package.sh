@@ -23,3 +23,16 @@ if [ "$got" != "12 25" ]; then
   exit 1
 fi
 echo "package test: find_package(des) consumer built and ran (small factory: $got)"
+# The Python module, when the build has it, imports from the documented place under the
+# prefix (docs/python.md), away from the build tree.
+if compgen -G "$build/python/des*.so" >/dev/null; then
+  version=$(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+  site="$scratch/prefix/lib/python$version/site-packages"
+  machine="$PWD/specs/des/small_factory/machine1.json"
+  module=$(cd "$scratch" && PYTHONPATH="$site" /usr/bin/python3 -c \
+    'import des, sys; print(des.__file__, des.read(sys.argv[1]).num_states)' "$machine")
+  case "$module" in
+    "$site"/des*.so" 3") echo "package test: the installed Python module imports ($module)" ;;
+    *) echo "package test: expected the module under $site, got '$module'" >&2; exit 1 ;;
+  esac
+fi
