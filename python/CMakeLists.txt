@@ -56,7 +56,6 @@ if(DES_BUILD_TESTS AND TARGET des_cli)
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DES_BINARY=$<TARGET_FILE:des_cli>;DES_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
-
 # Installed where Python looks for the modules of a prefix, lib/pythonX.Y/site-packages
 # (Python's own layout, not CMAKE_INSTALL_LIBDIR, which may be multiarch): then
 # PYTHONPATH=<prefix>/lib/pythonX.Y/site-packages imports it. libdes and libabstraction

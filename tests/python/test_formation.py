@@ -6,6 +6,7 @@ import json
 import os
 import pathlib
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -153,3 +154,14 @@ def test_bad_verify_arguments_raise():
     other = des.abstract(des.Scenario.load(ON_PATH))[0]
     with pytest.raises(des.InputError, match="plant"):
         des.verify(scenario, plant=other, supervisor=foreign)
+
+
+def test_run_from_several_threads_agrees():
+    # run releases the GIL; the threads' models and runs must not interfere.
+    scenario = des.Scenario.load(ON_PATH)
+    expected, trajectory = des.run(scenario)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        results = list(pool.map(lambda _: des.run(scenario), range(3)))
+    for summary, other in results:
+        assert summary == expected
+        assert np.array_equal(other["relative"], trajectory["relative"])
