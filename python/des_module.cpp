@@ -125,10 +125,17 @@ struct Supervision {
 
 using EventList = std::optional<std::vector<std::string>>;
 
+// The plant components, of which there must be one at least, as --plant requires.
+AutomatonList plant_list(const py::object& plant) {
+  AutomatonList plants = automaton_list(plant, "plant");
+  if (plants.pointers.empty()) throw py::value_error("plant: expected at least one automaton");
+  return plants;
+}
+
 Supervision supervision(const py::object& plant, const py::object& supervisor,
                         const EventList& controllable, const EventList& observable = {}) {
   Supervision read;
-  read.plants = automaton_list(plant, "plant");
+  read.plants = plant_list(plant);
   if (!py::isinstance<des::Automaton>(supervisor))
     throw py::type_error("supervisor: expected a des.Automaton");
   read.supervisor_owner = supervisor;
@@ -251,7 +258,7 @@ py::dict run_check(const std::string& property, const CheckArgs& args) {
     return verdict_dict(property, verdict);
   }
   if (property == "control-equivalent") {
-    const AutomatonList plants = automaton_list(args.plant, "plant");
+    const AutomatonList plants = plant_list(args.plant);
     const AutomatonList pair =
         automaton_list(py::make_tuple(args.supervisor, args.reduced), "supervisor and reduced");
     des::Verdict verdict;
@@ -426,15 +433,15 @@ PYBIND11_MODULE(des, m) {
       "synth",
       [](const py::sequence& plants, const py::sequence& specs, bool closed,
          std::size_t max_states) {
-        const AutomatonList plant_list = automaton_list(plants, "synth plants");
-        const AutomatonList spec_list = automaton_list(specs, "synth specs");
+        const AutomatonList plant_automata = automaton_list(plants, "synth plants");
+        const AutomatonList spec_automata = automaton_list(specs, "synth specs");
         des::SupconOptions options;
         options.prefix_closed = closed;
         options.max_states = max_states;
         des::SupconResult result;
         {
           py::gil_scoped_release release;
-          result = des::supcon(plant_list.pointers, spec_list.pointers, options);
+          result = des::supcon(plant_automata.pointers, spec_automata.pointers, options);
         }
         py::dict stats(py::arg("product_states") = result.stats.product_states,
                        py::arg("product_transitions") = result.stats.product_transitions,

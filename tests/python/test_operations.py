@@ -227,6 +227,10 @@ def test_bad_arguments_raise_the_right_exceptions(supervisor_file):
         des.check("controllable", plant=machines(), supervisor=sup, observable=["a1"])
     with pytest.raises(TypeError, match="plant"):
         des.condat(["machine1.json"], sup)
+    with pytest.raises(ValueError, match="at least one"):
+        des.check("controllable", plant=[], supervisor=sup)
+    with pytest.raises(ValueError, match="at least one"):
+        des.check("control-equivalent", plant=[], supervisor=sup, reduced=sup)
     with pytest.raises(des.ResourceLimit):
         des.check("controllable", plant=machines(), supervisor=sup, max_states=2)
     with pytest.raises(des.ResourceLimit):
