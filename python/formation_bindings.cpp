@@ -120,26 +120,60 @@ py::tuple run_scenario(const ab::Scenario& scenario, bool fig3, bool assume_cert
   return py::make_tuple(to_python(summary), trajectory(smoothed));
 }
 
+// None or one automaton, kept alive while the library runs without the GIL.
+AutomatonList optional_automaton(const py::object& automaton, const char* argument) {
+  if (automaton.is_none()) return {};
+  if (!py::isinstance<Automaton>(automaton))
+    throw py::type_error(std::string(argument) + ": expected a des.Automaton");
+  return automaton_list(automaton, argument);
+}
+
+// The model of des simulate and des verify: built from the scenario, or over a plant
+// written before (checked against the scenario, neither rebuilt nor re-certified unless
+// `certify_given`, as the verifier needs the certificates).
+ab::FormationModel formation_model(const ab::Scenario& scenario, const AutomatonList& plant,
+                                   bool assume_certified, bool certify_given) {
+  const ab::ModelOptions options = model_options(assume_certified);
+  if (plant.pointers.empty()) return ab::FormationModel(scenario, options);
+  std::optional<ab::Certification> certification;
+  if (certify_given) certification = ab::certify_scenario(scenario, options);
+  return ab::FormationModel(scenario, *plant.pointers[0], "plant", std::move(certification));
+}
+
+py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supervisor,
+                            const py::object& plant, bool smoothing, bool assume_certified) {
+  const AutomatonList given = optional_automaton(plant, "plant");
+  const AutomatonList chosen = optional_automaton(supervisor, "supervisor");
+  if (chosen.pointers.empty()) throw py::type_error("simulate: supervisor= is required");
+  ab::SimulationResult result;
+  nlohmann::ordered_json line;
+  {
+    py::gil_scoped_release release;
+    const ab::FormationModel model = formation_model(scenario, given, assume_certified, false);
+    ab::Controller controller(model.plant(), *chosen.pointers[0]);
+    ab::SimulationOptions options = ab::simulation_options(scenario);
+    options.smoothing = smoothing;
+    result = ab::simulate(model, controller, scenario.follower_start, options);
+    line["status"] = std::string(ab::status_name(result.status));
+    line["samples"] = result.samples.size();
+    line["events"] = result.events.size();
+    line["switches"] = result.switches.size();
+    line["max_control_step"] = ab::max_control_step(result);
+  }
+  return py::make_tuple(to_python(line), trajectory(result));
+}
+
 py::object verify_scenario(const ab::Scenario& scenario, const py::object& supervisor,
                            const py::object& plant, std::size_t samples, std::uint64_t seed,
                            unsigned threads, bool assume_certified) {
   if (!plant.is_none() && supervisor.is_none())
     throw des::InputError("plant", "", "a given plant needs the supervisor made for it (supervisor=)");
-  const AutomatonList given = automaton_list(
-      plant.is_none() ? py::list() : py::list(py::make_tuple(plant)), "plant");
-  const AutomatonList chosen = automaton_list(
-      supervisor.is_none() ? py::list() : py::list(py::make_tuple(supervisor)), "supervisor");
+  const AutomatonList given = optional_automaton(plant, "plant");
+  const AutomatonList chosen = optional_automaton(supervisor, "supervisor");
   nlohmann::ordered_json report;
   {
     py::gil_scoped_release release;
-    const ab::ModelOptions options = model_options(assume_certified);
-    // A given plant is checked against the scenario, not rebuilt; the verifier still
-    // needs the certificates.
-    const ab::FormationModel model =
-        given.pointers.empty()
-            ? ab::FormationModel(scenario, options)
-            : ab::FormationModel(scenario, *given.pointers[0], "plant",
-                                 ab::certify_scenario(scenario, options));
+    const ab::FormationModel model = formation_model(scenario, given, assume_certified, true);
     Automaton designed;
     const Automaton* used = &designed;
     if (chosen.pointers.empty()) {
@@ -239,6 +273,13 @@ void bind_formation(py::module_& m) {
         "des run without its files: the summary.json dict and the smoothed run's "
         "trajectory as a dict of NumPy arrays t, leader, follower, relative, r, theta, "
         "region, label, u, follower_velocity.");
+
+  m.def("simulate", &simulate_scenario, py::arg("scenario"), py::kw_only(),
+        py::arg("supervisor"), py::arg("plant") = py::none(), py::arg("smoothing") = true,
+        py::arg("assume_certified") = false,
+        "des simulate: the closed loop under a given supervisor (over a plant written "
+        "before when plant= is given): the dict of the line it prints (status, samples, "
+        "events, switches, max_control_step) and the trajectory, as run's.");
 
   m.def("verify", &verify_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("supervisor") = py::none(), py::arg("plant") = py::none(),

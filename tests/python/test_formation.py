@@ -73,22 +73,8 @@ def test_run_matches_des_run(paper_run):
     assert summary["status"] == "completed" and summary["formation_kept"] is True
     # run.json holds every double in full (shortest round trip): the arrays equal it.
     samples = json.loads((paper_run / "run.json").read_text())["samples"]
-    n = len(samples)
-    assert n == 6001
-    column = {key: np.array([s[key] for s in samples]) for key in samples[0]}
-    assert trajectory["t"].shape == (n,) and trajectory["t"].dtype == np.float64
-    assert np.array_equal(trajectory["t"], column["t"])
-    for name, prefix in (("leader", "leader"), ("follower", "follower"), ("relative", "rel"),
-                         ("u", "u"), ("follower_velocity", "vf")):
-        assert trajectory[name].shape == (n, 2), name
-        assert np.array_equal(trajectory[name][:, 0], column[prefix + "_x"]), name
-        assert np.array_equal(trajectory[name][:, 1], column[prefix + "_y"]), name
-    assert np.array_equal(trajectory["r"], column["r"])
-    assert np.array_equal(trajectory["theta"], column["theta"])
-    names = des.Scenario.load(PAPER).region_names
-    regions = [names[i] if i >= 0 else "outside" for i in trajectory["region"].tolist()]
-    assert regions == column["region"].tolist()
-    assert [des.LABELS[i] for i in trajectory["label"].tolist()] == column["label"].tolist()
+    assert len(samples) == 6001
+    assert_trajectory_is(trajectory, samples, des.Scenario.load(PAPER).region_names)
 
 
 def test_run_fig3_on_a_moving_leader_matches_des_run(tmp_path):
@@ -101,6 +87,52 @@ def test_run_fig3_on_a_moving_leader_matches_des_run(tmp_path):
     # The CSV rounds to 10 significant digits.
     assert np.allclose(trajectory["relative"][:, 0], csv["rel_x"], rtol=1e-9, atol=1e-12)
     assert np.allclose(trajectory["u"][:, 1], csv["u_y"], rtol=1e-9, atol=1e-12)
+
+
+def assert_trajectory_is(trajectory, samples, region_names):
+    """The arrays hold exactly the samples of a run.json."""
+    n = len(samples)
+    column = {key: np.array([s[key] for s in samples]) for key in samples[0]}
+    assert trajectory["t"].shape == (n,) and trajectory["t"].dtype == np.float64
+    assert np.array_equal(trajectory["t"], column["t"])
+    for name, prefix in (("leader", "leader"), ("follower", "follower"), ("relative", "rel"),
+                         ("u", "u"), ("follower_velocity", "vf")):
+        assert trajectory[name].shape == (n, 2), name
+        assert np.array_equal(trajectory[name][:, 0], column[prefix + "_x"]), name
+        assert np.array_equal(trajectory[name][:, 1], column[prefix + "_y"]), name
+    assert np.array_equal(trajectory["r"], column["r"])
+    assert np.array_equal(trajectory["theta"], column["theta"])
+    assert trajectory["region"].dtype == np.int64 and trajectory["label"].dtype == np.int64
+    regions = [region_names[i] if i >= 0 else "outside" for i in trajectory["region"].tolist()]
+    assert regions == column["region"].tolist()
+    assert [des.LABELS[i] for i in trajectory["label"].tolist()] == column["label"].tolist()
+
+
+@pytest.mark.parametrize("smoothing", [True, False])
+def test_simulate_matches_des_simulate(tmp_path, paper_run, smoothing):
+    out = tmp_path / "sim.json"
+    line = json.loads(run_des("simulate", PAPER, "--supervisor", paper_run / "supervisor.json",
+                              "--plant", paper_run / "plant.json", "-o", out,
+                              *([] if smoothing else ["--no-smoothing"])))
+    scenario = des.Scenario.load(PAPER)
+    got, trajectory = des.simulate(scenario, supervisor=des.read(paper_run / "supervisor.json"),
+                                   plant=des.read(paper_run / "plant.json"), smoothing=smoothing)
+    assert got == line
+    assert_trajectory_is(trajectory, json.loads(out.read_text())["samples"],
+                         scenario.region_names)
+    # Without the plant, the scenario's own abstraction: the same run.
+    again, _ = des.simulate(scenario, supervisor=des.read(paper_run / "supervisor.json"),
+                            smoothing=smoothing)
+    assert again == line
+
+
+def test_simulate_refuses_a_foreign_supervisor():
+    foreign = des.Automaton.from_dict({"name": "S", "events": ["zz"], "states": ["s"],
+                                       "initial": "s", "marked": ["s"], "transitions": []})
+    with pytest.raises(des.ModelError, match="zz"):
+        des.simulate(des.Scenario.load(PAPER), supervisor=foreign)
+    with pytest.raises(TypeError, match="supervisor"):
+        des.simulate(des.Scenario.load(PAPER), supervisor=None)
 
 
 def test_verify_matches_des_verify(tmp_path, paper_run):
