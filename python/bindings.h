@@ -4,16 +4,39 @@
 
 #include <pybind11/pybind11.h>
 
+#include <signal.h>
+
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "des/automaton.h"
+#include "des/interrupt.h"
 
 namespace des::python {
 
 namespace py = pybind11;
+
+/// The scope of a long library call: the GIL released and, on the main thread, Ctrl-C
+/// caught. A Ctrl-C meanwhile stops a product exploration within 65536 states
+/// (des::StopScope), whose des::Interrupted the module turns into KeyboardInterrupt;
+/// otherwise the call runs to its end, and Python's SIGINT handler (KeyboardInterrupt)
+/// runs as the call returns, as if the signal had come then.
+class LongCall {
+ public:
+  LongCall();
+  ~LongCall();
+  LongCall(const LongCall&) = delete;
+  LongCall& operator=(const LongCall&) = delete;
+
+ private:
+  bool catching_ = false;
+  struct sigaction python_handler_ {};
+  std::optional<StopScope> stop_;
+  py::gil_scoped_release release_;  // last: released once the rest is in place
+};
 
 /// A path given as str or os.PathLike.
 std::string path_string(const py::object& path);

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <sstream>
@@ -41,6 +42,41 @@ using des::python::AutomatonList;
 using des::python::path_string;
 
 namespace des::python {
+
+namespace {
+
+// Raised by the SIGINT handler of a LongCall; std::atomic<bool> is lock-free here
+// (des/interrupt.h), so the handler may set it.
+std::atomic<bool> sigint_caught{false};
+// Python runs its signal handlers in the main thread only, so only a call there takes
+// SIGINT over. Set when the module is imported.
+unsigned long main_thread_ident = 0;
+
+extern "C" void catch_sigint(int) { sigint_caught.store(true, std::memory_order_relaxed); }
+
+bool on_main_thread() { return PyThread_get_thread_ident() == main_thread_ident; }
+
+}  // namespace
+
+LongCall::LongCall() {
+  if (!on_main_thread() || sigaction(SIGINT, nullptr, &python_handler_) != 0) return;
+  // SIGINT ignored or left to the system: not Python's to raise, not ours to catch.
+  if (python_handler_.sa_handler == SIG_IGN || python_handler_.sa_handler == SIG_DFL) return;
+  struct sigaction ours {};
+  ours.sa_handler = catch_sigint;
+  sigemptyset(&ours.sa_mask);
+  sigint_caught.store(false, std::memory_order_relaxed);
+  if (sigaction(SIGINT, &ours, nullptr) != 0) return;
+  catching_ = true;
+  stop_.emplace(sigint_caught);
+}
+
+LongCall::~LongCall() {
+  if (!catching_) return;
+  sigaction(SIGINT, &python_handler_, nullptr);
+  // Hands the signal to Python, which raises KeyboardInterrupt at its next check.
+  if (sigint_caught.load(std::memory_order_relaxed)) PyErr_SetInterrupt();
+}
 
 std::string path_string(const py::object& path) {
   return py::str(py::module_::import("os").attr("fspath")(path));
@@ -239,7 +275,7 @@ py::dict run_check(const std::string& property, const CheckArgs& args) {
         supervision(args.plant, args.supervisor, args.controllable, args.observable);
     des::Verdict verdict;
     {
-      py::gil_scoped_release release;
+      const des::python::LongCall call;
       if (property == "controllable") {
         des::ControllabilityOptions options;
         options.max_states = args.max_states;
@@ -263,7 +299,7 @@ py::dict run_check(const std::string& property, const CheckArgs& args) {
         automaton_list(py::make_tuple(args.supervisor, args.reduced), "supervisor and reduced");
     des::Verdict verdict;
     {
-      py::gil_scoped_release release;
+      const des::python::LongCall call;
       des::require_plant_events(plants.pointers, *pair.pointers[0], "supervisor");
       des::require_plant_events(plants.pointers, *pair.pointers[1], "reduced");
       verdict = des::control_equivalent(plants.pointers, *pair.pointers[0], *pair.pointers[1],
@@ -277,14 +313,14 @@ py::dict run_check(const std::string& property, const CheckArgs& args) {
     options.max_states = args.max_states;
     des::NonconflictResult result;
     {
-      py::gil_scoped_release release;
+      const des::python::LongCall call;
       result = des::check_nonconflict(inputs.pointers, options);
     }
     return nonconflict_dict(result);
   }
   des::Verdict verdict;
   {
-    py::gil_scoped_release release;
+    const des::python::LongCall call;
     if (property == "nonblocking") {
       verdict = des::is_nonblocking(*inputs.pointers[0]);
     } else {
@@ -327,6 +363,10 @@ PYBIND11_MODULE(des, m) {
   static py::exception<des::InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception<des::ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_exception<des::ResourceLimit>(m, "ResourceLimit", PyExc_RuntimeError);
+  des::python::main_thread_ident = py::module_::import("threading")
+                          .attr("main_thread")()
+                          .attr("ident")
+                          .cast<unsigned long>();
   py::register_exception_translator([](std::exception_ptr thrown) {
     try {
       if (thrown) std::rethrow_exception(thrown);
@@ -336,6 +376,11 @@ PYBIND11_MODULE(des, m) {
       error.attr("place") = e.place();
       error.attr("reason") = e.reason();
       PyErr_SetObject(input_error.ptr(), error.ptr());
+    } catch (const des::Interrupted&) {
+      // Ctrl-C stopped the call (LongCall); Python's handler raises KeyboardInterrupt,
+      // or, when it is one of the program's own that does not, the module does: the
+      // call has no result.
+      if (PyErr_CheckSignals() == 0) PyErr_SetNone(PyExc_KeyboardInterrupt);
     }
   });
 
@@ -401,7 +446,7 @@ PYBIND11_MODULE(des, m) {
       "read",
       [](const py::object& path) {
         const std::string file = path_string(path);
-        py::gil_scoped_release release;
+        const des::python::LongCall call;
         return des::read_automaton_file(file);
       },
       py::arg("path"), "Reads an automaton from a .json or .gen file.");
@@ -410,7 +455,7 @@ PYBIND11_MODULE(des, m) {
       "write",
       [](const des::Automaton& automaton, const py::object& path) {
         const std::string file = path_string(path);
-        py::gil_scoped_release release;
+        const des::python::LongCall call;
         des::write_automaton_file(file, automaton);
       },
       py::arg("automaton"), py::arg("path"),
@@ -423,7 +468,7 @@ PYBIND11_MODULE(des, m) {
         const AutomatonList list = automaton_list(automata, "compose");
         des::ProductOptions options;
         options.max_states = max_states;
-        py::gil_scoped_release release;
+        const des::python::LongCall call;
         return des::synchronous_product(list.pointers, options);
       },
       py::arg("automata"), py::arg("max_states") = 0,
@@ -440,7 +485,7 @@ PYBIND11_MODULE(des, m) {
         options.max_states = max_states;
         des::SupconResult result;
         {
-          py::gil_scoped_release release;
+          const des::python::LongCall call;
           result = des::supcon(plant_automata.pointers, spec_automata.pointers, options);
         }
         py::dict stats(py::arg("product_states") = result.stats.product_states,
@@ -475,7 +520,7 @@ PYBIND11_MODULE(des, m) {
   m.def(
       "minimize",
       [](const des::Automaton& input, bool bisim, std::size_t max_states) {
-        py::gil_scoped_release release;
+        const des::python::LongCall call;
         des::Automaton result = bisim                     ? des::bisimulation_quotient(input)
                                 : input.is_deterministic() ? des::minimize(input)
                                                            : des::minimize(des::determinize(input, max_states));
@@ -490,7 +535,7 @@ PYBIND11_MODULE(des, m) {
   m.def(
       "project",
       [](const des::Automaton& input, const std::vector<std::string>& keep, std::size_t max_states) {
-        py::gil_scoped_release release;
+        const des::python::LongCall call;
         return des::project(input, keep, max_states);
       },
       py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("max_states") = 0,
@@ -501,7 +546,7 @@ PYBIND11_MODULE(des, m) {
       [](const des::Automaton& a, const des::Automaton& b) {
         des::BisimulationVerdict verdict;
         {
-          py::gil_scoped_release release;
+          const des::python::LongCall call;
           verdict = des::bisimilar(a, b);
         }
         py::dict line(py::arg("bisimilar") = verdict.bisimilar);
@@ -529,7 +574,7 @@ PYBIND11_MODULE(des, m) {
               read.alphabet[read.alphabet.find(controlled.alphabet()[e].name)].control;
         des::ControlData data;
         {
-          py::gil_scoped_release release;
+          const des::python::LongCall call;
           data = des::control_data(read.plants.pointers, controlled, max_states);
         }
         py::dict disabled;
@@ -553,7 +598,7 @@ PYBIND11_MODULE(des, m) {
         const Supervision read = supervision(plant, supervisor, controllable);
         des::ReductionResult result;
         {
-          py::gil_scoped_release release;
+          const des::python::LongCall call;
           des::require_plant_events(read.plants.pointers, *read.supervisor, "supervisor");
           des::ReductionOptions options;
           options.max_states = max_states;

@@ -96,7 +96,7 @@ py::tuple run_scenario(const ab::Scenario& scenario, bool fig3, bool assume_cert
   ab::SimulationResult smoothed, unsmoothed;
   nlohmann::ordered_json summary;
   {
-    py::gil_scoped_release release;
+    const LongCall call;
     model.emplace(scenario, model_options(assume_certified));
     design = ab::design_supervisor(
         *model, fig3 ? ab::SupervisorSource::fig3 : ab::SupervisorSource::synthesis);
@@ -148,7 +148,7 @@ py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supe
   ab::SimulationResult result;
   nlohmann::ordered_json line;
   {
-    py::gil_scoped_release release;
+    const LongCall call;
     const ab::FormationModel model = formation_model(scenario, given, assume_certified, false);
     ab::Controller controller(model.plant(), *chosen.pointers[0]);
     ab::SimulationOptions options = ab::simulation_options(scenario);
@@ -172,7 +172,7 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
   const AutomatonList chosen = optional_automaton(supervisor, "supervisor");
   nlohmann::ordered_json report;
   {
-    py::gil_scoped_release release;
+    const LongCall call;
     const ab::FormationModel model = formation_model(scenario, given, assume_certified, true);
     Automaton designed;
     const Automaton* used = &designed;
@@ -212,7 +212,7 @@ void bind_formation(py::module_& m) {
           "load",
           [](const py::object& path) {
             const std::string file = path_string(path);
-            py::gil_scoped_release release;
+            const LongCall call;
             return ab::read_scenario_file(file);
           },
           py::arg("path"), "Reads a scenario file (.json).")
@@ -244,7 +244,7 @@ void bind_formation(py::module_& m) {
       [](const ab::Scenario& scenario, bool assume_certified) {
         nlohmann::ordered_json report;
         {
-          py::gil_scoped_release release;
+          const LongCall call;
           report = ab::certification_report(
               scenario.partition, ab::certify_scenario(scenario, model_options(assume_certified)));
         }
@@ -259,7 +259,7 @@ void bind_formation(py::module_& m) {
         std::optional<ab::FormationModel> model;
         nlohmann::ordered_json report;
         {
-          py::gil_scoped_release release;
+          const LongCall call;
           model.emplace(scenario, model_options(assume_certified));
           report = ab::certification_report(model->partition(), model->certification());
         }

@@ -7,10 +7,15 @@
 #include <new>
 
 #include "des/error.h"
+#include "des/interrupt.h"
 
 namespace des::detail {
 
 namespace {
+
+// The stop flag (des/interrupt.h) is read when the state count passes a multiple of
+// 65536, so that the check adds one mask and branch per new state.
+constexpr StateId kStopCheckMask = 0xFFFF;
 
 unsigned bits_for(StateId num_states) {
   unsigned bits = 1;
@@ -309,6 +314,7 @@ StateId ProductExplorer::intern(const std::uint64_t* key, std::uint64_t h, std::
     throw ResourceLimit("the product exceeds --max-states " +
                         std::to_string(options_.max_states));
   if (num_states_ == kNoState - 1) throw ResourceLimit("the product exceeds 2^32 states");
+  if ((num_states_ & kStopCheckMask) == kStopCheckMask) throw_if_stop_requested();
   const StateId id = num_states_++;
   if (indexed_)
     index_[index] = id + 1;

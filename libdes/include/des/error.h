@@ -34,4 +34,10 @@ class ResourceLimit : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The caller asked a long operation to stop (des/interrupt.h).
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace des
