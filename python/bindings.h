@@ -1,6 +1,7 @@
 #pragma once
-// What the two halves of the Python module des share: argument conversion, the JSON of
-// the libraries as Python values, and the registration of the formation half.
+// What the two halves of the Python module des share: the scope of a long call,
+// argument conversion, the JSON of the libraries as Python values, and the registration
+// of the formation half.
 
 #include <pybind11/pybind11.h>
 
@@ -54,7 +55,8 @@ AutomatonList automaton_list(const py::object& automata, const char* argument);
 /// reports become dicts with the keys and values the des command prints.
 py::object to_python(const nlohmann::ordered_json& value);
 
-/// The formation half (formation_bindings.cpp): Scenario, certify, abstract, run, verify.
+/// The formation half (formation_bindings.cpp): Scenario, LABELS, certify, abstract, run,
+/// simulate, verify.
 void bind_formation(py::module_& m);
 
 }  // namespace des::python
