@@ -15,14 +15,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 
-// Points built on a boundary (r = k dr, theta = k dtheta) come back from hypot and
-// atan2 a few ulps off; snapping quotients that close to an integer up to it gives such
-// points to the region the ownership rule names instead of to its neighbour.
-constexpr double kSnap = 8 * 2.220446049250313e-16;
-
 int cell_of(double quotient) {
   double whole = std::floor(quotient);
-  if (whole + 1 - quotient <= kSnap * (1 + quotient)) whole += 1;
+  if (whole + 1 - quotient <= kBoundarySnap * (1 + quotient)) whole += 1;
   return static_cast<int>(whole);
 }
 

@@ -39,6 +39,12 @@ const char* edge_name(Edge edge);
 /// Whether the edge is an arc (E_r+, E_r-), whose outer normal varies along it.
 inline bool is_arc(Edge edge) { return edge == Edge::r_plus || edge == Edge::r_minus; }
 
+/// Points built on a boundary (r = k dr, theta = k dtheta) come back from sqrt and
+/// atan2 a few ulps off; a quotient r / dr or theta / dtheta within this relative
+/// distance below an integer is taken as that integer, so such points go to the region
+/// the ownership rule names (locate). Public so that generated code snaps alike.
+inline constexpr double kBoundarySnap = 8 * 2.220446049250313e-16;
+
 struct PolarPoint {
   double r = 0;
   double theta = 0;  // in [0, 2pi)
