@@ -105,22 +105,24 @@ void Controller::observe(des::EventId plant_event) {
   state_ = next;
 }
 
-std::optional<Label> Controller::decide() {
-  if (state_ == des::kNoState) return std::nullopt;
-  const des::Automaton& loop = policy_->closed_loop();
-  const std::vector<std::size_t>& ranks = policy_->ranks();
-  const des::Alphabet& events = loop.alphabet();
+const des::Transition* ControlPolicy::decision(des::StateId s) const {
+  const des::Alphabet& events = closed_loop_.alphabet();
   const des::Transition* best = nullptr;
-  for (const des::Transition& t : loop.transitions_from(state_)) {
-    if (!events[t.event].controllable()) return std::nullopt;
-    const std::optional<Label> label = policy_->label(t.event);
-    if (!label || ranks[t.target] == kNoRank) continue;
-    if (best == nullptr || ranks[t.target] < ranks[best->target] ||
-        (ranks[t.target] == ranks[best->target] &&
-         kTiePlace[static_cast<int>(*label)] <
-             kTiePlace[static_cast<int>(*policy_->label(best->event))]))
+  for (const des::Transition& t : closed_loop_.transitions_from(s)) {
+    if (!events[t.event].controllable()) return nullptr;
+    const std::optional<Label> l = label(t.event);
+    if (!l || ranks_[t.target] == kNoRank) continue;
+    if (best == nullptr || ranks_[t.target] < ranks_[best->target] ||
+        (ranks_[t.target] == ranks_[best->target] &&
+         kTiePlace[static_cast<int>(*l)] < kTiePlace[static_cast<int>(*label(best->event))]))
       best = &t;
   }
+  return best;
+}
+
+std::optional<Label> Controller::decide() {
+  if (state_ == des::kNoState) return std::nullopt;
+  const des::Transition* best = policy_->decision(state_);
   if (best == nullptr) return std::nullopt;
   state_ = best->target;
   return policy_->label(best->event);

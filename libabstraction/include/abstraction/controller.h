@@ -39,6 +39,10 @@ class ControlPolicy {
   }
   /// The label a closed-loop event issues; nullopt for the others.
   std::optional<Label> label(des::EventId loop_event) const { return label_of_event_[loop_event]; }
+  /// The transition Controller::decide takes in closed-loop state `s`: the label of
+  /// least rank, ties to the first of C0, Cr-, Ctheta+, Ctheta-, Cr+; nullptr when `s`
+  /// waits for an uncontrollable event or has no ranked label. O(out-degree).
+  const des::Transition* decision(des::StateId s) const;
 
   static constexpr std::size_t kNoRank = static_cast<std::size_t>(-1);
 
