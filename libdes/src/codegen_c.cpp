@@ -13,26 +13,6 @@ namespace des {
 
 namespace {
 
-// The narrowest type keeps the tables small in a microcontroller's flash.
-const char* unsigned_type(std::uint64_t max_value) {
-  return max_value <= UINT8_MAX ? "uint8_t" : max_value <= UINT16_MAX ? "uint16_t" : "uint32_t";
-}
-
-// "  a, b, c,\n" lines of up to 16 values; C forbids empty arrays, so none gives "0".
-template <class Values>
-void append_values(std::string& out, const Values& values) {
-  if (values.empty()) {
-    out += "  0 /* unused: C has no empty arrays */\n";
-    return;
-  }
-  std::size_t k = 0;
-  for (const auto& v : values) {
-    out += k % 16 == 0 ? "  " : " ";
-    out += std::to_string(v);
-    out += ++k == values.size() ? "\n" : k % 16 == 0 ? ",\n" : ",";
-  }
-}
-
 std::string header(const Automaton& a, const std::string& p, const detail::CodegenNames& names) {
   const std::string guard = [&] {
     std::string g;
@@ -97,18 +77,18 @@ std::string source(const Automaton& a, const std::string& p) {
          "   bisects its row: the tables stay linear in the transitions, where a dense state x\n"
          "   event table would take states x events entries, and rows are short, so a step is\n"
          "   a few comparisons. */\n";
-  out += "static const " + std::string(unsigned_type(m)) + " " + p + "_offsets[" +
+  out += "static const " + std::string(c_unsigned_type(m)) + " " + p + "_offsets[" +
          std::to_string(n + 2) + "] = {\n";
-  append_values(out, offsets);
-  out += "};\nstatic const " + std::string(unsigned_type(a.alphabet().size())) + " " + p +
+  append_c_values(out, offsets);
+  out += "};\nstatic const " + std::string(c_unsigned_type(a.alphabet().size())) + " " + p +
          "_events[" + std::to_string(m == 0 ? 1 : m) + "] = {\n";
-  append_values(out, events);
-  out += "};\nstatic const " + std::string(unsigned_type(n)) + " " + p + "_targets[" +
+  append_c_values(out, events);
+  out += "};\nstatic const " + std::string(c_unsigned_type(n)) + " " + p + "_targets[" +
          std::to_string(m == 0 ? 1 : m) + "] = {\n";
-  append_values(out, targets);
+  append_c_values(out, targets);
   out += "};\n/* Bit s % 8 of byte s / 8: state s is marked. */\nstatic const uint8_t " + p +
          "_marked[" + std::to_string(marked_bits.size()) + "] = {\n";
-  append_values(out, marked_bits);
+  append_c_values(out, marked_bits);
   out += "};\n\n";
   // An id outside the enumeration matches no stored event, so it needs no check of its own.
   out += "/* The position of `event` in the row of `state`, or UINT32_MAX. */\n";
@@ -135,6 +115,10 @@ std::string source(const Automaton& a, const std::string& p) {
 }
 
 }  // namespace
+
+const char* c_unsigned_type(std::uint64_t max_value) {
+  return max_value <= UINT8_MAX ? "uint8_t" : max_value <= UINT16_MAX ? "uint16_t" : "uint32_t";
+}
 
 std::vector<GeneratedFile> generate_c(const Automaton& supervisor, const std::string& prefix) {
   const detail::CodegenNames names = detail::checked_codegen_names(supervisor);

@@ -4,6 +4,7 @@
 // accept or reject events, with every table a constant and no heap. Generation is
 // O(n + m + total length of the names); docs/cli.md (des codegen) describes the output.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,26 @@ std::vector<GeneratedFile> generate_c(const Automaton& supervisor, const std::st
 /// PREFIX.st: the enumerations of events and states and a function block PREFIX, in
 /// the dialect docs/cli.md names. Throws as generate_c.
 std::vector<GeneratedFile> generate_st(const Automaton& supervisor, const std::string& prefix);
+
+/// The narrowest of uint8_t, uint16_t and uint32_t that holds `max_value`: tables of
+/// generated C take it, to stay small in a microcontroller's flash.
+const char* c_unsigned_type(std::uint64_t max_value);
+
+/// The body of a C array initialiser: `values` as "  a, b, c,\n" lines of up to 16;
+/// since C forbids empty arrays, no values give one commented "0".
+template <class Values>
+void append_c_values(std::string& out, const Values& values) {
+  if (values.empty()) {
+    out += "  0 /* unused: C has no empty arrays */\n";
+    return;
+  }
+  std::size_t k = 0;
+  for (const auto& v : values) {
+    out += k % 16 == 0 ? "  " : " ";
+    out += std::to_string(v);
+    out += ++k == values.size() ? "\n" : k % 16 == 0 ? ",\n" : ",";
+  }
+}
 
 /// Writes `files` into `directory`. A directory that does not exist is built as a
 /// temporary sibling and renamed into place, so it appears whole or not at all. An
