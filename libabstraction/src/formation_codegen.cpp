@@ -130,6 +130,7 @@ typedef enum {
 typedef struct {
   bool active;
   double from_radius, to_radius, from_angle, sweep;
+  double start[2]; /* the value at fraction 0, which the switching call itself needs */
 } formation_rotation;
 
 /* Set by formation_init, changed only by formation_step; read region, label and status. */
@@ -211,7 +212,7 @@ std::string source(const FormationModel& model, const des::Automaton& supervisor
          c_double(model.scenario().transition_time) + ";\n\n";
 
   out += "/* The distinct vertex tables: u(v_0..v_3) (m/s), and their norms and angles, which a\n"
-         "   switch would otherwise compute with sqrt and atan2. */\n";
+         "   switch would otherwise compute with sqrt and atan2, by the library's own calls. */\n";
   const std::string tables = std::to_string(pool.tables.size());
   out += "static const double formation_u[" + tables + "][4][2] = {\n";
   out += vertex_rows(pool, [](const Vec2& v) { return "{" + c_double(v.x()) + ", " + c_double(v.y()) + "}"; });
@@ -219,6 +220,13 @@ std::string source(const FormationModel& model, const des::Automaton& supervisor
   out += vertex_rows(pool, [](const Vec2& v) { return c_double(v.norm()); });
   out += "};\nstatic const double formation_u_angle[" + tables + "][4] = {\n";
   out += vertex_rows(pool, [](const Vec2& v) { return c_double(std::atan2(v.y(), v.x())); });
+  out += "};\n/* Each value as a rotation from it starts: |u| (cos, sin)(atan2 u). */\n";
+  out += "static const double formation_u_start[" + tables + "][4][2] = {\n";
+  out += vertex_rows(pool, [](const Vec2& v) {
+    const Vec2 start = v.norm() * Vec2(std::cos(std::atan2(v.y(), v.x())),
+                                       std::sin(std::atan2(v.y(), v.x())));
+    return "{" + c_double(start.x()) + ", " + c_double(start.y()) + "}";
+  });
   out += "};\n/* The table of each region (row) and label (column). */\n";
   out += "static const " + std::string(des::c_unsigned_type(pool.tables.size())) +
          " formation_table_of[" + std::to_string(pool.index.size()) + "] = {\n";
@@ -284,32 +292,49 @@ static double formation_clamp01(double value) {
   return value < 0.0 ? 0.0 : 1.0 < value ? 1.0 : value;
 }
 
-/* Actuator::rotated: the value at `fraction` of Delta t. */
+/* Actuator::rotated: the value at `fraction` of Delta t. At 0 the library's formula
+   gives from_radius (cos from_angle, sin from_angle), kept in `start`. */
 static void formation_rotated(const formation_rotation* rotation, double fraction, double* u) {
-  const double radius =
-      rotation->from_radius + fraction * (rotation->to_radius - rotation->from_radius);
-  const double angle = rotation->from_angle + fraction * rotation->sweep;
+  double radius, angle;
+  if (fraction == 0) {
+    u[0] = rotation->start[0];
+    u[1] = rotation->start[1];
+    return;
+  }
+  radius = rotation->from_radius + fraction * (rotation->to_radius - rotation->from_radius);
+  angle = rotation->from_angle + fraction * rotation->sweep;
   u[0] = radius * cos(angle);
   u[1] = radius * sin(angle);
 }
 
-/* Actuator::vertex_values at t; `pooled[m]` says u[m] is the table's value. */
-static void formation_vertex_values(const formation_state* state, double t, double u[4][2],
-                                    bool pooled[4]) {
+/* std::remainder(x, 2pi) for the difference x of two atan2 angles, |x| <= 2pi: the
+   nearest multiple n of 2pi is -1, 0 or 1 (0 at |x| = pi, the tie going to the even n),
+   and x -+ 2pi is exact there (Sterbenz), as remainder's result is. */
+static double formation_turn(double x) {
+  if (!(x >= -formation_two_pi && x <= formation_two_pi)) return remainder(x, formation_two_pi);
+  if (x > formation_pi) return x - formation_two_pi;
+  if (x < -formation_pi) return x + formation_two_pi;
+  return x;
+}
+
+/* The fraction of Delta t a rotation has run at t, as Actuator::vertex_values takes it
+   (only while rotating). */
+static double formation_fraction(const formation_state* state, double t) {
+  const double elapsed = (t - state->rotation_start) / formation_transition_time;
+  return 0.0 < elapsed ? elapsed : 0.0;
+}
+
+/* Actuator::vertex_values at t. */
+static void formation_vertex_values(const formation_state* state, double t, double u[4][2]) {
   int m;
-  double fraction = 0;
   const bool rotating = t < state->rotation_end;
-  if (rotating) {
-    const double elapsed = (t - state->rotation_start) / formation_transition_time;
-    fraction = 0.0 < elapsed ? elapsed : 0.0;
-  }
+  const double fraction = rotating ? formation_fraction(state, t) : 0;
   for (m = 0; m < 4; ++m) {
-    pooled[m] = !rotating || !state->rotation[m].active;
-    if (pooled[m]) {
+    if (rotating && state->rotation[m].active) {
+      formation_rotated(&state->rotation[m], fraction, u[m]);
+    } else {
       u[m][0] = formation_u[state->table][m][0];
       u[m][1] = formation_u[state->table][m][1];
-    } else {
-      formation_rotated(&state->rotation[m], fraction, u[m]);
     }
   }
 }
@@ -331,16 +356,17 @@ static void formation_corner(uint32_t region, int m, int* ring, int* sector) {
 }
 
 /* Actuator::switch_to: the vertices the old and new regions share turn from their
-   values now to the new table's. */
+   values now to the new table's. Only the shared vertices' values now are computed, and
+   a value that is not rotating takes its norm and angle from the tables: the same
+   numbers as the library's, without its sqrt, atan2, cos and sin. */
 static void formation_switch(formation_state* state, uint32_t region, int label, double t) {
-  double now[4][2];
-  bool pooled[4];
-  uint32_t old_table;
+  formation_rotation old_rotation[4];
   int m, k;
   bool any = false;
-  const uint32_t old = state->region;
-  formation_vertex_values(state, t, now, pooled);
-  old_table = state->table;
+  const uint32_t old = state->region, old_table = state->table;
+  const bool was_rotating = t < state->rotation_end;
+  const double fraction = was_rotating ? formation_fraction(state, t) : 0;
+  for (k = 0; k < 4; ++k) old_rotation[k] = state->rotation[k];
   formation_start(state, region, label, t);
   if (formation_transition_time == 0) return;
   for (m = 0; m < 4; ++m) {
@@ -350,22 +376,36 @@ static void formation_switch(formation_state* state, uint32_t region, int label,
       int old_ring, old_sector;
       const double* to = formation_u[state->table][m];
       formation_rotation* rotation = &state->rotation[m];
-      double to_angle;
+      const bool pooled = !was_rotating || !old_rotation[k].active;
+      double from[2], to_angle;
       formation_corner(old, k, &old_ring, &old_sector);
       if (old_ring != ring || old_sector != sector) continue;
-      if (now[k][0] == to[0] && now[k][1] == to[1]) break;
+      if (pooled) {
+        from[0] = formation_u[old_table][k][0];
+        from[1] = formation_u[old_table][k][1];
+      } else {
+        formation_rotated(&old_rotation[k], fraction, from);
+      }
+      if (from[0] == to[0] && from[1] == to[1]) break;
       rotation->active = true;
-      rotation->from_radius = pooled[k] ? formation_u_radius[old_table][k]
-                                        : sqrt(now[k][0] * now[k][0] + now[k][1] * now[k][1]);
+      rotation->from_radius = pooled ? formation_u_radius[old_table][k]
+                                     : sqrt(from[0] * from[0] + from[1] * from[1]);
       rotation->to_radius = formation_u_radius[state->table][m];
       /* A zero value has no direction: the rotation then only scales along the other's. */
       to_angle = formation_u_angle[state->table][m];
-      rotation->from_angle = rotation->from_radius > 0
-                                 ? (pooled[k] ? formation_u_angle[old_table][k]
-                                              : atan2(now[k][1], now[k][0]))
-                                 : to_angle;
+      rotation->from_angle =
+          rotation->from_radius > 0
+              ? (pooled ? formation_u_angle[old_table][k] : atan2(from[1], from[0]))
+              : to_angle;
       if (rotation->to_radius == 0) to_angle = rotation->from_angle;
-      rotation->sweep = remainder(to_angle - rotation->from_angle, formation_two_pi);
+      rotation->sweep = formation_turn(to_angle - rotation->from_angle);
+      if (pooled && rotation->from_radius > 0) {
+        rotation->start[0] = formation_u_start[old_table][k][0];
+        rotation->start[1] = formation_u_start[old_table][k][1];
+      } else {
+        rotation->start[0] = rotation->from_radius * cos(rotation->from_angle);
+        rotation->start[1] = rotation->from_radius * sin(rotation->from_angle);
+      }
       any = true;
       break;
     }
@@ -415,6 +455,7 @@ void formation_init(formation_state* state) {
     formation_rotation* rotation = &state->rotation[m];
     rotation->active = false;
     rotation->from_radius = rotation->to_radius = rotation->from_angle = rotation->sweep = 0;
+    rotation->start[0] = rotation->start[1] = 0;
   }
   state->rotation_start = state->rotation_end = 0;
 }
@@ -422,7 +463,6 @@ void formation_init(formation_state* state) {
 formation_status formation_step(formation_state* state, double t, double x, double y,
                                 double* ux, double* uy) {
   double r, theta, middle, offset, lambda_r, lambda_theta, inner, low, w[4], u[4][2];
-  bool pooled[4];
   int ring, sector;
   uint32_t region;
   *ux = 0;
@@ -449,7 +489,7 @@ formation_status formation_step(formation_state* state, double t, double x, doub
   w[1] = lambda_r * low;
   w[2] = inner * lambda_theta;
   w[3] = lambda_r * lambda_theta;
-  formation_vertex_values(state, t, u, pooled);
+  formation_vertex_values(state, t, u);
   *ux = w[0] * u[0][0] + w[1] * u[1][0] + w[2] * u[2][0] + w[3] * u[3][0];
   *uy = w[0] * u[0][1] + w[1] * u[1][1] + w[2] * u[2][1] + w[3] * u[3][1];
   return FORMATION_RUNNING;
