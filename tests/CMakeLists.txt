@@ -41,6 +41,8 @@ if(TARGET des_cli)
   find_program(DES_C_COMPILER NAMES cc gcc clang)
   target_compile_definitions(cli_codegen_test PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
   target_link_libraries(cli_codegen_test PRIVATE des::des des::abstraction)
+  target_compile_definitions(cli_formation_codegen_test PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
+  target_link_libraries(cli_formation_codegen_test PRIVATE des::abstraction)
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, the id index, the

@@ -140,12 +140,12 @@ inline std::vector<std::string> directory_entries(const fs::path& path) {
   return names;
 }
 
-/// A fresh directory per test case, removed afterwards.
+/// A fresh directory per test case, removed afterwards; in the system's temporary
+/// directory, or under `base` (the build tree, for tests that keep within it).
 struct ScratchDir {
   fs::path path;
-  explicit ScratchDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("des_cli_test_" + std::to_string(::getpid()) + "_" + tag)) {
+  explicit ScratchDir(const std::string& tag, const fs::path& base = fs::temp_directory_path())
+      : path(base / ("des_cli_test_" + std::to_string(::getpid()) + "_" + tag)) {
     fs::remove_all(path);
     fs::create_directories(path);
   }
