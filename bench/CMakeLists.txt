@@ -30,3 +30,9 @@ if(DES_C_COMPILER)
   des_add_bench(des_bench_codegen bench_codegen.cpp des::des)
   target_compile_definitions(des_bench_codegen PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
 endif()
+# The on-board controller of des codegen --formation for the paper's flight test: ns per
+# formation_step call, mean and worst over walks through every region.
+if(DES_C_COMPILER)
+  des_add_bench(des_bench_formation_codegen bench_formation_codegen.cpp des::abstraction)
+  target_compile_definitions(des_bench_formation_codegen PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
+endif()
