@@ -49,7 +49,7 @@ static double unit(void) {
 }
 
 static unsigned long repeats, calls, switches, rotating_switches;
-static double total_ns, worst_ns, worst_switch_ns, worst_in_region_ns;
+static double total_ns, worst_ns, worst_change_ns, worst_cut_ns, worst_in_region_ns;
 static double sink;
 
 /* Times formation_step(state, t, point of `region` at (lr, lt)), then takes it. */
@@ -59,11 +59,12 @@ static formation_status timed(formation_state* state, double t, uint32_t region,
   const double theta = ((double)(region % FORMATION_NUM_SECTORS) + lt) * DTHETA;
   const double px = r * cos(theta), py = r * sin(theta);
   const int change = region != state->region;
+  const int cut = change && formation_rotating(state, t);
   formation_state copy;
   double ux, uy, ns = 1e300;
   unsigned long k;
   int batch;
-  if (change && formation_rotating(state, t)) ++rotating_switches;
+  rotating_switches += cut;
   /* The fastest of 5 batches: a batch the scheduler interrupted says nothing of the call. */
   for (batch = 0; batch < 5; ++batch) {
     const double start = now();
@@ -79,7 +80,8 @@ static formation_status timed(formation_state* state, double t, uint32_t region,
   total_ns += ns;
   ++calls;
   if (ns > worst_ns) worst_ns = ns;
-  if (change && ns > worst_switch_ns) worst_switch_ns = ns;
+  if (change && !cut && ns > worst_change_ns) worst_change_ns = ns;
+  if (cut && ns > worst_cut_ns) worst_cut_ns = ns;
   if (!change && ns > worst_in_region_ns) worst_in_region_ns = ns;
   switches += change;
   return formation_step(state, t, px, py, &ux, &uy);
@@ -118,8 +120,9 @@ int main(int argc, char** argv) {
         break;
     }
   }
-  printf("%lu %lu %lu %.2f %.2f %.2f %.2f %g\n", calls, switches, rotating_switches,
-         total_ns / (double)calls, worst_ns, worst_switch_ns, worst_in_region_ns, sink);
+  printf("%lu %lu %lu %.2f %.2f %.2f %.2f %.2f %g\n", calls, switches, rotating_switches,
+         total_ns / (double)calls, worst_ns, worst_change_ns, worst_cut_ns, worst_in_region_ns,
+         sink);
   return 0;
 }
 )";
@@ -166,9 +169,9 @@ int main(int argc, char** argv) {
     if (std::system((program + " " + std::to_string(repeats) + " > " + output).c_str()) != 0)
       throw std::runtime_error("the timing program failed");
     unsigned long calls = 0, switches = 0, rotating_switches = 0;
-    double mean_ns = 0, worst_ns = 0, worst_switch_ns = 0, worst_in_region_ns = 0;
+    double mean_ns = 0, worst_ns = 0, worst_change_ns = 0, worst_cut_ns = 0, worst_in_region_ns = 0;
     std::ifstream(output) >> calls >> switches >> rotating_switches >> mean_ns >> worst_ns >>
-        worst_switch_ns >> worst_in_region_ns;
+        worst_change_ns >> worst_cut_ns >> worst_in_region_ns;
     std::cout << nlohmann::json{{"scenario", model.scenario().name},
                                 {"generate_ms", generate_ms},
                                 {"source_bytes", std::filesystem::file_size(dir / "formation.c") +
@@ -179,7 +182,8 @@ int main(int argc, char** argv) {
                                 {"repeats", repeats},
                                 {"mean_step_ns", mean_ns},
                                 {"worst_step_ns", worst_ns},
-                                {"worst_change_ns", worst_switch_ns},
+                                {"worst_change_ns", worst_change_ns},
+                                {"worst_change_while_rotating_ns", worst_cut_ns},
                                 {"worst_in_region_ns", worst_in_region_ns}}
                      .dump()
               << std::endl;
