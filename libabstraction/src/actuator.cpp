@@ -45,7 +45,10 @@ void Actuator::start(RegionId region, Label label, double t) {
 }
 
 void Actuator::switch_to(RegionId region, Label label, double t) {
-  const VertexTable now = vertex_values(t);
+  const bool was_rotating = rotating(t);
+  const double fraction = was_rotating ? rotation_fraction(t) : 0;
+  const std::array<Rotation, 4> old_rotation = rotation_;
+  const VertexTable old_target = target_;
   const RegionId old = region_;
   start(region, label, t);
   if (!options_.smoothing || options_.transition_time == 0) return;
@@ -54,16 +57,22 @@ void Actuator::switch_to(RegionId region, Label label, double t) {
     const std::array<int, 2> at = corner(partition_, region, m);
     for (int k = 0; k < 4; ++k) {
       if (corner(partition_, old, k) != at) continue;
-      const Vec2& from = now[static_cast<std::size_t>(k)];
+      // A value still rotating is known in polar form already: its radius and angle are
+      // the rotation's at `fraction`, which atan2 of the value would only approximate.
+      const Rotation& before = old_rotation[static_cast<std::size_t>(k)];
+      const bool turning = was_rotating && before.active;
+      const Vec2 from = turning ? rotated(before, fraction) : old_target[static_cast<std::size_t>(k)];
       const Vec2& to = target_[static_cast<std::size_t>(m)];
       if (from == to) break;
       Rotation& rotation = rotation_[static_cast<std::size_t>(m)];
       rotation.active = true;
-      rotation.from_radius = from.norm();
+      rotation.from_radius = turning ? radius_at(before, fraction) : from.norm();
       rotation.to_radius = to.norm();
       // A zero value has no direction: the rotation then only scales along the other's.
       double to_angle = std::atan2(to.y(), to.x());
-      rotation.from_angle = rotation.from_radius > 0 ? std::atan2(from.y(), from.x()) : to_angle;
+      rotation.from_angle = rotation.from_radius > 0
+                                ? (turning ? angle_at(before, fraction) : std::atan2(from.y(), from.x()))
+                                : to_angle;
       if (rotation.to_radius == 0) to_angle = rotation.from_angle;
       rotation.sweep = std::remainder(to_angle - rotation.from_angle, kTwoPi);
       any = true;
@@ -73,16 +82,27 @@ void Actuator::switch_to(RegionId region, Label label, double t) {
   if (any) rotation_end_ = t + options_.transition_time;
 }
 
-Vec2 Actuator::rotated(const Rotation& rotation, double fraction) const {
-  const double radius =
-      rotation.from_radius + fraction * (rotation.to_radius - rotation.from_radius);
-  const double angle = rotation.from_angle + fraction * rotation.sweep;
+double Actuator::rotation_fraction(double t) const {
+  return std::max(0.0, (t - rotation_start_) / options_.transition_time);
+}
+
+double Actuator::radius_at(const Rotation& rotation, double fraction) {
+  return rotation.from_radius + fraction * (rotation.to_radius - rotation.from_radius);
+}
+
+double Actuator::angle_at(const Rotation& rotation, double fraction) {
+  return rotation.from_angle + fraction * rotation.sweep;
+}
+
+Vec2 Actuator::rotated(const Rotation& rotation, double fraction) {
+  const double radius = radius_at(rotation, fraction);
+  const double angle = angle_at(rotation, fraction);
   return radius * Vec2(std::cos(angle), std::sin(angle));
 }
 
 VertexTable Actuator::vertex_values(double t) const {
   if (t >= rotation_end_) return target_;
-  const double fraction = std::max(0.0, (t - rotation_start_) / options_.transition_time);
+  const double fraction = rotation_fraction(t);
   VertexTable values = target_;
   for (std::size_t m = 0; m < 4; ++m)
     if (rotation_[m].active) values[m] = rotated(rotation_[m], fraction);

@@ -63,7 +63,12 @@ class Actuator {
     double from_angle = 0, sweep = 0;  // sweep in [-pi, pi]
   };
 
-  Vec2 rotated(const Rotation& rotation, double fraction) const;
+  // The part of Delta t the rotations have run at t (only while they run).
+  double rotation_fraction(double t) const;
+  // A rotation's radius, angle and value at `fraction` of Delta t.
+  static double radius_at(const Rotation& rotation, double fraction);
+  static double angle_at(const Rotation& rotation, double fraction);
+  static Vec2 rotated(const Rotation& rotation, double fraction);
 
   PolarPartition partition_;
   const ControlTables* tables_;
