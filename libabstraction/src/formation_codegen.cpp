@@ -292,6 +292,15 @@ static double formation_clamp01(double value) {
   return value < 0.0 ? 0.0 : 1.0 < value ? 1.0 : value;
 }
 
+/* Actuator::radius_at, angle_at. */
+static double formation_radius_at(const formation_rotation* rotation, double fraction) {
+  return rotation->from_radius + fraction * (rotation->to_radius - rotation->from_radius);
+}
+
+static double formation_angle_at(const formation_rotation* rotation, double fraction) {
+  return rotation->from_angle + fraction * rotation->sweep;
+}
+
 /* Actuator::rotated: the value at `fraction` of Delta t. At 0 the library's formula
    gives from_radius (cos from_angle, sin from_angle), kept in `start`. */
 static void formation_rotated(const formation_rotation* rotation, double fraction, double* u) {
@@ -301,15 +310,15 @@ static void formation_rotated(const formation_rotation* rotation, double fractio
     u[1] = rotation->start[1];
     return;
   }
-  radius = rotation->from_radius + fraction * (rotation->to_radius - rotation->from_radius);
-  angle = rotation->from_angle + fraction * rotation->sweep;
+  radius = formation_radius_at(rotation, fraction);
+  angle = formation_angle_at(rotation, fraction);
   u[0] = radius * cos(angle);
   u[1] = radius * sin(angle);
 }
 
-/* std::remainder(x, 2pi) for the difference x of two atan2 angles, |x| <= 2pi: the
-   nearest multiple n of 2pi is -1, 0 or 1 (0 at |x| = pi, the tie going to the even n),
-   and x -+ 2pi is exact there (Sterbenz), as remainder's result is. */
+/* std::remainder(x, 2pi). For |x| <= 2pi, as for the difference of two atan2 angles,
+   the nearest multiple n of 2pi is -1, 0 or 1 (0 at |x| = pi, the tie going to the even
+   n), and x -+ 2pi is exact there (Sterbenz), as remainder's result is. */
 static double formation_turn(double x) {
   if (!(x >= -formation_two_pi && x <= formation_two_pi)) return remainder(x, formation_two_pi);
   if (x > formation_pi) return x - formation_two_pi;
@@ -356,9 +365,10 @@ static void formation_corner(uint32_t region, int m, int* ring, int* sector) {
 }
 
 /* Actuator::switch_to: the vertices the old and new regions share turn from their
-   values now to the new table's. Only the shared vertices' values now are computed, and
-   a value that is not rotating takes its norm and angle from the tables: the same
-   numbers as the library's, without its sqrt, atan2, cos and sin. */
+   values now to the new table's. Only the shared vertices' values now are computed; a
+   value not rotating takes its norm, angle and start value from the tables (the
+   library's sqrt, atan2, cos and sin of it, done at generation), and one still rotating
+   is known in polar form and is itself the new rotation's start value. */
 static void formation_switch(formation_state* state, uint32_t region, int label, double t) {
   formation_rotation old_rotation[4];
   int m, k;
@@ -376,30 +386,34 @@ static void formation_switch(formation_state* state, uint32_t region, int label,
       int old_ring, old_sector;
       const double* to = formation_u[state->table][m];
       formation_rotation* rotation = &state->rotation[m];
-      const bool pooled = !was_rotating || !old_rotation[k].active;
+      const formation_rotation* before = &old_rotation[k];
+      const bool turning = was_rotating && before->active;
       double from[2], to_angle;
       formation_corner(old, k, &old_ring, &old_sector);
       if (old_ring != ring || old_sector != sector) continue;
-      if (pooled) {
+      if (turning) {
+        formation_rotated(before, fraction, from);
+      } else {
         from[0] = formation_u[old_table][k][0];
         from[1] = formation_u[old_table][k][1];
-      } else {
-        formation_rotated(&old_rotation[k], fraction, from);
       }
       if (from[0] == to[0] && from[1] == to[1]) break;
       rotation->active = true;
-      rotation->from_radius = pooled ? formation_u_radius[old_table][k]
-                                     : sqrt(from[0] * from[0] + from[1] * from[1]);
+      rotation->from_radius =
+          turning ? formation_radius_at(before, fraction) : formation_u_radius[old_table][k];
       rotation->to_radius = formation_u_radius[state->table][m];
       /* A zero value has no direction: the rotation then only scales along the other's. */
       to_angle = formation_u_angle[state->table][m];
       rotation->from_angle =
           rotation->from_radius > 0
-              ? (pooled ? formation_u_angle[old_table][k] : atan2(from[1], from[0]))
+              ? (turning ? formation_angle_at(before, fraction) : formation_u_angle[old_table][k])
               : to_angle;
       if (rotation->to_radius == 0) to_angle = rotation->from_angle;
       rotation->sweep = formation_turn(to_angle - rotation->from_angle);
-      if (pooled && rotation->from_radius > 0) {
+      if (turning) {
+        rotation->start[0] = from[0];
+        rotation->start[1] = from[1];
+      } else if (rotation->from_radius > 0) {
         rotation->start[0] = formation_u_start[old_table][k][0];
         rotation->start[1] = formation_u_start[old_table][k][1];
       } else {
