@@ -4,11 +4,13 @@
 // entering the next region every 0.4 Delta t so that switches cut rotations short, with
 // eight calls at random points in between. Each call is timed as the mean of R repeats
 // from a copy of the state before it (the copy's cost included), the fastest of 5 such
-// batches, so the maximum over the calls is the worst case of the paths the walks take.
-// Prints one JSON line.
+// batches, and the 64 dearest once more with 20 batches, so that the maximum over the
+// calls is the worst case of the paths the walks take rather than a slow spell of a
+// shared machine. Prints one JSON line.
 //
 // usage: des_bench_formation_codegen DIR [scenario [repeats]]   (DIR must not exist)
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +38,9 @@ const char* const kTimingMain = R"(#define _POSIX_C_SOURCE 199309L
 #include <time.h>
 #include "formation.h"
 
+#define MAX_CALLS 100000
+#define RETIMED 64
+
 static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
@@ -48,61 +53,63 @@ static double unit(void) {
   return 0.02 + 0.96 * (double)(x >> 11) / 9007199254740992.0;
 }
 
-static unsigned long repeats, calls, switches, rotating_switches;
-static double total_ns, worst_ns, worst_change_ns, worst_cut_ns, worst_in_region_ns;
+/* Every call of the walks: the state before it, its arguments, its kind (0 within a
+   region, 1 a region change, 2 a change while a rotation runs) and its cost. */
+static formation_state before[MAX_CALLS];
+static double call_t[MAX_CALLS], call_x[MAX_CALLS], call_y[MAX_CALLS], cost[MAX_CALLS];
+static int kind[MAX_CALLS];
+static unsigned long calls, repeats;
 static double sink;
 
-/* Times formation_step(state, t, point of `region` at (lr, lt)), then takes it. */
-static formation_status timed(formation_state* state, double t, uint32_t region, double lr,
-                              double lt) {
+static formation_status record(formation_state* state, double t, uint32_t region, double lr,
+                               double lt) {
   const double r = ((double)(region / FORMATION_NUM_SECTORS) + lr) * DR;
   const double theta = ((double)(region % FORMATION_NUM_SECTORS) + lt) * DTHETA;
-  const double px = r * cos(theta), py = r * sin(theta);
-  const int change = region != state->region;
-  const int cut = change && formation_rotating(state, t);
-  formation_state copy;
-  double ux, uy, ns = 1e300;
-  unsigned long k;
-  int batch;
-  rotating_switches += cut;
-  /* The fastest of 5 batches: a batch the scheduler interrupted says nothing of the call. */
-  for (batch = 0; batch < 5; ++batch) {
-    const double start = now();
-    double batch_ns;
-    for (k = 0; k < repeats; ++k) {
-      copy = *state;
-      formation_step(&copy, t, px, py, &ux, &uy);
-      sink += ux;
-    }
-    batch_ns = (now() - start) / (double)repeats;
-    if (batch_ns < ns) ns = batch_ns;
-  }
-  total_ns += ns;
+  double ux, uy;
+  if (calls == MAX_CALLS) exit(3);
+  before[calls] = *state;
+  call_t[calls] = t;
+  call_x[calls] = r * cos(theta);
+  call_y[calls] = r * sin(theta);
+  kind[calls] = region == state->region ? 0 : formation_rotating(state, t) ? 2 : 1;
   ++calls;
-  if (ns > worst_ns) worst_ns = ns;
-  if (change && !cut && ns > worst_change_ns) worst_change_ns = ns;
-  if (cut && ns > worst_cut_ns) worst_cut_ns = ns;
-  if (!change && ns > worst_in_region_ns) worst_in_region_ns = ns;
-  switches += change;
-  return formation_step(state, t, px, py, &ux, &uy);
+  return formation_step(state, t, r * cos(theta), r * sin(theta), &ux, &uy);
 }
 
-int main(int argc, char** argv) {
+/* The mean of `repeats` calls from a copy of the state before call i, the fastest of
+   `batches` such batches: a batch the scheduler interrupted says nothing of the call. */
+static double time_call(unsigned long i, int batches) {
+  double best = 1e300, ux, uy;
+  int batch;
+  for (batch = 0; batch < batches; ++batch) {
+    const double start = now();
+    double ns;
+    unsigned long k;
+    for (k = 0; k < repeats; ++k) {
+      formation_state copy = before[i];
+      formation_step(&copy, call_t[i], call_x[i], call_y[i], &ux, &uy);
+      sink += ux;
+    }
+    ns = (now() - start) / (double)repeats;
+    if (ns < best) best = ns;
+  }
+  return best;
+}
+
+static void walk(void) {
   formation_state state;
   uint32_t start;
-  (void)argc;
-  repeats = strtoul(argv[1], NULL, 10);
   for (start = 0; start < FORMATION_NUM_REGIONS; ++start) {
     double t = 0;
     int changes, k;
     formation_init(&state);
-    if (timed(&state, t, start, 0.5, 0.5) != FORMATION_RUNNING) continue;
+    if (record(&state, t, start, 0.5, 0.5) != FORMATION_RUNNING) continue;
     for (changes = 0; changes < 40; ++changes) {
       int ring = (int)(state.region / FORMATION_NUM_SECTORS);
       int sector = (int)(state.region % FORMATION_NUM_SECTORS);
       for (k = 0; k < 8; ++k) {
         t += 0.05 * DELTA_T * unit();
-        timed(&state, t, state.region, unit(), unit());
+        record(&state, t, state.region, unit(), unit());
       }
       switch (state.label) {
         case FORMATION_LABEL_CR_PLUS: ++ring; break;
@@ -115,14 +122,37 @@ int main(int argc, char** argv) {
       }
       if (ring < 0 || ring >= FORMATION_NUM_RINGS) break;
       t += 0.4 * DELTA_T * unit();
-      if (timed(&state, t, (uint32_t)(ring * FORMATION_NUM_SECTORS + sector), unit(), unit()) !=
+      if (record(&state, t, (uint32_t)(ring * FORMATION_NUM_SECTORS + sector), unit(), unit()) !=
           FORMATION_RUNNING)
         break;
     }
   }
-  printf("%lu %lu %lu %.2f %.2f %.2f %.2f %.2f %g\n", calls, switches, rotating_switches,
-         total_ns / (double)calls, worst_ns, worst_change_ns, worst_cut_ns, worst_in_region_ns,
-         sink);
+}
+
+int main(int argc, char** argv) {
+  unsigned long i, count[3] = {0, 0, 0};
+  double total = 0, worst[3] = {0, 0, 0};
+  int round;
+  (void)argc;
+  repeats = strtoul(argv[1], NULL, 10);
+  walk();
+  for (i = 0; i < calls; ++i) cost[i] = time_call(i, 5);
+  /* The dearest calls once more, 20 batches each, so that a slow spell of the shared
+     machine does not pass for the worst case. */
+  for (round = 0; round < RETIMED; ++round) {
+    unsigned long j, top = 0;
+    for (j = 1; j < calls; ++j)
+      if (cost[j] > cost[top]) top = j;
+    cost[top] = -time_call(top, 20);
+  }
+  for (i = 0; i < calls; ++i) {
+    if (cost[i] < 0) cost[i] = -cost[i];
+    total += cost[i];
+    ++count[kind[i]];
+    if (cost[i] > worst[kind[i]]) worst[kind[i]] = cost[i];
+  }
+  printf("%lu %lu %lu %.2f %.2f %.2f %.2f %g\n", calls, count[1] + count[2], count[2],
+         total / (double)calls, worst[0], worst[1], worst[2], sink);
   return 0;
 }
 )";
@@ -169,9 +199,10 @@ int main(int argc, char** argv) {
     if (std::system((program + " " + std::to_string(repeats) + " > " + output).c_str()) != 0)
       throw std::runtime_error("the timing program failed");
     unsigned long calls = 0, switches = 0, rotating_switches = 0;
-    double mean_ns = 0, worst_ns = 0, worst_change_ns = 0, worst_cut_ns = 0, worst_in_region_ns = 0;
-    std::ifstream(output) >> calls >> switches >> rotating_switches >> mean_ns >> worst_ns >>
-        worst_change_ns >> worst_cut_ns >> worst_in_region_ns;
+    double mean_ns = 0, worst_change_ns = 0, worst_cut_ns = 0, worst_in_region_ns = 0;
+    std::ifstream(output) >> calls >> switches >> rotating_switches >> mean_ns >>
+        worst_in_region_ns >> worst_change_ns >> worst_cut_ns;
+    const double worst_ns = std::max({worst_in_region_ns, worst_change_ns, worst_cut_ns});
     std::cout << nlohmann::json{{"scenario", model.scenario().name},
                                 {"generate_ms", generate_ms},
                                 {"source_bytes", std::filesystem::file_size(dir / "formation.c") +
