@@ -38,7 +38,8 @@ class Actuator {
   /// (leaving by E_r- (v0, v2) is entering by E_r+: old v0 -> new v1, old v2 -> new v3;
   /// E_theta+ (v2, v3) -> E_theta- (v0, v1) across the 2pi seam too); across a corner,
   /// the one vertex there. A switch during a rotation starts from the partially rotated
-  /// values at time t, so the control stays continuous through any number of switches.
+  /// values at time t (their radius and angle taken from the rotation, not recomputed
+  /// from the value), so the control stays continuous through any number of switches.
   /// Without smoothing, or when a value does not change, nothing rotates.
   void switch_to(RegionId region, Label label, double t);
 
