@@ -3,6 +3,8 @@
 // flight test the region, label and control (|du| <= 1e-12) of the library's simulation,
 // and follow the library's detector, controller and actuator through region changes
 // inside Theorem 3's smoothing interval, where a rotation is cut short by the next one.
+// The flight test alone would not do: along its route the paper's tables agree at the
+// shared vertices, so none of its switches rotates a value.
 
 #include "cli/run_des.h"
 
@@ -371,4 +373,13 @@ TEST_CASE("codegen --formation: bad requests are refused and nothing is written"
   require_input_error(run_des({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "mine"}),
                       dir / "mine", "", "holds 'notes.txt'");
   CHECK(directory_entries(dir / "mine") == std::vector<std::string>{"notes.txt"});
+  // A directory of an earlier generation is regenerated in place.
+  run_ok({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "again"});
+  const Run again = run_ok({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "again"});
+  CHECK(again.out == dir / "again/formation_loop.h\n" + dir / "again/formation_loop.c\n" +
+                         dir / "again/formation.h\n" + dir / "again/formation.c\n");
+  const Run format = run_des({"codegen", "--formation", kPaper, "--format", "json", "--lang", "c",
+                              "-o", dir / "out"});
+  CHECK(format.code == 2);
+  CHECK_FALSE(fs::exists(dir / "out"));
 }
