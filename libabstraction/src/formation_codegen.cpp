@@ -371,26 +371,27 @@ static void formation_corner(uint32_t region, int m, int* ring, int* sector) {
    is known in polar form and is itself the new rotation's start value. */
 static void formation_switch(formation_state* state, uint32_t region, int label, double t) {
   formation_rotation old_rotation[4];
-  int m, k;
+  int m, k, old_ring[4], old_sector[4];
   bool any = false;
   const uint32_t old = state->region, old_table = state->table;
   const bool was_rotating = t < state->rotation_end;
   const double fraction = was_rotating ? formation_fraction(state, t) : 0;
-  for (k = 0; k < 4; ++k) old_rotation[k] = state->rotation[k];
+  for (k = 0; k < 4; ++k) {
+    old_rotation[k] = state->rotation[k];
+    formation_corner(old, k, &old_ring[k], &old_sector[k]);
+  }
   formation_start(state, region, label, t);
   if (formation_transition_time == 0) return;
   for (m = 0; m < 4; ++m) {
     int ring, sector;
     formation_corner(region, m, &ring, &sector);
     for (k = 0; k < 4; ++k) {
-      int old_ring, old_sector;
       const double* to = formation_u[state->table][m];
       formation_rotation* rotation = &state->rotation[m];
       const formation_rotation* before = &old_rotation[k];
       const bool turning = was_rotating && before->active;
       double from[2], to_angle;
-      formation_corner(old, k, &old_ring, &old_sector);
-      if (old_ring != ring || old_sector != sector) continue;
+      if (old_ring[k] != ring || old_sector[k] != sector) continue;
       if (turning) {
         formation_rotated(before, fraction, from);
       } else {
