@@ -1,7 +1,6 @@
-// The on-board formation controller as C99 (see formation_codegen.h): the detector of
-// detector.cpp, the label choice of ControlPolicy::decision and the actuator of
-// actuator.cpp, each formula written in the library's order of floating-point
-// operations, so that the two agree to the last bit. O(regions * labels + closed loop).
+// The on-board formation controller as C99 (formation_codegen.h): detector.cpp, the label
+// choice of ControlPolicy::decision and actuator.cpp, each formula in the library's order
+// of floating-point operations, so the two agree to the bit. O(regions x labels + loop).
 
 #include "abstraction/formation_codegen.h"
 
@@ -270,6 +269,8 @@ static void formation_polar(double x, double y, double* r, double* theta) {
   *r = sqrt(x * x + y * y);
 }
 
+/* PolarPartition's cell of r / dr or theta / dtheta: a quotient just below an integer
+   (a point built on a boundary) is that integer. */
 static int formation_cell(double quotient) {
   double whole = floor(quotient);
   if (whole + 1 - quotient <= formation_snap * (1 + quotient)) whole += 1;
