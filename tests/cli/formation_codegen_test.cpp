@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -294,7 +295,8 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
   std::uniform_real_distribution<double> unit(0.02, 0.98);
   std::vector<Query> queries;
   std::vector<Output> expected;
-  std::size_t switches_while_rotating = 0, rotating_calls = 0, stops = 0;
+  std::size_t switches_while_rotating = 0, rotating_calls = 0;
+  std::array<std::size_t, 4> stops{};  // by status
   for (RegionId start = 0; start < partition.num_regions(); ++start) {
     LibraryController library(paper.model, paper.supervisor);
     const auto call = [&](double t, const Vec2& x) {
@@ -321,11 +323,22 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
       now = call(t, next ? point_in(partition, *next, unit(rng), unit(rng))
                          : Vec2(2 * partition.horizon(), 0));
     }
-    stops += now.status != 0;
+    ++stops[now.status];
+  }
+  // A first call beyond the horizon: d_out before any region.
+  {
+    LibraryController library(paper.model, paper.supervisor);
+    queries.push_back({0, Vec2::Zero(), true});
+    queries.push_back({0, Vec2(2 * partition.horizon(), 0)});
+    expected.push_back(library.step(0, queries.back().x));
+    ++stops[expected.back().status];
   }
   CHECK(switches_while_rotating >= 3);
   CHECK(rotating_calls >= 20);
-  CHECK(stops > 0);
+  // Every walk ends rejected: by a jump the abstraction rules out, or by d_out on the
+  // first call, which the closed loop's initial state does not allow.
+  INFO("stops: running " << stops[0] << ", rejected " << stops[2] << ", no label " << stops[3]);
+  CHECK(stops[2] == partition.num_regions() + 1);
 
   const GeneratedController generated("formation_smoothing", kPaper);
   const std::vector<Output> got = generated.run(queries);
