@@ -295,7 +295,7 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
   std::uniform_real_distribution<double> unit(0.02, 0.98);
   std::vector<Query> queries;
   std::vector<Output> expected;
-  std::size_t switches_while_rotating = 0, rotating_calls = 0;
+  std::size_t switches_while_rotating = 0, rotating_calls = 0, obstacle_starts = 0;
   std::array<std::size_t, 4> stops{};  // by status
   for (RegionId start = 0; start < partition.num_regions(); ++start) {
     LibraryController library(paper.model, paper.supervisor);
@@ -307,6 +307,7 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
     queries.push_back({0, Vec2::Zero(), true});
     double t = 0;
     Output now = call(t, point_in(partition, start, 0.5, 0.5));
+    obstacle_starts += now.status == 0 && paper.model.obstacle(start);
     for (int changes = 0; now.status == 0 && changes < 40; ++changes) {
       for (int k = 0; k < 8; ++k) {
         t += 0.05 * transition * unit(rng);
@@ -335,6 +336,7 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
   }
   CHECK(switches_while_rotating >= 3);
   CHECK(rotating_calls >= 20);
+  CHECK(obstacle_starts > 0);  // d_i_j, then Ob, then a label
   // Every walk ends rejected: by a jump the abstraction rules out, or by d_out on the
   // first call, which the closed loop's initial state does not allow.
   INFO("stops: running " << stops[0] << ", rejected " << stops[2] << ", no label " << stops[3]);
