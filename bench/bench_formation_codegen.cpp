@@ -187,13 +187,13 @@ int main(int argc, char** argv) {
     std::ofstream((dir / "main.c").string()) << kTimingMain;
 
     const std::string program = (dir / "bench_main").string();
-    const std::string compile =
-        std::string(DES_C_COMPILER) + " -std=c99 -O2 -ffp-contract=off -I" + dir.string() +
-        " -DDR=" + c_double(model.partition().ring_width()) +
-        " -DDTHETA=" + c_double(model.partition().sector_width()) +
-        " -DDELTA_T=" + c_double(model.scenario().transition_time) + " " +
-        (dir / "main.c").string() + " " + (dir / "formation.c").string() + " " +
-        (dir / "formation_loop.c").string() + " -o " + program + " -lm";
+    const std::string compile = std::string(DES_C_COMPILER) + " -std=c99 -O2 -ffp-contract=off -I" +
+                                dir.string() + " -DDR=" + c_double(model.partition().ring_width()) +
+                                " -DDTHETA=" + c_double(model.partition().sector_width()) +
+                                " -DDELTA_T=" + c_double(model.scenario().transition_time) + " " +
+                                (dir / "main.c").string() + " " + (dir / "formation.c").string() +
+                                " " + (dir / "formation_loop.c").string() + " -o " + program +
+                                " -lm";
     if (std::system(compile.c_str()) != 0) throw std::runtime_error("cannot compile: " + compile);
     const std::string output = (dir / "timing.txt").string();
     if (std::system((program + " " + std::to_string(repeats) + " > " + output).c_str()) != 0)
@@ -205,8 +205,9 @@ int main(int argc, char** argv) {
     const double worst_ns = std::max({worst_in_region_ns, worst_change_ns, worst_cut_ns});
     std::cout << nlohmann::json{{"scenario", model.scenario().name},
                                 {"generate_ms", generate_ms},
-                                {"source_bytes", std::filesystem::file_size(dir / "formation.c") +
-                                                     std::filesystem::file_size(dir / "formation_loop.c")},
+                                {"source_bytes",
+                                 std::filesystem::file_size(dir / "formation.c") +
+                                     std::filesystem::file_size(dir / "formation_loop.c")},
                                 {"calls", calls},
                                 {"region_changes", switches},
                                 {"changes_while_rotating", rotating_switches},

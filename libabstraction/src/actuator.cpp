@@ -61,7 +61,8 @@ void Actuator::switch_to(RegionId region, Label label, double t) {
       // the rotation's at `fraction`, which atan2 of the value would only approximate.
       const Rotation& before = old_rotation[static_cast<std::size_t>(k)];
       const bool turning = was_rotating && before.active;
-      const Vec2 from = turning ? rotated(before, fraction) : old_target[static_cast<std::size_t>(k)];
+      const Vec2 from =
+          turning ? rotated(before, fraction) : old_target[static_cast<std::size_t>(k)];
       const Vec2& to = target_[static_cast<std::size_t>(m)];
       if (from == to) break;
       Rotation& rotation = rotation_[static_cast<std::size_t>(m)];
@@ -70,9 +71,10 @@ void Actuator::switch_to(RegionId region, Label label, double t) {
       rotation.to_radius = to.norm();
       // A zero value has no direction: the rotation then only scales along the other's.
       double to_angle = std::atan2(to.y(), to.x());
-      rotation.from_angle = rotation.from_radius > 0
-                                ? (turning ? angle_at(before, fraction) : std::atan2(from.y(), from.x()))
-                                : to_angle;
+      rotation.from_angle =
+          rotation.from_radius > 0
+              ? (turning ? angle_at(before, fraction) : std::atan2(from.y(), from.x()))
+              : to_angle;
       if (rotation.to_radius == 0) to_angle = rotation.from_angle;
       rotation.sweep = std::remainder(to_angle - rotation.from_angle, kTwoPi);
       any = true;

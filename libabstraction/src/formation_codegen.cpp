@@ -38,7 +38,7 @@ std::string c_double(double value) {
 std::string label_constant(Label label) {
   std::string out = "FORMATION_LABEL_";
   for (char c : label_name(label))
-    out += c == '+' ? std::string("_PLUS")
+    out += c == '+'   ? std::string("_PLUS")
            : c == '-' ? std::string("_MINUS")
                       : std::string(1, c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c);
   return out;
@@ -70,7 +70,8 @@ TablePool pool_tables(const FormationModel& model) {
 }
 
 // The rows of a double table, one {...} per vertex table.
-std::string vertex_rows(const TablePool& pool, const std::function<std::string(const Vec2&)>& cell) {
+std::string vertex_rows(const TablePool& pool,
+                        const std::function<std::string(const Vec2&)>& cell) {
   std::string out;
   for (std::size_t k = 0; k < pool.tables.size(); ++k) {
     out += "  {";
@@ -117,7 +118,8 @@ extern "C" {
   out += "  FORMATION_NO_LABEL_YET = " + std::to_string(kNumLabels) +
          " /* before the first step */\n} formation_label;\n";
   out += "#define FORMATION_NUM_LABELS " + std::to_string(kNumLabels) + "u\n\n";
-  out += R"(/* What formation_step returns: running, or why the controller stopped (then for good). */
+  out +=
+      R"(/* What formation_step returns: running, or why the controller stopped (then for good). */
 typedef enum {
   FORMATION_RUNNING = 0,
   FORMATION_NO_RANK_AT_START = 1, /* the supervisor cannot force the formation at all */
@@ -201,7 +203,8 @@ std::string source(const FormationModel& model, const des::Automaton& supervisor
   out += "/* The partition's horizon, ring and sector widths, as the library computed them. */\n";
   out += "static const double formation_horizon = " + c_double(partition.horizon()) + ";\n";
   out += "static const double formation_ring_width = " + c_double(partition.ring_width()) + ";\n";
-  out += "static const double formation_sector_width = " + c_double(partition.sector_width()) + ";\n";
+  out +=
+      "static const double formation_sector_width = " + c_double(partition.sector_width()) + ";\n";
   out += "static const double formation_pi = " + c_double(kPi) + ";\n";
   out += "static const double formation_two_pi = " + c_double(2 * kPi) + ";\n";
   out += "/* Quotients this close below an integer are that integer (boundary ownership). */\n";
@@ -210,11 +213,13 @@ std::string source(const FormationModel& model, const des::Automaton& supervisor
   out += "static const double formation_transition_time = " +
          c_double(model.scenario().transition_time) + ";\n\n";
 
-  out += "/* The distinct vertex tables: u(v_0..v_3) (m/s), and their norms and angles, which a\n"
-         "   switch would otherwise compute with sqrt and atan2, by the library's own calls. */\n";
+  out +=
+      "/* The distinct vertex tables: u(v_0..v_3) (m/s), and their norms and angles, which a\n"
+      "   switch would otherwise compute with sqrt and atan2, by the library's own calls. */\n";
   const std::string tables = std::to_string(pool.tables.size());
   out += "static const double formation_u[" + tables + "][4][2] = {\n";
-  out += vertex_rows(pool, [](const Vec2& v) { return "{" + c_double(v.x()) + ", " + c_double(v.y()) + "}"; });
+  out += vertex_rows(
+      pool, [](const Vec2& v) { return "{" + c_double(v.x()) + ", " + c_double(v.y()) + "}"; });
   out += "};\nstatic const double formation_u_radius[" + tables + "][4] = {\n";
   out += vertex_rows(pool, [](const Vec2& v) { return c_double(v.norm()); });
   out += "};\nstatic const double formation_u_angle[" + tables + "][4] = {\n";
@@ -222,29 +227,32 @@ std::string source(const FormationModel& model, const des::Automaton& supervisor
   out += "};\n/* Each value as a rotation from it starts: |u| (cos, sin)(atan2 u). */\n";
   out += "static const double formation_u_start[" + tables + "][4][2] = {\n";
   out += vertex_rows(pool, [](const Vec2& v) {
-    const Vec2 start = v.norm() * Vec2(std::cos(std::atan2(v.y(), v.x())),
-                                       std::sin(std::atan2(v.y(), v.x())));
+    const Vec2 start =
+        v.norm() * Vec2(std::cos(std::atan2(v.y(), v.x())), std::sin(std::atan2(v.y(), v.x())));
     return "{" + c_double(start.x()) + ", " + c_double(start.y()) + "}";
   });
   out += "};\n/* The table of each region (row) and label (column). */\n";
   out += "static const " + std::string(des::c_unsigned_type(pool.tables.size())) +
          " formation_table_of[" + std::to_string(pool.index.size()) + "] = {\n";
   des::append_c_values(out, pool.index);
-  out += "};\n\n/* The detector: the closed loop's event of entering each region, and whether the\n"
-         "   leader alarm Ob follows it; formation_loop_NUM_EVENTS where the supervisor removed\n"
-         "   the event. */\n";
+  out +=
+      "};\n\n/* The detector: the closed loop's event of entering each region, and whether the\n"
+      "   leader alarm Ob follows it; formation_loop_NUM_EVENTS where the supervisor removed\n"
+      "   the event. */\n";
   out += "static const " + std::string(des::c_unsigned_type(no_event)) + " formation_detection[" +
          std::to_string(detection.size()) + "] = {\n";
   des::append_c_values(out, detection);
-  out += "};\nstatic const uint8_t formation_obstacle[" + std::to_string(obstacle.size()) + "] = {\n";
+  out +=
+      "};\nstatic const uint8_t formation_obstacle[" + std::to_string(obstacle.size()) + "] = {\n";
   des::append_c_values(out, obstacle);
   out += "};\nstatic const uint32_t formation_outside_event = " +
          std::to_string(loop_event(events.outside())) + "u;\n";
   out += "static const uint32_t formation_obstacle_event = " +
          std::to_string(loop_event(events.obstacle())) + "u;\n\n";
-  out += "/* The controller: the label of least attractor rank in each closed-loop state (ties\n"
-         "   to C0, Cr-, Ctheta+, Ctheta-, Cr+), FORMATION_NO_LABEL_YET where the state waits\n"
-         "   or has none; the last entry is the no-state's. */\n";
+  out +=
+      "/* The controller: the label of least attractor rank in each closed-loop state (ties\n"
+      "   to C0, Cr-, Ctheta+, Ctheta-, Cr+), FORMATION_NO_LABEL_YET where the state waits\n"
+      "   or has none; the last entry is the no-state's. */\n";
   out += "static const uint8_t formation_decision[" + std::to_string(decision.size()) + "] = {\n";
   des::append_c_values(out, decision);
   out += "};\n/* The closed loop's event of each label. */\n";
@@ -438,7 +446,8 @@ static bool formation_enter(formation_state* state, uint32_t region, double t) {
       state->status = FORMATION_EVENT_REJECTED;
       return false;
     }
-  } else if (!formation_loop_step(&state->loop, (formation_loop_event)formation_detection[region]) ||
+  } else if (!formation_loop_step(&state->loop,
+                                  (formation_loop_event)formation_detection[region]) ||
              (formation_obstacle[region] &&
               !formation_loop_step(&state->loop, (formation_loop_event)formation_obstacle_event))) {
     state->status = FORMATION_EVENT_REJECTED;

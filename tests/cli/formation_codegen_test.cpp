@@ -71,12 +71,12 @@ class GeneratedController {
     const std::string gen = dir_ / "gen", driver = dir_ / "driver";
     // No contraction into fused multiply-adds, which would round differently from the
     // library's separate operations on a target that has them.
-    const Run built = run_program(
-        compiler.c_str(),
-        {"cc", "-std=c99", "-O2", "-ffp-contract=off", "-Wall", "-Wextra", "-Wpedantic",
-         "-Werror", "-fsanitize=undefined", "-fsanitize-undefined-trap-on-error", "-I", gen,
-         DES_SOURCE_DIR "/tests/cli/formation_codegen_driver.c", gen + "/formation.c",
-         gen + "/formation_loop.c", "-o", driver, "-lm"});
+    const Run built =
+        run_program(compiler.c_str(),
+                    {"cc", "-std=c99", "-O2", "-ffp-contract=off", "-Wall", "-Wextra", "-Wpedantic",
+                     "-Werror", "-fsanitize=undefined", "-fsanitize-undefined-trap-on-error", "-I",
+                     gen, DES_SOURCE_DIR "/tests/cli/formation_codegen_driver.c",
+                     gen + "/formation.c", gen + "/formation_loop.c", "-o", driver, "-lm"});
     INFO(describe(built));
     REQUIRE(built.code == 0);
     std::string input;
@@ -142,7 +142,8 @@ class LibraryController {
       if (!started_ || region != actuator_.region()) enter(region, t);
     }
     out.status = status_;
-    out.region = started_ ? actuator_.region() : static_cast<RegionId>(model_.partition().num_regions());
+    out.region =
+        started_ ? actuator_.region() : static_cast<RegionId>(model_.partition().num_regions());
     out.label = started_ ? static_cast<int>(actuator_.label()) : abstraction::kNumLabels;
     out.rotating = started_ && actuator_.rotating(t);
     if (status_ == 0) out.u = actuator_.control(x, t);
@@ -218,7 +219,8 @@ FlightComparison compare_flight(const GeneratedController& generated,
       continue;
     }
     if (sample_of[q] < 0) {
-      const abstraction::LabelSwitch& w = result.switches[static_cast<std::size_t>(-1 - sample_of[q])];
+      const abstraction::LabelSwitch& w =
+          result.switches[static_cast<std::size_t>(-1 - sample_of[q])];
       ++c.switches;
       if (o.region != w.region || o.label != static_cast<int>(w.label))
         mismatch(at + "switch to " + partition.region_name(o.region) + ", library " +
@@ -275,7 +277,8 @@ TEST_CASE("codegen --formation: the comparison finds a ring width one part in 10
   REQUIRE(width == paper.model.partition().ring_width());
   char changed[40];
   std::snprintf(changed, sizeof changed, "%.17g", width * (1 + 1e-9));
-  generated.replace_source("formation.c", text.substr(0, at + line.size()) + changed + text.substr(end));
+  generated.replace_source("formation.c",
+                           text.substr(0, at + line.size()) + changed + text.substr(end));
   const FlightComparison c = compare_flight(generated, paper.model, result);
   CHECK(c.mismatches > 0);
   CHECK(c.samples == result.samples.size());
@@ -347,16 +350,15 @@ TEST_CASE("codegen --formation: region changes inside the smoothing interval mat
   REQUIRE(got.size() == expected.size());
   std::size_t mismatches = 0;
   for (std::size_t q = 0; q < got.size(); ++q) {
-    const bool same = got[q].status == expected[q].status &&
-                      got[q].region == expected[q].region && got[q].label == expected[q].label &&
+    const bool same = got[q].status == expected[q].status && got[q].region == expected[q].region &&
+                      got[q].label == expected[q].label &&
                       got[q].rotating == expected[q].rotating &&
                       (got[q].u - expected[q].u).cwiseAbs().maxCoeff() <= kTolerance;
     if (!same && mismatches++ == 0) {
       INFO("call " << q << ": generated status " << got[q].status << " region " << got[q].region
                    << " label " << got[q].label << " u " << got[q].u.transpose()
-                   << "; library status " << expected[q].status << " region "
-                   << expected[q].region << " label " << expected[q].label << " u "
-                   << expected[q].u.transpose());
+                   << "; library status " << expected[q].status << " region " << expected[q].region
+                   << " label " << expected[q].label << " u " << expected[q].u.transpose());
       CHECK(same);
     }
   }
@@ -369,32 +371,36 @@ TEST_CASE("codegen --formation: bad requests are refused and nothing is written"
   INFO(describe(st));
   CHECK(st.code == 2);
   CHECK(st.out.empty());
-  CHECK_THAT(st.err, Catch::StartsWith("des: error: --lang: 'st' is not available with --formation"));
+  CHECK_THAT(st.err,
+             Catch::StartsWith("des: error: --lang: 'st' is not available with --formation"));
   const std::string broken = dir.put("broken.json", R"({"name": "b", "Rm": -1})");
   const Run bad = run_des({"codegen", "--formation", broken, "--lang", "c", "-o", dir / "out"});
   INFO(describe(bad));
   CHECK(bad.code == 2);
   CHECK(bad.out.empty());
   CHECK_THAT(bad.err, Catch::StartsWith("des: error: " + broken + ": "));
-  const Run both = run_des({"codegen", kMachine1, "--formation", kPaper, "--lang", "c", "-o", dir / "out"});
+  const Run both =
+      run_des({"codegen", kMachine1, "--formation", kPaper, "--lang", "c", "-o", dir / "out"});
   CHECK(both.code == 2);
-  const Run named = run_des({"codegen", "--formation", kPaper, "--name", "x", "--lang", "c", "-o", dir / "out"});
+  const Run named =
+      run_des({"codegen", "--formation", kPaper, "--name", "x", "--lang", "c", "-o", dir / "out"});
   CHECK(named.code == 2);
   const Run neither = run_des({"codegen", "--lang", "c", "-o", dir / "out"});
   CHECK(neither.code == 2);
   CHECK(dir.entries() == std::vector<std::string>{"broken.json"});
   // A directory with other files is refused as for supervisors, and left as it was.
   dir.put("mine/notes.txt", "mine\n");
-  require_input_error(run_des({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "mine"}),
-                      dir / "mine", "", "holds 'notes.txt'");
+  require_input_error(
+      run_des({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "mine"}), dir / "mine",
+      "", "holds 'notes.txt'");
   CHECK(directory_entries(dir / "mine") == std::vector<std::string>{"notes.txt"});
   // A directory of an earlier generation is regenerated in place.
   run_ok({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "again"});
   const Run again = run_ok({"codegen", "--formation", kPaper, "--lang", "c", "-o", dir / "again"});
   CHECK(again.out == dir / "again/formation_loop.h\n" + dir / "again/formation_loop.c\n" +
                          dir / "again/formation.h\n" + dir / "again/formation.c\n");
-  const Run format = run_des({"codegen", "--formation", kPaper, "--format", "json", "--lang", "c",
-                              "-o", dir / "out"});
+  const Run format = run_des(
+      {"codegen", "--formation", kPaper, "--format", "json", "--lang", "c", "-o", dir / "out"});
   CHECK(format.code == 2);
   CHECK_FALSE(fs::exists(dir / "out"));
 }

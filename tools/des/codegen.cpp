@@ -23,9 +23,10 @@ struct CodegenArgs {
 
 std::vector<GeneratedFile> supervisor_files(const CodegenArgs& args) {
   const Automaton supervisor = read_automata({args.input}, args.format).front();
-  const std::string name = !args.name.empty()      ? args.name
+  const std::string stem = std::filesystem::path(args.input).stem().string();
+  const std::string name = !args.name.empty()     ? args.name
                            : args.input == kStdio ? supervisor.name()
-                                                  : std::filesystem::path(args.input).stem().string();
+                                                  : stem;
   const std::string prefix = module_prefix(name);
   return args.lang == "c" ? generate_c(supervisor, prefix) : generate_st(supervisor, prefix);
 }
