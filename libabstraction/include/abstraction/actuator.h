@@ -38,7 +38,8 @@ class Actuator {
   /// (leaving by E_r- (v0, v2) is entering by E_r+: old v0 -> new v1, old v2 -> new v3;
   /// E_theta+ (v2, v3) -> E_theta- (v0, v1) across the 2pi seam too); across a corner,
   /// the one vertex there. A switch during a rotation starts from the partially rotated
-  /// values at time t, so the control stays continuous through any number of switches.
+  /// values at time t (their radius and angle taken from the rotation, not recomputed
+  /// from the value), so the control stays continuous through any number of switches.
   /// Without smoothing, or when a value does not change, nothing rotates.
   void switch_to(RegionId region, Label label, double t);
 
@@ -63,7 +64,12 @@ class Actuator {
     double from_angle = 0, sweep = 0;  // sweep in [-pi, pi]
   };
 
-  Vec2 rotated(const Rotation& rotation, double fraction) const;
+  // The part of Delta t the rotations have run at t (only while they run).
+  double rotation_fraction(double t) const;
+  // A rotation's radius, angle and value at `fraction` of Delta t.
+  static double radius_at(const Rotation& rotation, double fraction);
+  static double angle_at(const Rotation& rotation, double fraction);
+  static Vec2 rotated(const Rotation& rotation, double fraction);
 
   PolarPartition partition_;
   const ControlTables* tables_;
