@@ -9,7 +9,8 @@
 #   growth     each family as N grows (FORCE order, chaining)
 #   orders     input order against FORCE
 #   schedules  breadth-first against chaining
-#   crossover  explicit, symbolic and auto side by side where both engines run
+#   crossover  explicit, symbolic and auto side by side where both engines run, each
+#              writing the supervisor as an automaton
 #   targets    transfer line 20 3, shared resource 40 10, philosophers 64 within 10 s
 #              (the transfer line also within 1 GiB)
 # environment: BUILD_DIR (default build), REPEAT (default 3), LIMIT (default 120)
@@ -50,27 +51,18 @@ run() {
   local family=$1 params=$2 engine=$3; shift 3
   local dir=$work/$family-${params// /-}
   [ -d "$dir" ] || "$generate" "$family" "$dir" $params
+  # The guards, or the supervisor as an automaton for the explicit engine and wherever
+  # the engines are compared (OUTPUT=automaton).
   local output=(--guards "$dir/g.json")
-  [ "$engine" != explicit ] || output=(-o "$dir/sup.json")
-  local best_wall="" best_stats="" best_rss=""
-  for _ in $(seq "$repeat"); do
-    local stats
-    if ! stats=$(timeout "$limit" /usr/bin/time -v -o "$dir/time.txt" "$des" synth "$dir/problem.json" \
-                   --engine "$engine" "${output[@]}" --stats "$@" 2>/dev/null); then
-      echo "| $family | $params | $engine | ${order:-force} | ${schedule:-chaining} | - | > ${limit}000 | - | - |"
-      wall_ms=$((limit * 1000)) rss_mib=0
-      rm -f "$dir/sup.json" "$dir/g.json"
-      return
-    fi
-    rm -f "$dir/sup.json" "$dir/g.json"
-    local wall rss
-    wall=$(sed -n 's/.*Elapsed (wall clock) time.*: //p' "$dir/time.txt" |
-           awk -F: '{ s = 0; for (i = 1; i <= NF; i++) s = s * 60 + $i; print s }')
-    rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time.txt")
-    if [ -z "$best_wall" ] || awk -v a="$wall" -v b="$best_wall" 'BEGIN { exit !(a < b) }'; then
-      best_wall=$wall best_stats=$stats best_rss=$rss
-    fi
-  done
+  [ "$engine" != explicit ] && [ "${OUTPUT:-}" != automaton ] || output=(-o "$dir/sup.json")
+  if ! fastest timeout "$limit" "$des" synth "$dir/problem.json" --engine "$engine" "${output[@]}" \
+                --stats "$@" 2>/dev/null; then
+    echo "| $family | $params | $engine | ${order:-force} | ${schedule:-chaining} | - | > ${limit}000 | - | - |"
+    wall_ms=$((limit * 1000)) rss_mib=0
+    return
+  fi
+  rm -f "$dir/sup.json" "$dir/g.json"
+  local best_stats=$best_out
   local states nodes used
   states=$(sed -n 's/.*"supervisor_states":"\{0,1\}\([0-9]*\).*/\1/p' <<<"$best_stats")
   nodes=$(field bdd_nodes_peak "$best_stats")
@@ -119,15 +111,15 @@ for s in "${series[@]}"; do
       for n in 20 40; do run shared-resource "$n 10" symbolic; done
       for n in 16 32 64; do schedule=breadth-first run philosophers "$n" symbolic --bdd-schedule breadth-first; done
       for n in 16 32 64; do run philosophers "$n" symbolic; done ;;
-    crossover)
+    crossover)  # every engine writes the supervisor as an automaton
       for n in 5 6 7 8 9; do
-        for engine in explicit symbolic auto; do run transfer-line "$n 3" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=automaton run transfer-line "$n 3" "$engine"; done
       done
       for n in 10 12 14 16 18; do
-        for engine in explicit symbolic auto; do run philosophers "$n" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=automaton run philosophers "$n" "$engine"; done
       done
       for n in 9 11 13; do
-        for engine in explicit symbolic auto; do run shared-resource "$n 3" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=automaton run shared-resource "$n 3" "$engine"; done
       done ;;
     targets)
       target 10000 1024 transfer-line "20 3"  # supervisor: 2.3e16 states

@@ -69,20 +69,8 @@ run() {
   local family=$1; shift
   local dir=$work/$family-${*// /-}
   "$generate" "$family" "$dir" "$@"
-  local best_wall="" best_stats="" best_rss=""
-  for _ in $(seq "$repeat"); do
-    local stats
-    stats=$(/usr/bin/time -v -o "$dir/time.txt" "$des" synth "$dir/problem.json" \
-              -o "$dir/sup.json" --stats)
-    rm -f "$dir/sup.json"
-    local wall rss
-    wall=$(sed -n 's/.*Elapsed (wall clock) time.*: //p' "$dir/time.txt" |
-           awk -F: '{ s = 0; for (i = 1; i <= NF; i++) s = s * 60 + $i; print s }')
-    rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time.txt")
-    if [ -z "$best_wall" ] || awk -v a="$wall" -v b="$best_wall" 'BEGIN { exit !(a < b) }'; then
-      best_wall=$wall best_stats=$stats best_rss=$rss
-    fi
-  done
+  fastest "$des" synth "$dir/problem.json" -o "$dir/sup.json" --stats
+  local best_stats=$best_out
   rm -rf "$dir"
   local ps pt ss st
   ps=$(field product_states "$best_stats") pt=$(field product_transitions "$best_stats")

@@ -88,12 +88,8 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
 
   detail::ExplorerOptions explore;
   explore.max_states = options.max_states;
-  for (const ForbiddenStates& pattern : options.forbidden) {
-    for (const auto& [component, state] : pattern)
-      if (component >= plants.size() || state >= plants[component]->num_states())
-        throw ModelError("forbidden state pattern names a plant state that does not exist");
-    explore.forbidden.push_back(pattern);
-  }
+  require_plant_patterns(options.forbidden, plants);
+  explore.forbidden = options.forbidden;
   detail::ProductExplorer explorer(components, plants.size(), std::move(alphabet), explore);
   explorer.run();
 

@@ -83,10 +83,7 @@ SymbolicSupconResult symbolic_supcon(const std::vector<const Automaton*>& plants
   components.insert(components.end(), specs.begin(), specs.end());
   for (const Automaton* c : components) require_deterministic(*c, "supcon");
   const Alphabet alphabet = options.alphabet ? *options.alphabet : union_alphabet(components);
-  for (const ForbiddenStates& pattern : options.forbidden)
-    for (const auto& [component, state] : pattern)
-      if (component >= plants.size() || state >= plants[component]->num_states())
-        throw ModelError("forbidden state pattern names a plant state that does not exist");
+  require_plant_patterns(options.forbidden, plants);
 
   SymbolicModel model(components, plants.size(), alphabet, options.engine);
   SymbolicSupconResult result;

@@ -81,4 +81,12 @@ ProductSize product_size(const std::vector<const Automaton*>& components,
   return size;
 }
 
+void require_plant_patterns(const std::vector<ForbiddenStates>& patterns,
+                            const std::vector<const Automaton*>& plants) {
+  for (const ForbiddenStates& pattern : patterns)
+    for (const auto& [component, state] : pattern)
+      if (component >= plants.size() || state >= plants[component]->num_states())
+        throw ModelError("forbidden state pattern names a plant state that does not exist");
+}
+
 }  // namespace des

@@ -6,27 +6,17 @@ NumPy or variable is an error here, never a skip.
 """
 
 import json
-import os
-import pathlib
-import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 import des
+from des_command import SOURCE_DIR, run_des
 
-DES_BINARY = os.environ["DES_BINARY"]
-FACTORY = pathlib.Path(os.environ["DES_SOURCE_DIR"]) / "specs" / "des" / "small_factory"
+FACTORY = SOURCE_DIR / "specs" / "des" / "small_factory"
 MACHINES = [FACTORY / "machine1.json", FACTORY / "machine2.json"]
 BUFFER = FACTORY / "buffer.json"
-
-
-def run_des(*args):
-    """The des command's standard output, which must succeed."""
-    done = subprocess.run([DES_BINARY, *map(str, args)], check=True, capture_output=True,
-                          text=True)
-    return done.stdout
 
 
 def cli_automaton(*args):

@@ -3,26 +3,17 @@ the des command's abstract, run and verify on the same scenarios (see test_des.p
 how ctest runs them)."""
 
 import json
-import os
-import pathlib
-import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 import des
+from des_command import SOURCE_DIR, run_des
 
-DES_BINARY = os.environ["DES_BINARY"]
-UAV = pathlib.Path(os.environ["DES_SOURCE_DIR"]) / "specs" / "uav"
+UAV = SOURCE_DIR / "specs" / "uav"
 PAPER = UAV / "paper_flight_test.json"
 ON_PATH = UAV / "leader_on_path.json"
-
-
-def run_des(*args, expect=0):
-    done = subprocess.run([DES_BINARY, *map(str, args)], capture_output=True, text=True)
-    assert done.returncode == expect, done.stderr
-    return done.stdout
 
 
 @pytest.fixture(name="paper_run", scope="module")

@@ -2,28 +2,19 @@
 the des command on the same inputs (see test_des.py for how ctest runs them)."""
 
 import json
-import os
-import pathlib
 import shutil
 import subprocess
 
 import pytest
 
 import des
+from des_command import SOURCE_DIR, run_des
 
-DES_BINARY = os.environ["DES_BINARY"]
-SPECS = pathlib.Path(os.environ["DES_SOURCE_DIR"]) / "specs" / "des"
+SPECS = SOURCE_DIR / "specs" / "des"
 FACTORY = SPECS / "small_factory"
 MACHINES = [FACTORY / "machine1.json", FACTORY / "machine2.json"]
 BUFFER = FACTORY / "buffer.json"
 LINE = SPECS / "transfer_line"
-
-
-def run_des(*args, expect=0):
-    """The des command's standard output; its exit code must be `expect`."""
-    done = subprocess.run([DES_BINARY, *map(str, args)], capture_output=True, text=True)
-    assert done.returncode == expect, done.stderr
-    return done.stdout
 
 
 def cli_json(*args, expect=0):

@@ -29,6 +29,11 @@ Alphabet union_alphabet(const std::vector<const Automaton*>& components);
 /// them when it matches every pair.
 using ForbiddenStates = std::vector<std::pair<std::size_t, StateId>>;
 
+/// Throws ModelError when a pattern names a component beyond `plants` or a state that
+/// component does not have.
+void require_plant_patterns(const std::vector<ForbiddenStates>& patterns,
+                            const std::vector<const Automaton*>& plants);
+
 struct ProductOptions {
   std::size_t max_states = 0;  // 0: unbounded; else throws ResourceLimit beyond it
   StateNaming naming = StateNaming::automatic;
