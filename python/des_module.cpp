@@ -32,6 +32,7 @@
 #include "des/observability.h"
 #include "des/projection.h"
 #include "des/supcon.h"
+#include "des/symbolic_supcon.h"
 #include "des/supervision.h"
 #include "des/supervisor_reduction.h"
 #include "des/synchronous_product.h"
@@ -477,9 +478,33 @@ PYBIND11_MODULE(des, m) {
   m.def(
       "synth",
       [](const py::sequence& plants, const py::sequence& specs, bool closed,
-         std::size_t max_states) {
+         std::size_t max_states, const std::string& engine) {
         const AutomatonList plant_automata = automaton_list(plants, "synth plants");
         const AutomatonList spec_automata = automaton_list(specs, "synth specs");
+        if (engine == "symbolic") {
+          des::SymbolicSupconOptions options;
+          options.prefix_closed = closed;
+          options.explicit_states = max_states != 0 ? max_states : 10000000;
+          des::SymbolicSupconResult result;
+          {
+            const des::python::LongCall call;
+            result = des::symbolic_supcon(plant_automata.pointers, spec_automata.pointers, options);
+          }
+          if (!result.explicit_supervisor)
+            throw des::ResourceLimit("the supervisor has " + result.stats.states +
+                                     " states, more than max_states allows as an automaton");
+          // Exact counts become Python integers, whatever their size.
+          const py::object to_int = py::module_::import("builtins").attr("int");
+          py::dict stats(py::arg("product_states") = to_int(result.stats.product_states),
+                         py::arg("product_transitions") = to_int(result.stats.product_transitions),
+                         py::arg("bad_states") = to_int(result.stats.bad_states),
+                         py::arg("rounds") = result.stats.rounds, py::arg("engine") = "symbolic",
+                         py::arg("bdd_nodes_peak") = result.stats.bdd_nodes_peak,
+                         py::arg("bdd_vars") = result.stats.bdd_vars);
+          return py::make_tuple(std::move(*result.explicit_supervisor), std::move(stats));
+        }
+        if (engine != "explicit")
+          throw py::value_error("engine must be 'explicit' or 'symbolic', not '" + engine + "'");
         des::SupconOptions options;
         options.prefix_closed = closed;
         options.max_states = max_states;
@@ -491,12 +516,15 @@ PYBIND11_MODULE(des, m) {
         py::dict stats(py::arg("product_states") = result.stats.product_states,
                        py::arg("product_transitions") = result.stats.product_transitions,
                        py::arg("bad_states") = result.stats.bad_states,
-                       py::arg("rounds") = result.stats.rounds);
+                       py::arg("rounds") = result.stats.rounds, py::arg("engine") = "explicit");
         return py::make_tuple(std::move(result.supervisor), std::move(stats));
       },
       py::arg("plants"), py::arg("specs"), py::arg("closed") = false, py::arg("max_states") = 0,
+      py::arg("engine") = "explicit",
       "The maximally permissive (nonblocking unless closed) supervisor of the composed "
-      "plants under the composed specs, and statistics of the synthesis.");
+      "plants under the composed specs, and statistics of the synthesis. engine='symbolic' "
+      "computes it on BDDs (des synth --engine symbolic); max_states then bounds the "
+      "supervisor returned as an automaton (10^7 when 0).");
 
   m.def(
       "check",

@@ -10,7 +10,7 @@
 #   orders     input order against FORCE
 #   schedules  breadth-first against chaining
 #   crossover  explicit, symbolic and auto side by side where both engines run, each
-#              writing the supervisor as an automaton
+#              computing the supervisor and its --stats, writing nothing
 #   targets    transfer line 20 3, shared resource 40 10, philosophers 64 within 10 s
 #              (the transfer line also within 1 GiB)
 # environment: BUILD_DIR (default build), REPEAT (default 3), LIMIT (default 120)
@@ -51,11 +51,12 @@ run() {
   local family=$1 params=$2 engine=$3; shift 3
   local dir=$work/$family-${params// /-}
   [ -d "$dir" ] || "$generate" "$family" "$dir" $params
-  # The guards, or the supervisor as an automaton for the explicit engine and wherever
-  # the engines are compared (OUTPUT=automaton).
+  # The guards, or the supervisor as an automaton for the explicit engine; where the
+  # engines are compared (OUTPUT=none), no output but the statistics.
   local output=(--guards "$dir/g.json")
-  [ "$engine" != explicit ] && [ "${OUTPUT:-}" != automaton ] || output=(-o "$dir/sup.json")
-  if ! fastest timeout "$limit" "$des" synth "$dir/problem.json" --engine "$engine" "${output[@]}" \
+  [ "$engine" != explicit ] || output=(-o "$dir/sup.json")
+  [ "${OUTPUT:-}" != none ] || output=()
+  if ! fastest timeout "$limit" "$des" synth "$dir/problem.json" --engine "$engine" ${output[@]+"${output[@]}"} \
                 --stats "$@" 2>/dev/null; then
     echo "| $family | $params | $engine | ${order:-force} | ${schedule:-chaining} | - | > ${limit}000 | - | - |"
     wall_ms=$((limit * 1000)) rss_mib=0
@@ -111,15 +112,15 @@ for s in "${series[@]}"; do
       for n in 20 40; do run shared-resource "$n 10" symbolic; done
       for n in 16 32 64; do schedule=breadth-first run philosophers "$n" symbolic --bdd-schedule breadth-first; done
       for n in 16 32 64; do run philosophers "$n" symbolic; done ;;
-    crossover)  # every engine writes the supervisor as an automaton
+    crossover)  # the engines compute the supervisor and its sizes, and write nothing
       for n in 5 6 7 8 9; do
-        for engine in explicit symbolic auto; do OUTPUT=automaton run transfer-line "$n 3" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=none run transfer-line "$n 3" "$engine"; done
       done
       for n in 10 12 14 16 18; do
-        for engine in explicit symbolic auto; do OUTPUT=automaton run philosophers "$n" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=none run philosophers "$n" "$engine"; done
       done
       for n in 9 11 13; do
-        for engine in explicit symbolic auto; do OUTPUT=automaton run shared-resource "$n 3" "$engine"; done
+        for engine in explicit symbolic auto; do OUTPUT=none run shared-resource "$n 3" "$engine"; done
       done ;;
     targets)
       target 10000 1024 transfer-line "20 3"  # supervisor: 2.3e16 states

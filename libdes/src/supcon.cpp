@@ -5,6 +5,7 @@
 #include "des/supcon.h"
 
 #include "des/error.h"
+#include "des/interrupt.h"
 #include "des/trim.h"
 #include "platform/fault_ahead.h"
 #include "product_explorer.h"
@@ -116,6 +117,7 @@ SupconResult supcon(const std::vector<const Automaton*>& plants,
   std::vector<StateId> queue;
   reserve_large(queue, n);
   while (true) {
+    throw_if_stop_requested();
     ++result.stats.rounds;
     // A state with an uncontrollable edge into a removed state cannot be kept.
     search_backward(pred, dead, [&](StateId entry, StateId p) {

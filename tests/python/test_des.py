@@ -89,6 +89,34 @@ def test_synth_matches_des_synth(tmp_path):
     assert supervisor.num_transitions == cli_stats["transitions"]
 
 
+def test_symbolic_synth_matches_des_synth_engine_symbolic(tmp_path):
+    plants, specs = [des.read(p) for p in MACHINES], [des.read(BUFFER)]
+    supervisor, stats = des.synth(plants, specs, engine="symbolic")
+    expected = cli_automaton("synth", FACTORY / "problem.json", "--engine", "symbolic")
+    got = supervisor.to_dict()
+    for key in ("states", "events", "initial", "marked"):
+        assert got[key] == expected[key], key
+    assert sorted(map(tuple, got["transitions"])) == sorted(map(tuple, expected["transitions"]))
+    explicit_supervisor, explicit_stats = des.synth(plants, specs)
+    assert sorted(got["states"]) == sorted(explicit_supervisor.to_dict()["states"])
+    for key in ("product_states", "product_transitions", "bad_states", "rounds"):
+        assert stats[key] == explicit_stats[key], key
+    assert stats["engine"] == "symbolic" and stats["bdd_vars"] == 10
+    with pytest.raises(des.ResourceLimit):
+        des.synth(plants, specs, engine="symbolic", max_states=3)
+    with pytest.raises(ValueError):
+        des.synth(plants, specs, engine="bdd")
+
+
+def test_symbolic_synth_from_several_threads_agrees():
+    # The BDD package is one per process: concurrent calls wait for each other.
+    plants, specs = [des.read(p) for p in MACHINES], [des.read(BUFFER)]
+    expected = des.synth(plants, specs, engine="symbolic")[0].to_dict()
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda _: des.synth(plants, specs, engine="symbolic"), range(8)))
+    assert all(sup.to_dict() == expected for sup, _ in results)
+
+
 def test_round_trip_dict_automaton_file_dict(tmp_path):
     original = des.read(MACHINES[1]).to_dict()
     automaton = des.Automaton.from_dict(original)

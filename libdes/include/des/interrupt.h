@@ -2,8 +2,10 @@
 // Stopping a long operation from outside, for a front end whose user may stop it (the
 // Python module on Ctrl-C): a flag the caller owns, watched by the product explorer,
 // which every product-based operation (composition, synthesis, the checks) runs in the
-// caller's thread. It is read once per 65536 new product states, which costs nothing
-// measurable (docs/benchmarks.md). The other phases of an operation run to their end.
+// caller's thread, by supcon's fixpoint once per round and by the symbolic engine once
+// per image sweep. The explorer reads it once per 65536 new product states, which costs
+// nothing measurable (docs/benchmarks.md). The other phases of an operation run to
+// their end.
 
 #include <atomic>
 

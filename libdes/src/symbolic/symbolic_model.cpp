@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "des/error.h"
+#include "des/interrupt.h"
 
 namespace des::detail {
 
@@ -183,6 +184,7 @@ bdd SymbolicModel::reach(const bdd& from, const bdd& restrict_to, bool backward,
   bdd reached = from, frontier = from;
   std::size_t sweep = 0;
   while (frontier != bddfalse) {
+    throw_if_stop_requested();
     if (options_.schedule == ImageSchedule::breadth_first) {
       bdd found = bddfalse;
       for (const Relation& r : relations_)
