@@ -1,6 +1,7 @@
 // The stop flag of des/interrupt.h: a raised flag stops a product exploration of its
 // thread with Interrupted once 65536 states are made, a lowered one lets it finish, the
-// innermost scope counts and an ended scope leaves the thread unwatched.
+// innermost scope counts and an ended scope leaves the thread unwatched; parallel_for
+// hands the caller's flag to its workers.
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,7 @@
 #include "build_automaton.h"
 #include "des/error.h"
 #include "des/interrupt.h"
+#include "des/parallel_for.h"
 #include "des/synchronous_product.h"
 
 using namespace des;
@@ -64,4 +66,24 @@ TEST_CASE("the innermost stop scope counts, and another thread is not watched") 
   std::thread other([&] { states = synchronous_product(pointers(parts)).num_states(); });
   other.join();
   CHECK(states == 160000);
+}
+
+TEST_CASE("parallel_for's workers watch the caller's stop flag, and stop at their next index") {
+  std::atomic<bool> stop{false};
+  const StopScope scope(stop);
+  std::atomic<std::size_t> done{0};
+  // The flag goes up during index 100; no worker starts many more indices after that.
+  CHECK_THROWS_AS(parallel_for(100000, 2, [&](unsigned, std::size_t k) {
+                    if (k == 100) stop = true;
+                    ++done;
+                  }),
+                  Interrupted);
+  CHECK(done < 1000);
+  stop = false;
+  done = 0;
+  parallel_for(1000, 2, [&](unsigned, std::size_t) { ++done; });
+  CHECK(done == 1000);
+  // One worker runs inline, watched the same way.
+  stop = true;
+  CHECK_THROWS_AS(parallel_for(10, 1, [&](unsigned, std::size_t) {}), Interrupted);
 }

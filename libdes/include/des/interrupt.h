@@ -2,8 +2,8 @@
 // Stopping a long operation from outside, for a front end whose user may stop it (the
 // Python module on Ctrl-C): a flag the caller owns, watched by the product explorer,
 // which every product-based operation (composition, synthesis, the checks) runs in the
-// caller's thread, by supcon's fixpoint once per round and by the symbolic engine once
-// per image sweep. The explorer reads it once per 65536 new product states, which costs
+// caller's thread, by supcon's fixpoint once per round, by the symbolic engine once
+// per image sweep, and by parallel_for once per index (in every worker). The explorer reads it once per 65536 new product states, which costs
 // nothing measurable (docs/benchmarks.md). The other phases of an operation run to
 // their end.
 
@@ -30,5 +30,9 @@ class StopScope {
 
 /// Throws Interrupted when the flag of this thread's innermost StopScope is set.
 void throw_if_stop_requested();
+
+/// The flag of this thread's innermost StopScope, or null: parallel_for hands it to its
+/// workers, which then stop at their next index once it is set.
+const std::atomic<bool>* current_stop_flag();
 
 }  // namespace des

@@ -8,8 +8,11 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
+
+#include "des/interrupt.h"
 
 namespace des {
 
@@ -25,22 +28,30 @@ inline unsigned parallel_workers(std::size_t count, unsigned threads) {
 /// inline, in index order. After a body throws, no further indices are started; once
 /// all threads have stopped, the first exception caught is rethrown here. Results that
 /// must not depend on the thread count are the body's business (write by index, merge
-/// in index order).
+/// in index order). The caller's stop flag (des/interrupt.h) is watched by every worker
+/// before each index.
 template <class Body>
 void parallel_for(std::size_t count, unsigned threads, const Body& body) {
   const unsigned workers = parallel_workers(count, threads);
   if (workers == 1) {
-    for (std::size_t k = 0; k < count; ++k) body(0u, k);
+    for (std::size_t k = 0; k < count; ++k) {
+      throw_if_stop_requested();
+      body(0u, k);
+    }
     return;
   }
+  const std::atomic<bool>* const stop = current_stop_flag();
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&](unsigned worker) {
+    std::optional<StopScope> scope;
+    if (stop && worker != 0) scope.emplace(*stop);
     for (;;) {
       const std::size_t k = next.fetch_add(1, std::memory_order_relaxed);
       if (k >= count) return;
       try {
+        throw_if_stop_requested();
         body(worker, k);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
