@@ -113,13 +113,13 @@ for s in "${series[@]}"; do
       for n in 16 32 64; do schedule=breadth-first run philosophers "$n" symbolic --bdd-schedule breadth-first; done
       for n in 16 32 64; do run philosophers "$n" symbolic; done ;;
     crossover)  # the engines compute the supervisor and its sizes, and write nothing
-      for n in 5 6 7 8 9; do
+      for n in 3 4 5 6 7 8 9; do
         for engine in explicit symbolic auto; do OUTPUT=none run transfer-line "$n 3" "$engine"; done
       done
-      for n in 10 12 14 16 18; do
+      for n in 4 6 8 10 12 14 16 18; do
         for engine in explicit symbolic auto; do OUTPUT=none run philosophers "$n" "$engine"; done
       done
-      for n in 9 11 13; do
+      for n in 5 7 9 11 13; do
         for engine in explicit symbolic auto; do OUTPUT=none run shared-resource "$n 3" "$engine"; done
       done ;;
     targets)

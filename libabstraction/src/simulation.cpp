@@ -15,6 +15,7 @@
 
 #include "abstraction/detector.h"
 #include "des/error.h"
+#include "des/interrupt.h"
 
 namespace abstraction {
 
@@ -55,6 +56,7 @@ class Run {
     const long long steps = std::llround(options_.duration / options_.dt);
     result_.samples.reserve(static_cast<std::size_t>(steps) + 1);
     for (long long k = 0;; ++k) {
+      if (k % 1024 == 0) des::throw_if_stop_requested();
       double t = static_cast<double>(k) * options_.dt;
       result_.samples.push_back(sample(t, x));
       if (k == steps) break;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "des/error.h"
+#include "des/interrupt.h"
 #include "refinable_partition.h"
 
 namespace des {
@@ -79,6 +80,7 @@ Automaton minimize(const Automaton& a) {
   // Block 0 never needs to split cords: a cord entering blocks 0 and b is split by b.
   std::uint32_t next_block = 1;
   for (std::uint32_t c = 0; c < cords.num_sets(); ++c) {
+    if (c % 4096 == 0) throw_if_stop_requested();
     for (std::uint32_t at = cords.first(c); at < cords.past(c); ++at)
       blocks.mark(tail[cords.element(at)]);
     blocks.split();

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "des/error.h"
+#include "des/interrupt.h"
 #include "des/synchronous_product.h"
 #include "product_explorer.h"
 
@@ -249,6 +250,7 @@ ReductionResult reduce_supervisor(const std::vector<const Automaton*>& plants,
 
   CongruenceBuilder cells(data);
   for (StateId i = 0; i < n; ++i) {
+    throw_if_stop_requested();
     if (cells.least(cells.find(i)) != i) continue;
     for (StateId j = i + 1; j < n; ++j) {
       const StateId rj = cells.find(j);

@@ -221,8 +221,9 @@ void add_max_states_option(CLI::App& app, std::size_t& value, const std::string&
 
 void add_engine_options(CLI::App& app, EngineArgs& args) {
   app.add_option("--engine", args.engine,
-                 "explicit (states), symbolic (BDDs), or auto: symbolic when the product of "
-                 "the components' state counts exceeds 2^26")
+                 "explicit (states), symbolic (BDDs), or auto: synth explores explicitly up to "
+                 "4096 product states, then starts over symbolically; check goes symbolic when "
+                 "the product of the components' state counts exceeds 2^26")
       ->check(CLI::IsMember({"explicit", "symbolic", "auto"}))
       ->capture_default_str();
   app.add_option("--bdd-order", args.order,

@@ -146,8 +146,9 @@ struct EngineArgs {
 };
 void add_engine_options(CLI::App& app, EngineArgs& args);
 SymbolicOptions symbolic_options(const EngineArgs& args);
-/// Whether the symbolic engine runs: as --engine says, or with auto when the product of
-/// the components' state counts exceeds 2^26 (said on stderr, naming `command`).
+/// Whether a check's symbolic engine runs: as --engine says, or with auto when the
+/// product of the components' state counts exceeds 2^26 (said on stderr, naming
+/// `command`). synth decides auto itself, by a bounded explicit trial.
 bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
                   const std::string& command);
 /// An exact count given in decimal, as JSON: a number below 2^53, else the string.

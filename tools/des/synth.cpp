@@ -227,6 +227,8 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
 // With the symbolic engine, -o writes the supervisor as an automaton only up to this many
 // states when --max-states does not say.
 constexpr std::size_t kDefaultExplicitStates = 10000000;
+// --engine auto runs the explicit engine up to this many product states.
+constexpr std::size_t kAutoExplicitStates = 4096;
 
 int run_synth(const SynthArgs& args) {
   const Stopwatch clock;
@@ -244,7 +246,6 @@ int run_synth(const SynthArgs& args) {
                                       spec_ptrs = pointers(problem.specs);
   std::vector<const Automaton*> components = plant_ptrs;
   components.insert(components.end(), spec_ptrs.begin(), spec_ptrs.end());
-  const bool symbolic = wants_guards || use_symbolic(args.engine, components, "synth");
   const bool closed = problem.closed, minimize_result = problem.minimize;
   const std::size_t max_states = problem.max_states;
   Alphabet& alphabet = problem.alphabet;
@@ -255,6 +256,28 @@ int run_synth(const SynthArgs& args) {
   std::optional<SupconResult> explicit_result;
   std::optional<SymbolicSupconResult> symbolic_result;
   std::optional<Automaton> supervisor;
+  bool symbolic = wants_guards || args.engine.engine == "symbolic";
+  if (!symbolic) {
+    SupconOptions options;
+    options.prefix_closed = closed;
+    options.max_states = max_states;
+    options.naming = parse_naming(args.names);
+    options.alphabet = &alphabet;
+    options.forbidden = problem.forbidden;
+    // auto: the explicit engine while the product stays small, where it is the faster
+    // one (docs/benchmarks.md, crossover); beyond that the symbolic engine starts over.
+    const bool trial = args.engine.engine == "auto" && (max_states == 0 || max_states > kAutoExplicitStates);
+    if (trial) options.max_states = kAutoExplicitStates;
+    try {
+      explicit_result = supcon(plant_ptrs, spec_ptrs, options);
+      supervisor = std::move(explicit_result->supervisor);
+    } catch (const ResourceLimit&) {
+      if (!trial) throw;
+      std::cerr << "des: synth: the product passed " << kAutoExplicitStates
+                << " states: the symbolic engine takes over\n";
+      symbolic = true;
+    }
+  }
   if (symbolic) {
     SymbolicSupconOptions options;
     options.prefix_closed = closed;
@@ -271,15 +294,6 @@ int run_synth(const SynthArgs& args) {
                           " that --max-states allows as an automaton: write it as guards with "
                           "--guards FILE (and no -o)");
     if (needs_automaton) supervisor = std::move(*symbolic_result->explicit_supervisor);
-  } else {
-    SupconOptions options;
-    options.prefix_closed = closed;
-    options.max_states = max_states;
-    options.naming = parse_naming(args.names);
-    options.alphabet = &alphabet;
-    options.forbidden = std::move(problem.forbidden);
-    explicit_result = supcon(plant_ptrs, spec_ptrs, options);
-    supervisor = std::move(explicit_result->supervisor);
   }
   if (minimize_result && supervisor && supervisor->num_states() > 0) {
     std::string name = supervisor->name();

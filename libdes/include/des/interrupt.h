@@ -3,7 +3,8 @@
 // Python module on Ctrl-C): a flag the caller owns, watched by the product explorer,
 // which every product-based operation (composition, synthesis, the checks) runs in the
 // caller's thread, by supcon's fixpoint once per round, by the symbolic engine once
-// per image sweep, and by parallel_for once per index (in every worker). The explorer reads it once per 65536 new product states, which costs
+// per image sweep, by parallel_for once per index (in every worker), by minimisation,
+// supervisor reduction and the formation's simulation at their outer loops. The explorer reads it once per 65536 new product states, which costs
 // nothing measurable (docs/benchmarks.md). The other phases of an operation run to
 // their end.
 
