@@ -42,8 +42,8 @@ else:  # cyclic words over think/has_left/eating, eating never before a fork tak
 PY
 }
 
-echo "| family | params | engine | order | schedule | supervisor states | wall ms | peak BDD nodes | peak RSS MiB |"
-echo "|---|---|---|---|---|--:|--:|--:|--:|"
+echo "| family | params | engine | order | schedule | supervisor states | wall ms | time_ms | peak BDD nodes | peak RSS MiB |"
+echo "|---|---|---|---|---|--:|--:|--:|--:|--:|"
 
 # run FAMILY "PARAMS" ENGINE [des synth options...]: sets wall_ms and rss_mib of the
 # fastest run and prints its row.
@@ -70,8 +70,9 @@ run() {
   used=$(field engine "$best_stats")
   wall_ms=$(awk -v w="$best_wall" 'BEGIN { printf "%.0f", w * 1000 }')
   rss_mib=$(awk -v r="$best_rss" 'BEGIN { printf "%.0f", r / 1024 }')
+  # time_ms is the command's own clock (--stats), finer than /usr/bin/time's 10 ms.
   echo "| $family | $params | $engine${used:+ ($used)} | ${order:-force} | ${schedule:-chaining} | $states |" \
-       "$wall_ms | ${nodes:--} | $rss_mib |"
+       "$wall_ms | $(field time_ms "$best_stats") | ${nodes:--} | $rss_mib |"
   local want
   want=$(expected "$family" $params)
   if [ "$states" != "$want" ]; then
