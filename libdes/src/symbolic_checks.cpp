@@ -10,13 +10,6 @@ namespace des {
 
 namespace {
 
-std::string tuple_name(const detail::SymbolicModel& model, const std::vector<StateId>& local) {
-  std::string name = "(";
-  for (std::size_t c = 0; c < local.size(); ++c)
-    name += (c ? "," : "") + model.components()[c]->state_label(local[c]);
-  return name + ")";
-}
-
 void write_witness(const detail::SymbolicModel& model, const std::vector<EventId>& events,
                    Verdict& verdict) {
   for (EventId e : events) verdict.witness.push_back(model.alphabet()[e].name);
@@ -67,7 +60,7 @@ Verdict symbolic_is_nonconflicting(const std::vector<const Automaton*>& componen
       model.shortest_path(model.initial(), bddtrue, blocking);
   verdict.holds = false;
   write_witness(model, path->events, verdict);
-  verdict.explanation = "the string leads to state '" + tuple_name(model, path->end) +
+  verdict.explanation = "the string leads to state '" + tuple_name(model.components(), path->end.data()) +
                         "', from which no marked state can be reached";
   return verdict;
 }

@@ -62,11 +62,7 @@ Automaton enumerate(const std::vector<const Automaton*>& components,
   if (found != num_states) throw std::logic_error("symbolic supcon: fewer states than counted");
   if (naming == StateNaming::always || (naming == StateNaming::automatic && num_states <= kNamingLimit)) {
     std::vector<std::string> names;
-    for (StateId s = 0; s < num_states; ++s) {
-      std::string n = "(";
-      for (std::size_t c = 0; c < k; ++c) n += (c ? "," : "") + components[c]->state_label(tuple_of(s)[std::ptrdiff_t(c)]);
-      names.push_back(n + ")");
-    }
+    for (StateId s = 0; s < num_states; ++s) names.push_back(tuple_name(components, tuples.data() + std::size_t{s} * k));
     rows.set_state_names(std::move(names));
   }
   return std::move(rows).build(supervisor.alphabet);
@@ -135,7 +131,8 @@ SymbolicSupconResult symbolic_supcon(const std::vector<const Automaton*>& plants
     roots.push_back(bdd_nodecount(simplified) < bdd_nodecount(allowed) ? simplified : allowed);
     guarded.push_back(g);
   }
-  stats.states = decimal(model.count(states));
+  const BigCount supervisor_states = model.count(states);
+  stats.states = decimal(supervisor_states);
   stats.transitions = decimal(transitions);
   stats.marked = decimal(model.count(states & model.marked()));
 
@@ -153,16 +150,16 @@ SymbolicSupconResult symbolic_supcon(const std::vector<const Automaton*>& plants
   stats.guard_nodes = supervisor.diagram.nodes.size();
   stats.bdd_nodes_peak = model.peak_nodes();
 
-  const double supervisor_states = model.count(states).small_value();
-  if (options.explicit_states > 0 && supervisor_states >= 0 &&
-      supervisor_states <= static_cast<double>(options.explicit_states)) {
+  const double small_states = supervisor_states.small_value();
+  if (options.explicit_states > 0 && small_states >= 0 &&
+      small_states <= static_cast<double>(options.explicit_states)) {
     std::string name = "supcon(";
     for (std::size_t c = 0; c < components.size(); ++c)
       name += (c == 0 ? "" : c == plants.size() ? ", " : "||") + components[c]->name();
     name += ")";
     result.explicit_supervisor =
         result.empty ? RowBuilder(name, alphabet.size(), 0).build(alphabet)
-                     : enumerate(components, supervisor, static_cast<StateId>(supervisor_states),
+                     : enumerate(components, supervisor, static_cast<StateId>(small_states),
                                  options.naming, name);
   }
   return result;

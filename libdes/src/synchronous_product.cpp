@@ -81,6 +81,13 @@ ProductSize product_size(const std::vector<const Automaton*>& components,
   return size;
 }
 
+std::string tuple_name(const std::vector<const Automaton*>& components, const StateId* local_states) {
+  std::string name = "(";
+  for (std::size_t c = 0; c < components.size(); ++c)
+    name += (c ? "," : "") + components[c]->state_label(local_states[c]);
+  return name + ")";
+}
+
 void require_plant_patterns(const std::vector<ForbiddenStates>& patterns,
                             const std::vector<const Automaton*>& plants) {
   for (const ForbiddenStates& pattern : patterns)

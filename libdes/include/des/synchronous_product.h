@@ -29,6 +29,9 @@ Alphabet union_alphabet(const std::vector<const Automaton*>& components);
 /// them when it matches every pair.
 using ForbiddenStates = std::vector<std::pair<std::size_t, StateId>>;
 
+/// The name of a composed state from its components' state labels: "(idle,0)".
+std::string tuple_name(const std::vector<const Automaton*>& components, const StateId* local_states);
+
 /// Throws ModelError when a pattern names a component beyond `plants` or a state that
 /// component does not have.
 void require_plant_patterns(const std::vector<ForbiddenStates>& patterns,
