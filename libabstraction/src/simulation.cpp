@@ -85,7 +85,7 @@ class Run {
     const Wind wind(realisation, air.disturbance_bound, options_.duration);
     des::SplitMix64 noise(options_.noise_seed.value_or(air.noise_seed));
     HysteresisDetector detector(scenario_.partition, air.hysteresis);
-    detector.start(start + uniform_in_disc(noise, air.position_noise));
+    detector.start(start);
     if (!enter(detector.believed(), 0, true)) return std::move(result_);
     FlightState state{start, actuator_.control(start, 0)};
     const long long steps = std::llround(options_.duration / options_.dt);

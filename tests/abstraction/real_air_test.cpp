@@ -156,7 +156,7 @@ TEST_CASE("on a boundary, noise makes a plain detector chatter and hysteresis st
     des::SplitMix64 rng(11);
     std::vector<Declaration> declared;
     Vec2 x = 10 * along + offset * inward;
-    detector.start(x + uniform_in_disc(rng, noise));
+    detector.start(x);
     declared.push_back({0, detector.believed()});
     for (int k = 1; k <= 2000; ++k) {
       x = (10 + k * dt) * along + offset * inward;

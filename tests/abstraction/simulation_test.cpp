@@ -122,6 +122,31 @@ TEST_CASE(
   CHECK(largest_jump(smooth) < 0.1);
 }
 
+TEST_CASE("in real air the first belief is the take-off region, however close its edge") {
+  const Scenario s = spec("paper_flight_test_windy");
+  Loop loop(s);
+  const PolarPartition& p = s.partition;
+  // 5 cm inside R_3_19 from its ray shared with R_3_18, and 5 cm inside the horizon: a
+  // first fix with 0.3 m of noise would name the region beyond about half the time.
+  const double r = p.radius(2) + 0.5 * p.ring_width();
+  const std::vector<Vec2> starts{polar(r, p.angle(18) + 0.05 / r),
+                                 polar(p.horizon() - 0.05, 0.97)};
+  for (const Vec2& start : starts) {
+    const std::optional<RegionId> region = p.locate(start);
+    REQUIRE(region);
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      INFO("start in " << p.region_name(*region) << ", noise seed " << seed);
+      SimulationOptions options = simulation_options(s);
+      options.noise_seed = seed;
+      options.realisation_seed = seed;
+      const SimulationResult result = simulate(loop.model, loop.controller, start, options);
+      CHECK(result.status == SimulationStatus::completed);
+      REQUIRE_FALSE(result.switches.empty());
+      CHECK(result.switches.front().region == *region);
+    }
+  }
+}
+
 TEST_CASE("crossing times agree with the analytic crossing of a constant field") {
   const PolarPartition partition(50, 10, 20);
   ControlTables tables(partition, 1.5);

@@ -101,24 +101,10 @@ TEST_CASE("des verify: in real air, no wind of the bound is a counterexample") {
   const json report = json::parse(read_text(dir / "report.json"));
   CHECK(report["real_air"]["wind_directions"] == 8);
   CHECK(report["real_air"]["wind_trajectories"].get<int>() > 0);
-  // Only the closed loop, in its sampled realisations, may fail; its runs name their
-  // seeds, and a run that stopped stops in des run too, given those seeds and that start.
-  json scenario = json::parse(read_text(uav("paper_flight_test_windy.json")));
-  for (const json& c : report["counterexamples"]) {
-    INFO(c.dump());
-    REQUIRE(c["check"] == "closed_loop");
-    CHECK_FALSE(c.contains("wind"));
-    CHECK(c.contains("realisation_seed"));
-    if (c["reason"].get<std::string>().rfind("event_rejected", 0) != 0) continue;
-    scenario["follower_start"] = c["initial"];
-    scenario["disturbance"]["realisation"]["seed"] = c["realisation_seed"];
-    scenario["noise_seed"] = c["noise_seed"];
-    write_text(dir / "reproduce.json", scenario.dump());
-    const Run again = run_des({"run", dir / "reproduce.json", "--out", dir / "run"});
-    INFO(describe(again));
-    CHECK(again.code == 1);
-  }
-  CHECK(run.code == (report["counterexamples"].empty() ? 0 : 1));
+  // The closed-loop runs fly their own gusts and noise from the known take-off region.
+  CHECK(report["counterexamples"].empty());
+  CHECK(report["closed_loop"]["runs"].get<int>() > 0);
+  CHECK(run.code == 0);
 }
 
 TEST_CASE("des verify: a wind above a kept label's bound names the wind") {

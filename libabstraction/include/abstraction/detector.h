@@ -68,9 +68,11 @@ class HysteresisDetector {
  public:
   /// Throws std::invalid_argument for a negative or non-finite hysteresis.
   HysteresisDetector(const PolarPartition& partition, double hysteresis);
-  /// Believes the region of the first measurement, however shallow: there is nothing to
-  /// hold on to yet.
-  void start(const Vec2& measured) { believed_ = partition_.locate(measured); }
+  /// Believes the region of the take-off position, which is known rather than measured:
+  /// the follower starts from a placed, surveyed point (as in the paper's flight tests).
+  /// A first noisy fix could name a neighbour of the true region, whose label the plant
+  /// would then follow from outside it (docs/theory.md, "The first belief").
+  void start(const Vec2& take_off) { believed_ = partition_.locate(take_off); }
   /// Whether this measurement declares a change of region.
   bool update(const Vec2& measured);
   /// The believed region; nullopt beyond the horizon.
