@@ -38,6 +38,7 @@ Actuator::Actuator(const PolarPartition& partition, const ControlTables& tables,
 
 void Actuator::start(RegionId region, Label label, double t) {
   region_ = region;
+  at_ = partition_.index(region);
   label_ = label;
   target_ = tables_->table(region, label);
   for (Rotation& rotation : rotation_) rotation.active = false;
@@ -112,7 +113,7 @@ VertexTable Actuator::vertex_values(double t) const {
 }
 
 Vec2 Actuator::control(const Vec2& x, double t) const {
-  const std::array<double, 2> local = partition_.local_coordinates(region_, x);
+  const std::array<double, 2> local = partition_.local_coordinates_polar(at_, to_polar(x));
   const std::array<double, 4> weights =
       vertex_weights(std::clamp(local[0], 0.0, 1.0), std::clamp(local[1], 0.0, 1.0));
   if (t >= rotation_end_) return interpolate(weights, target_);

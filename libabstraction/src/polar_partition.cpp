@@ -75,6 +75,10 @@ PolarPartition::PolarPartition(double Rm, int nr, int ntheta)
   if (ntheta < 3) throw std::invalid_argument("polar partition: ntheta must be at least 3");
   dr_ = Rm / (nr - 1);
   dtheta_ = kTwoPi / (ntheta - 1);
+  inverse_dr_ = 1 / dr_;
+  inverse_dtheta_ = 1 / dtheta_;
+  for (int k = 0; k + 1 < ntheta; ++k) rays_.push_back(unit(angle(k)));
+  rays_.push_back(rays_.front());
 }
 
 std::string PolarPartition::region_name(RegionId id) const {
@@ -135,16 +139,29 @@ std::array<double, 2> PolarPartition::local_coordinates(RegionId id, const Vec2&
   return local_coordinates_polar(id, to_polar(x));
 }
 
-std::array<double, 2> PolarPartition::local_coordinates_polar(RegionId id,
+bool PolarPartition::surely_in(RegionId id, const Vec2& x) const {
+  constexpr double kSlack = 1e-12;
+  const RegionIndex at = index(id);
+  const double r2 = x.squaredNorm();
+  const double inner = radius(at.ring), outer = radius(at.ring + 1);
+  if (!(r2 > inner * inner * (1 + kSlack) && r2 < outer * outer * (1 - kSlack))) return false;
+  // A sector spans at most pi (ntheta >= 3), so it is the points counter-clockwise of
+  // its first ray and clockwise of its second.
+  const Vec2& low = rays_[static_cast<std::size_t>(at.sector)];
+  const Vec2& high = rays_[static_cast<std::size_t>(at.sector) + 1];
+  const double off = kSlack * (std::abs(x.x()) + std::abs(x.y()));
+  return low.x() * x.y() - low.y() * x.x() > off && x.x() * high.y() - x.y() * high.x() > off;
+}
+
+std::array<double, 2> PolarPartition::local_coordinates_polar(const RegionIndex& at,
                                                               const PolarPoint& p) const {
-  RegionIndex at = index(id);
   // Measuring from the sector's middle puts the 2pi seam half a turn away, so points on
   // either side of a sector map continuously across its boundaries.
   double middle = angle(at.sector) + dtheta_ / 2;
   double offset = p.theta - middle;  // in (-2pi, 2pi): one turn at most brings it to [-pi, pi]
   if (offset > kPi) offset -= kTwoPi;
   else if (offset < -kPi) offset += kTwoPi;
-  return {(p.r - radius(at.ring)) / dr_, 0.5 + offset / dtheta_};
+  return {(p.r - radius(at.ring)) * inverse_dr_, 0.5 + offset * inverse_dtheta_};
 }
 
 }  // namespace abstraction

@@ -5,6 +5,8 @@
 
 #include "abstraction/simulation.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -189,22 +191,54 @@ SimulationOptions simulation_options(const Scenario& scenario) {
 
 Rk4Step rk4_step(const PolarPartition& partition, const Actuator& actuator, const Vec2& x, double t,
                  double h, double tolerance, const Vec2& wind) {
+  const RegionId region = actuator.region();
+  // How far outside the region a point lies (m; negative inside), from the local
+  // coordinates of the polar form that locate uses too.
+  const auto depth = [&](const PolarPoint& p) {
+    const std::array<double, 2> local = partition.local_coordinates_polar(region, p);
+    const double arc = p.r * partition.sector_width();
+    return std::max({(local[0] - 1) * partition.ring_width(), -local[0] * partition.ring_width(),
+                     (local[1] - 1) * arc, -local[1] * arc});
+  };
   Rk4Step step{rk4(actuator, x, t, h, wind), h, false, std::nullopt};
-  step.region = partition.locate(step.x);
-  if (step.region == actuator.region()) return step;
+  if (partition.surely_in(region, step.x)) {
+    step.region = region;
+    return step;
+  }
+  const PolarPoint end = to_polar(step.x);
+  step.region = partition.locate_polar(end);
+  if (step.region == region) return step;
   step.crossed = true;
   // The RK4 end point moves continuously with the sub-step length, so the bracket
-  // [inside, elsewhere] narrows onto the crossing.
-  double inside = 0;
-  while (step.length - inside > tolerance) {
-    const double middle = 0.5 * (inside + step.length);
-    if (!(middle > inside && middle < step.length)) break;
-    const Vec2 point = rk4(actuator, x, t, middle, wind);
-    const std::optional<RegionId> where = partition.locate(point);
-    if (where == actuator.region()) {
-      inside = middle;
+  // [inside, elsewhere] narrows onto the crossing. Its depth is smooth in the length
+  // (but at corners), so regula falsi with the Illinois halving needs a few RK4 maps
+  // where bisection to 2^-12 of the step needs twelve. Membership stays locate's: the
+  // depth only places the next trial, kept a quarter tolerance off either end so each
+  // trial cuts the bracket by that much at least.
+  double inside = 0, outside = h;
+  double depth_inside = std::min(depth(to_polar(x)), 0.0);
+  double depth_outside = std::max(depth(end), 0.0);
+  int last_moved = 0;  // -1: the inside end, +1: the outside end
+  while (outside - inside > tolerance) {
+    double trial = depth_outside > depth_inside
+                       ? inside + (outside - inside) * (-depth_inside) / (depth_outside - depth_inside)
+                       : 0.5 * (inside + outside);
+    trial = std::clamp(trial, inside + 0.25 * tolerance, outside - 0.25 * tolerance);
+    if (!(trial > inside && trial < outside)) break;
+    const Vec2 point = rk4(actuator, x, t, trial, wind);
+    const PolarPoint polar = to_polar(point);
+    const std::optional<RegionId> where = partition.locate_polar(polar);
+    if (where == region) {
+      inside = trial;
+      depth_inside = std::min(depth(polar), 0.0);
+      if (last_moved == -1) depth_outside *= 0.5;
+      last_moved = -1;
     } else {
-      step.length = middle;
+      outside = trial;
+      depth_outside = std::max(depth(polar), 0.0);
+      if (last_moved == 1) depth_inside *= 0.5;
+      last_moved = 1;
+      step.length = trial;
       step.x = point;
       step.region = where;
     }

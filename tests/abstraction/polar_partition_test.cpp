@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "abstraction/polar_partition.h"
@@ -157,6 +160,36 @@ TEST_CASE("locate agrees with the definition at random points") {
   CHECK_THROWS_AS(p.locate_polar({1, 2 * kPi}), std::invalid_argument);
   CHECK_THROWS_AS(p.locate_polar({-1, 0}), std::invalid_argument);
   CHECK_FALSE(p.locate_polar({51, 0}).has_value());
+}
+
+TEST_CASE("surely_in implies locate's region, and holds but near an edge") {
+  for (const PolarPartition& p : {PolarPartition(50, 10, 20), PolarPartition(3, 4, 3)}) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> coordinate(-1.1 * p.horizon(), 1.1 * p.horizon());
+    int near_edges = 0;
+    for (int trial = 0; trial < 50000; ++trial) {
+      const Vec2 x(coordinate(rng), coordinate(rng));
+      const std::optional<RegionId> owner = p.locate(x);
+      for (RegionId id = 0; id < p.num_regions(); ++id) {
+        if (!p.surely_in(id, x)) continue;
+        REQUIRE(owner == id);
+      }
+      if (!owner) continue;
+      // Farther than 1e-9 of the ring width from every edge, surely_in agrees.
+      const std::array<double, 2> local = p.local_coordinates(*owner, x);
+      const double r = x.norm();
+      const double from_edge = std::min({local[0], 1 - local[0], local[1] * r * p.sector_width() / p.ring_width(),
+                                         (1 - local[1]) * r * p.sector_width() / p.ring_width()});
+      if (from_edge > 1e-9) CHECK(p.surely_in(*owner, x));
+      else ++near_edges;
+    }
+    CHECK(near_edges < 10);
+    // On the edges themselves, the origin included, only locate decides.
+    CHECK_FALSE(p.surely_in(0, Vec2::Zero()));
+    CHECK_FALSE(p.surely_in(p.id({1, 0}), polar(p.radius(1), 0.5 * p.sector_width())));
+    CHECK_FALSE(p.surely_in(p.id({0, 0}), polar(0.5 * p.ring_width(), p.sector_width())));
+    CHECK_FALSE(p.surely_in(p.id({0, 0}), polar(0.5 * p.ring_width(), 0)));
+  }
 }
 
 TEST_CASE("locate at boundaries, corners, the seam, the origin and the horizon") {

@@ -75,6 +75,7 @@ class Actuator {
   const ControlTables* tables_;
   ActuatorOptions options_;
   RegionId region_ = 0;
+  RegionIndex at_{};  // region_'s, kept since every control asks for it
   Label label_ = Label::C0;
   VertexTable target_{};  // the current table: the values once rotations end
   std::array<Rotation, 4> rotation_{};

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -91,6 +92,11 @@ class PolarPartition {
   /// locate for a point already converted by to_polar, so that a caller that also needs
   /// its local coordinates pays for the conversion (sqrt, atan2) once.
   std::optional<RegionId> locate_polar(const PolarPoint& p) const;
+  /// Whether x lies inside region id by more than rounding can blur (a relative 1e-12 of
+  /// the radii and of |x| off the rays), so that locate(x) == id; false near an edge and
+  /// at the origin, where only locate decides. No atan2: r^2 against the radii, cross
+  /// products against the rays, which is why a sampled check tests every step this way.
+  bool surely_in(RegionId id, const Vec2& x) const;
 
   /// The region across `edge`; nullopt across E_r+ of the outer ring (the outside) and
   /// across E_r- of ring 1 (the origin, not an edge). Sectors wrap around 2pi.
@@ -108,12 +114,20 @@ class PolarPartition {
   /// leave [0, 1], which is how crossings are found.
   std::array<double, 2> local_coordinates(RegionId id, const Vec2& x) const;
   /// local_coordinates for a point already converted by to_polar.
-  std::array<double, 2> local_coordinates_polar(RegionId id, const PolarPoint& p) const;
+  std::array<double, 2> local_coordinates_polar(RegionId id, const PolarPoint& p) const {
+    return local_coordinates_polar(index(id), p);
+  }
+  /// The same for the region's index, which a caller asking often about one region keeps.
+  std::array<double, 2> local_coordinates_polar(const RegionIndex& at, const PolarPoint& p) const;
 
  private:
   double Rm_;
   int nr_, ntheta_;
   double dr_, dtheta_;
+  // Local coordinates multiply by these, a division costing several multiplications:
+  // they are clamped or compared with a tolerance, never used to own a boundary point.
+  double inverse_dr_, inverse_dtheta_;
+  std::vector<Vec2> rays_;  // unit vectors at angle(k), k = 0..ntheta-1 (the last one the first)
 };
 
 }  // namespace abstraction

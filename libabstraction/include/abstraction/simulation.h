@@ -38,7 +38,7 @@ SimulationOptions simulation_options(const Scenario& scenario);
 /// One RK4 step of x' = actuator.control(x, t) + wind from (x, t), of length h (the wind
 /// constant, zero on the nominal path), or shorter when
 /// the end point leaves the actuator's region: then `length` is the shortest sub-step
-/// (bracketed by bisection of the sub-step length to `tolerance`) whose RK4 end point
+/// (bracketed to `tolerance` by regula falsi on the sub-step length) whose RK4 end point
 /// PolarPartition::locate places elsewhere, and `x` that end point.
 struct Rk4Step {
   Vec2 x;
