@@ -1,7 +1,8 @@
 // Closed-loop simulation after Karimoddini et al., Sections III-V: fixed-step RK4 on the
-// relative dynamics x' = u_c(x, t), with each region crossing located by bisection of
-// the sub-step length so that events and switches happen at the crossing time.
-// O(steps + crossings * log2(dt / tolerance)) control evaluations.
+// relative dynamics x' = u_c(x, t), with each region crossing located by regula falsi
+// (Illinois) on the sub-step length so that events and switches happen at the crossing
+// time. O(steps + crossings * log2(dt / tolerance)) control evaluations at worst, a few
+// per crossing where the crossing is smooth.
 
 #include "abstraction/simulation.h"
 

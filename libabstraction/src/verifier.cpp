@@ -796,8 +796,8 @@ nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOp
       {"integrator", "RK4, fixed step"},
       {"step", "min(ring width, middle arc) / (largest vertex speed x " +
                    std::to_string(step.steps_per_region) + ")"},
-      {"crossing", "bisection of the sub-step length to " + format_number(step.bisection_fraction) +
-                       " of the step"},
+      {"crossing", "regula falsi (Illinois) on the sub-step length to " +
+                       format_number(step.bisection_fraction) + " of the step"},
       {"exit_edges", "the boundary functions above -4 x speed x bracket at the crossing (both "
                      "incident edges near a corner)"},
       {"exit_label_cap", format_number(step.cap_factor) + " x the exit-time bound when certified, "

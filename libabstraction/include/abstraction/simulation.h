@@ -1,7 +1,7 @@
 #pragma once
 // Closed-loop simulation of the leader-follower formation (Karimoddini et al., Sections
 // III-V): V_follower = V_leader + V_rel, the relative position integrated by fixed-step
-// RK4 under the actuator's field, region crossings located by bisection, and the
+// RK4 under the actuator's field, region crossings located by regula falsi, and the
 // detector's events driving the controller. O(steps + crossings * log(dt / tolerance)).
 
 #include <cstdint>
@@ -26,7 +26,7 @@ struct SimulationOptions {
   double dt = 0.01;              // s: the RK4 step and the sampling period
   double transition_time = 0.5;  // s, Theorem 3's Delta t
   bool smoothing = true;
-  double crossing_tolerance = 1e-9;  // s: the bisection stops below this bracket
+  double crossing_tolerance = 1e-9;  // s: the crossing search stops below this bracket
   /// Real air: seeds replacing the scenario's gust seed and noise_seed, so that one
   /// scenario can be flown in many realisations (des verify's closed-loop runs).
   std::optional<std::uint64_t> realisation_seed, noise_seed;
