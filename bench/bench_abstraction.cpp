@@ -1,7 +1,8 @@
 // des_bench_abstraction: times the continuous layer on a large partition (by default
 // nr = ntheta = 1001, 10^6 regions): building and perturbing explicit vertex tables,
 // certifying every region and label, what `des abstract` does with them (certify, build
-// the plant and specification, write the compact plant file atomically), and one
+// the plant and specification, write the compact plant file atomically; nominal, then
+// with the robust certification of a scenario in real air), and one
 // actuator-like evaluation (locate, local coordinates, weights, interpolation) at random
 // points, on the large partition and on the paper's (nr = 10, ntheta = 20). One JSON
 // line per phase; every phase is linear in the regions (or the evaluations).
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -153,9 +155,11 @@ json bench_certify(const PolarPartition& partition, const Options& options,
 // part by part: certify every region and label, build plant and specification (the
 // builder always makes both), write the plant in the compact form through the atomic
 // write into a fresh directory. The file is deleted outside the timings. Each part's
-// figure is its own best over the repeats, as best_of does for a whole run.
+// figure is its own best over the repeats, as best_of does for a whole run. With a
+// disturbance model, certification is the robust one of a scenario in real air.
 json bench_certify_abstract_write(const PolarPartition& partition, const Options& options,
-                                  const ControlTables& tables) {
+                                  const ControlTables& tables,
+                                  const std::optional<DisturbanceModel>& disturbance) {
   namespace fs = std::filesystem;
   const VelocityBound bound = VelocityBound::disc(options.speed);
   const fs::path directory =
@@ -191,7 +195,7 @@ json bench_certify_abstract_write(const PolarPartition& partition, const Options
       part = Clock::now();
       cpu_part = std::clock();
     };
-    const Certification certification = certify(partition, tables, bound);
+    const Certification certification = certify(partition, tables, bound, 0, disturbance);
     next_part(certify_part);
     const Abstraction model = build_abstraction(
         partition, certification,
@@ -207,7 +211,7 @@ json bench_certify_abstract_write(const PolarPartition& partition, const Options
     fs::remove(path);
   }
   auto figures = [](const Timing& t) { return json{{"seconds", t.wall}, {"cpu_seconds", t.cpu}}; };
-  return {{"phase", "certify_abstract_write"},
+  json phase = {{"phase", disturbance ? "certify_abstract_write_real_air" : "certify_abstract_write"},
           {"regions", partition.num_regions()},
           {"plant_states", states},
           {"plant_transitions", transitions},
@@ -218,6 +222,8 @@ json bench_certify_abstract_write(const PolarPartition& partition, const Options
           {"certify", figures(certify_part)},
           {"build", figures(build_part)},
           {"write", figures(write_part)}};
+  if (disturbance) phase["disturbance"] = {{"band_m", disturbance->band}, {"bound_mps", disturbance->bound}};
+  return phase;
 }
 
 // What the actuator does per sample: find the region, its local coordinates and the
@@ -282,7 +288,14 @@ int main(int argc, char** argv) {
     std::cout << bench_tables(partition, options, tables).dump() << std::endl;
     Certification certification;
     std::cout << bench_certify(partition, options, tables, certification).dump() << std::endl;
-    std::cout << bench_certify_abstract_write(partition, options, tables).dump() << std::endl;
+    const json nominal = bench_certify_abstract_write(partition, options, tables, std::nullopt);
+    std::cout << nominal.dump() << std::endl;
+    // The windy flight test's band (noise 0.3 m + hysteresis 0.35 m) and bound (0.2 m/s).
+    json robust = bench_certify_abstract_write(partition, options, tables,
+                                               DisturbanceModel{0.65, 0.2});
+    robust["added_to_nominal"] =
+        robust["seconds"].get<double>() / nominal["seconds"].get<double>() - 1;
+    std::cout << robust.dump() << std::endl;
     std::cout << bench_actuator(partition, options, tables).dump() << std::endl;
     // The same evaluation on the paper's partition, whose tables stay in cache: the
     // difference to the large partition is the cost of fetching a table from memory.

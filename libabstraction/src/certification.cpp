@@ -230,15 +230,14 @@ Widening widening(const SectorFrame& f, double angle) {
 // The grown region's radial extent does not enter: the actuator clamps the local
 // coordinates, so past an arc the field is its value on the arc, against the same
 // normals; for the same reason the growth is not clipped by the horizon either.
+// `grown` is widening(frame, angle), null for angle = 0: a region's labels share it.
 double robust_slack(int ring, const SectorFrame& frame, double sector_width, double angle,
-                    Label label, const VertexTable& table) {
+                    const Widening* grown, Label label, const VertexTable& table) {
   if (structurally_excluded(ring, label) || !(sector_width + 2 * angle < kPi))
     return std::numeric_limits<double>::quiet_NaN();
   for (const Vec2& value : table)
     if (!value.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  if (angle == 0) return worst_condition(frame, label, table).slack;
-  const Widening grown = widening(frame, angle);
-  return worst_condition(frame, label, table, &grown).slack;
+  return worst_condition(frame, label, table, grown).slack;
 }
 
 // Below this many regions per thread, starting a thread costs more than it saves.
@@ -258,8 +257,11 @@ double band_angle(const PolarPartition& partition, RegionId id, double band) {
 
 double max_disturbance(const PolarPartition& partition, RegionId id, Label label,
                        const VertexTable& table, double band) {
-  return robust_slack(partition.index(id).ring, frame_of(partition, id),
-                      partition.sector_width(), band_angle(partition, id, band), label, table);
+  const SectorFrame frame = frame_of(partition, id);
+  const double angle = band_angle(partition, id, band);
+  const Widening grown = widening(frame, angle);
+  return robust_slack(partition.index(id).ring, frame, partition.sector_width(), angle,
+                      angle > 0 ? &grown : nullptr, label, table);
 }
 
 LabelCertificate certify_label(const PolarPartition& partition, RegionId id, Label label,
@@ -281,7 +283,13 @@ LabelCertificate Certification::at(RegionId id, Label label) const {
   const auto failure = std::lower_bound(
       failures_.begin(), failures_.end(), k,
       [](const std::pair<std::size_t, std::string>& f, std::size_t key) { return f.first < key; });
-  if (failure != failures_.end() && failure->first == k) certificate.failure = failure->second;
+  if (failure != failures_.end() && failure->first == k)
+    certificate.failure = failure->second;
+  else if (robust() && !(max_disturbance_[k] > disturbance_.bound))
+    certificate.failure = "max_disturbance_mps = " + number(max_disturbance_[k]) +
+                          " m/s over the band of " + number(disturbance_.band) +
+                          " m does not exceed the disturbance bound " +
+                          number(disturbance_.bound) + " m/s";
   return certificate;
 }
 
@@ -316,6 +324,7 @@ Certification certify(const PolarPartition& partition, const ControlTables& tabl
   certification.margins_.resize(n * kNumLabels);
   certification.available_.resize(n * kNumLabels);
   if (disturbance) {
+    certification.disturbance_ = *disturbance;
     des::reserve_large(certification.max_disturbance_, n * kNumLabels);
     certification.max_disturbance_.resize(n * kNumLabels);
   }
@@ -337,21 +346,19 @@ Certification certify(const PolarPartition& partition, const ControlTables& tabl
       const SectorFrame frame{units[sector], units[sector + 1]};
       const double angle =
           disturbance ? band_angle(partition, static_cast<RegionId>(id), disturbance->band) : 0;
+      const Widening grown = angle > 0 ? widening(frame, angle) : Widening{};
       for (Label label : kLabels) {
         const std::size_t k = id * kNumLabels + static_cast<std::size_t>(label);
         const VertexTable& table = tables.table(static_cast<RegionId>(id), label);
         Verdict verdict = judge(ring, frame, label, table, bound);
         if (disturbance) {
           const double robust =
-              robust_slack(ring, frame, partition.sector_width(), angle, label, table);
+              robust_slack(ring, frame, partition.sector_width(), angle,
+                           angle > 0 ? &grown : nullptr, label, table);
           certification.max_disturbance_[k] = robust;
-          if (verdict.available && !(robust > disturbance->bound)) {
-            verdict.available = false;
-            verdict.failure = "max_disturbance_mps = " + number(robust) + " m/s over the band of " +
-                              number(disturbance->band) +
-                              " m does not exceed the disturbance bound " +
-                              number(disturbance->bound) + " m/s";
-          }
+          // Its text is written when asked for (at): on a large partition whole inner
+          // rings fail so, and formatting their numbers cost a fifth of certification.
+          if (!(robust > disturbance->bound)) verdict.available = false;
         }
         certification.margins_[k] = verdict.margin;
         certification.available_[k] = verdict.available;

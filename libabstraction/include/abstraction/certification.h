@@ -111,7 +111,9 @@ class Certification {
   std::vector<double> margins_;
   std::vector<std::uint8_t> available_;
   std::vector<double> max_disturbance_;  // empty unless robust()
-  /// (index, text) of the labels that fail, by increasing index.
+  DisturbanceModel disturbance_;         // the model, when robust()
+  /// (index, text) of the labels that fail, by increasing index; a label that passes
+  /// nominally and fails only the disturbance bound has its text made by at().
   std::vector<std::pair<std::size_t, std::string>> failures_;
 };
 
