@@ -251,8 +251,11 @@ NormalRange normal_range(const PolarPartition& partition, RegionId id, Edge edge
 
 double band_angle(const PolarPartition& partition, RegionId id, double band) {
   const int ring = partition.index(id).ring;
-  const double middle = 0.5 * (partition.radius(ring) + partition.radius(ring + 1));
-  return band >= middle ? kPi / 2 : std::asin(band / middle);
+  // A point B off a ray at radius r lies asin(B / r) off it, most at the inner arc; in
+  // ring 1 that is the origin, where every sector meets (docs/theory.md, "The angle").
+  const double r = ring > 0 ? partition.radius(ring)
+                            : 0.5 * (partition.radius(ring) + partition.radius(ring + 1));
+  return band >= r ? kPi / 2 : std::asin(band / r);
 }
 
 double max_disturbance(const PolarPartition& partition, RegionId id, Label label,

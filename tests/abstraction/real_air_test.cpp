@@ -184,6 +184,35 @@ TEST_CASE("on a boundary, noise makes a plain detector chatter and hysteresis st
   }
 }
 
+TEST_CASE("outside ring 1 the band angle holds every point within the band of the region") {
+  PolarPartition p(50, 10, 20);
+  des::SplitMix64 rng(5);
+  for (double band : {0.3, 0.65, 2.0}) {
+    bool ring_1_exceeds = false;
+    for (int ring = 0; ring < p.num_rings(); ++ring) {
+      const RegionId id = p.id({ring, 3});
+      const double turn = band_angle(p, id, band);
+      const double middle = 3.5 * p.sector_width();
+      // Points of the region's closure moved by up to the band in any direction: their
+      // angle from the sector's middle stays within half the sector plus the turn.
+      for (int k = 0; k < 2000; ++k) {
+        const double r = p.radius(ring) + p.ring_width() * (k % 2 == 0 ? 0 : uniform_in_disc(rng, 1).norm());
+        const double theta = p.angle(3) + p.sector_width() * (k % 4 < 2 ? 0 : 1);
+        const Vec2 x = Vec2(r * std::cos(theta), r * std::sin(theta)) + uniform_in_disc(rng, band);
+        const double off = std::abs(std::remainder(std::atan2(x.y(), x.x()) - middle, 2 * kPi));
+        if (ring > 0) {
+          INFO("ring " << ring + 1 << ", band " << band);
+          CHECK(off <= p.sector_width() / 2 + turn + 1e-12);
+        } else if (off > p.sector_width() / 2 + turn) {
+          ring_1_exceeds = true;
+        }
+      }
+    }
+    // In ring 1 the angle is the middle radius's, which points near the origin exceed.
+    CHECK(ring_1_exceeds);
+  }
+}
+
 TEST_CASE("depth_inside: the distance to the nearest edge, the horizon included") {
   PolarPartition p(50, 10, 20);
   const double dtheta = p.sector_width();

@@ -61,7 +61,8 @@ double max_disturbance(const PolarPartition& partition, RegionId id, Label label
                        const VertexTable& table, double band);
 
 /// The angle by which a band of width `band` turns the rays of region `id`: asin(band /
-/// r) at the region's middle radius r, pi/2 when the band reaches past it.
+/// r) at the region's inner radius r (in ring 1, whose inner arc is the origin, at its
+/// middle radius), pi/2 when the band reaches past it.
 double band_angle(const PolarPartition& partition, RegionId id, double band);
 
 /// Certifies one table: C0 by Corollary 2 (each vertex against both incident edges,
