@@ -23,6 +23,7 @@
 #include "abstraction/controller.h"
 #include "abstraction/detector.h"
 #include "abstraction/exit_analysis.h"
+#include "abstraction/real_air.h"
 #include "abstraction/run_summary.h"
 #include "abstraction/simulation.h"
 #include "des/bisimulation.h"
@@ -266,6 +267,7 @@ std::string_view check_name(Check check) {
     case Check::region: return "region";
     case Check::finite_exit: return "finite_exit";
     case Check::transition: return "transition";
+    case Check::air: return "air";
     case Check::closed_loop: return "closed_loop";
   }
   throw std::invalid_argument("check_name: not a check");
@@ -297,6 +299,7 @@ class Verifier {
     if (options_.transitions && model_.scenario().transition_time > 0) check_transitions();
     const RealAir& air = model_.scenario().real_air;
     if (air.declared && air.disturbance_bound > 0 && options_.wind_directions > 0) check_winds();
+    if (air.declared && options_.air_samples > 0) check_air();
     if (options_.closed_loop && supervisor) check_closed_loop(*supervisor);
     collect(result);
     return result;
@@ -539,6 +542,97 @@ class Verifier {
     });
   }
 
+  // Region level as flown (check 1 in real air, with the detector): from stratified
+  // starts, each label's field through the regulation lag, in a constant wind of the
+  // bound (direction k mod K of the grid), sampled at the scenario's rate by the
+  // hysteresis detector on noisy fixes, until it declares a region. The declaration must
+  // be the predicted neighbour (none, for C0), within the cap on the time to cross the
+  // exit distance and the band at the robust slack left by the wind. This is what the
+  // band of the certificate is for, and the one region check the lag enters.
+  void check_air() {
+    const RealAir& air = model_.scenario().real_air;
+    const double dt = 1 / model_.scenario().sample_rate;
+    const std::size_t directions = options_.wind_directions;
+    air_tasks_.resize(pairs_.size());
+    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+      const auto [id, label] = pairs_[task_index];
+      TaskResult& task = air_tasks_[task_index];
+      const double speed =
+          std::max(table_speed(tables_.table(id, label)), 1e-12 * model_.scenario().vertex_speed);
+      const std::optional<Edge> exit = exit_edge(label);
+      const double crossing = region_extent(partition_, id) / speed;
+      double horizon = step_.invariant_horizon * crossing;
+      if (exit) {
+        const double slack = certification_.max_disturbance(id, label) - air.disturbance_bound;
+        horizon = slack > 0 ? step_.cap_factor *
+                                      (exit_distance(partition_, id, *exit) + air.band()) / slack +
+                                  5 * air.regulation_lag
+                            : step_.uncertified_cap * crossing;
+      }
+      Actuator actuator(partition_, tables_, {0, false});
+      actuator.start(id, label, 0);
+      for (std::size_t k = 0; k < options_.air_samples; ++k) {
+        const std::array<double, 2> local = sample_local(
+            sample_key(options_.seed, id, label, 2 * options_.samples + k), k, options_.air_samples);
+        const Vec2 start = local_point(partition_, id, local[0], local[1]);
+        const std::size_t direction = directions > 0 ? k % directions : 0;
+        WindRealisation still;
+        still.type = WindRealisation::Type::constant;
+        if (directions > 0) {
+          const double angle =
+              2 * kPi * static_cast<double>(direction) / static_cast<double>(directions);
+          still.velocity = air.disturbance_bound * Vec2(std::cos(angle), std::sin(angle));
+        }
+        const Wind wind(still, air.disturbance_bound, horizon);
+        const std::uint64_t noise_seed =
+            sample_key(options_.seed, id, label, 2 * options_.samples + options_.air_samples + k);
+        des::SplitMix64 noise(noise_seed);
+        HysteresisDetector detector(partition_, air.hysteresis);
+        detector.start(start);
+        FlightState state{start, actuator.control(start, 0)};
+        double t = 0;
+        bool declared = false;
+        for (long long step = 0; t < horizon; ++step) {
+          state = flight_step(actuator, wind, state, t, dt, air.regulation_lag);
+          t = static_cast<double>(step + 1) * dt;
+          if (detector.update(state.x + uniform_in_disc(noise, air.position_noise))) {
+            declared = true;
+            break;
+          }
+        }
+        ++task.trajectories;
+        const std::optional<RegionId> seen = detector.believed();
+        const auto fail = [&](std::string reason) {
+          std::vector<std::string> trace{detections_[id], std::string(label_name(label))};
+          if (declared) trace.push_back(seen ? detections_[*seen] : kOutsideEvent);
+          Counterexample example = example_of(Check::air, id, label, k, start, std::move(trace),
+                                              std::move(reason));
+          example.wind = still.velocity;
+          example.wind_direction = direction;
+          example.noise_seed = noise_seed;
+          add_violation(task, options_, std::move(example));
+        };
+        const std::string when = " after " + format_number(t) + " s";
+        if (!exit) {
+          if (declared)
+            fail("declared " + (seen ? partition_.region_name(*seen) : std::string("outside")) +
+                 " under C0" + when);
+          continue;
+        }
+        if (!declared) {
+          fail("no region declared within the cap of " + format_number(horizon) + " s");
+          continue;
+        }
+        task.largest_exit_time = std::max(task.largest_exit_time, t);
+        const std::optional<RegionId> predicted = partition_.neighbour(id, *exit);
+        if (seen != predicted)
+          fail("declared " + (seen ? partition_.region_name(*seen) : std::string("outside")) +
+               " instead of " +
+               (predicted ? partition_.region_name(*predicted) : std::string("outside")) + when);
+      }
+    });
+  }
+
   // The reach bound of each start region, from the abstract path the controller takes
   // from it, fixed before any run: the exit-time bounds and transition times of its
   // moves until C0 in the target ring; infinite where that path does not form.
@@ -713,6 +807,10 @@ class Verifier {
           std::max(result.largest_wind_bound_ratio, task.largest_ratio);
       merge(task);
     }
+    for (TaskResult& task : air_tasks_) {
+      result.air_trajectories += task.trajectories;
+      merge(task);
+    }
     for (TaskResult& task : loop_tasks_) {
       if (!task.ran) {
         ++result.closed_loop_skipped;
@@ -742,7 +840,7 @@ class Verifier {
   StepControl step_;
   std::vector<std::string> detections_;
   std::vector<std::pair<RegionId, Label>> pairs_;
-  std::vector<TaskResult> region_tasks_, transition_tasks_, wind_tasks_, loop_tasks_;
+  std::vector<TaskResult> region_tasks_, transition_tasks_, wind_tasks_, air_tasks_, loop_tasks_;
 };
 
 }  // namespace
@@ -824,6 +922,11 @@ nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOp
         {"wind_directions", options.wind_directions},
         {"wind_trajectories", result.wind_trajectories},
         {"largest_time_over_wind_bound", result.largest_wind_bound_ratio},
+        {"air_samples", options.air_samples},
+        {"air_trajectories", result.air_trajectories},
+        {"position_noise_m", scenario.real_air.position_noise},
+        {"detector_hysteresis_m", scenario.real_air.hysteresis},
+        {"regulation_lag_s", scenario.real_air.regulation_lag},
         {"closed_loop", "each run with its own realisation_seed and noise_seed"}};
   report["violations"] = result.violations;
   ordered_json examples = ordered_json::array();

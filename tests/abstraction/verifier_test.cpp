@@ -160,7 +160,7 @@ TEST_CASE("a wind above a label's robust bound is a counterexample naming it", "
   for (const Counterexample& c : checked.result.counterexamples) {
     if (!c.wind) continue;
     named = true;
-    CHECK(c.check == Check::region);
+    CHECK((c.check == Check::region || c.check == Check::air));
     CHECK(c.wind->norm() == Approx(0.8));
     CHECK(c.wind_direction < 8);
     CHECK(certification.max_disturbance(c.region, c.label) < 0.8);
@@ -168,9 +168,32 @@ TEST_CASE("a wind above a label's robust bound is a counterexample naming it", "
   CHECK(named);
 }
 
+TEST_CASE("in real air, flights through the detector and the lag declare the predicted region",
+          "[verifier]") {
+  Scenario scenario = load("paper_flight_test_windy.json");
+  const Checked checked = check(scenario, false, 8);
+  INFO(verdict(checked.result));
+  CHECK(checked.result.clean());
+  // 20 flights (the default) for each of the 798 labels offered, 8 samples each.
+  CHECK(checked.result.air_trajectories == 20 * checked.result.region_trajectories / 8);
+  // Without hysteresis the noise declares the neighbour of a start near an edge, and
+  // C0 does not expect it: the flights name the noise seed that shows it.
+  scenario.real_air.hysteresis = 0;
+  const Checked plain = check(scenario, false, 8);
+  bool declared = false;
+  for (const Counterexample& c : plain.result.counterexamples) {
+    if (c.check != Check::air) continue;
+    declared = true;
+    CHECK(c.noise_seed.has_value());
+    CHECK(c.trace.size() == 3);
+  }
+  CHECK(declared);
+}
+
 TEST_CASE("a nominal scenario flies no wind", "[verifier]") {
   const Checked checked = check(load("broken_flipped_sign.json"), true, 8);
   CHECK(checked.result.wind_trajectories == 0);
+  CHECK(checked.result.air_trajectories == 0);
   const nlohmann::ordered_json report = verify_report(checked.model, {}, checked.result);
   CHECK_FALSE(report.contains("real_air"));
   REQUIRE_FALSE(report["counterexamples"].empty());

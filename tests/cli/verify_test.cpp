@@ -118,7 +118,8 @@ TEST_CASE("des verify: a wind above a kept label's bound names the wind") {
   for (const json& c : report["counterexamples"]) {
     if (!c.contains("wind")) continue;
     named = true;
-    CHECK(c["check"] == "region");
+    CHECK((c["check"] == "region" || c["check"] == "air"));
+    CHECK(c.contains("noise_seed") == (c["check"] == "air"));
     CHECK(std::hypot(c["wind"][0].get<double>(), c["wind"][1].get<double>()) == Approx(0.8));
   }
   CHECK(named);
@@ -131,6 +132,7 @@ TEST_CASE("des verify: bad arguments exit 2") {
         std::vector<std::string>{"verify", paper, "--samples", "-3"},
         std::vector<std::string>{"verify", paper, "--threads", "0"},
         std::vector<std::string>{"verify", paper, "--wind-directions", "-1"},
+        std::vector<std::string>{"verify", paper, "--air-samples", "-1"},
         std::vector<std::string>{"verify", uav("no_such_file.json")}}) {
     const Run run = run_des(args);
     INFO(describe(run));

@@ -16,7 +16,7 @@ namespace des::cli {
 namespace {
 struct VerifyArgs {
   std::string scenario, supervisor, plant, report;
-  std::int64_t samples = 1000, threads = 1, wind_directions = 8;
+  std::int64_t samples = 1000, threads = 1, wind_directions = 8, air_samples = 20;
   std::uint64_t seed = 1;
   bool assume_certified = false;
 };
@@ -40,6 +40,7 @@ int run_verify(const VerifyArgs& args) {
   options.threads = static_cast<unsigned>(args.threads);
   options.seed = args.seed;
   options.wind_directions = static_cast<std::size_t>(args.wind_directions);
+  options.air_samples = static_cast<std::size_t>(args.air_samples);
   const Stopwatch clock;
   const abstraction::VerifyResult result =
       abstraction::verify(model, &supervisor, options);
@@ -55,6 +56,8 @@ int run_verify(const VerifyArgs& args) {
               << model.partition().region_name(c.region) << ' '
               << abstraction::label_name(c.label) << " #" << c.index << " from ("
               << c.initial.x() << ", " << c.initial.y() << ")";
+    if (c.check == abstraction::Check::air && c.noise_seed)
+      std::cout << " with noise seed " << *c.noise_seed;
     if (c.wind) std::cout << " in the wind (" << c.wind->x() << ", " << c.wind->y() << ")";
     if (c.realisation_seed && c.noise_seed)
       std::cout << " with realisation seed " << *c.realisation_seed << " and noise seed "
@@ -82,6 +85,10 @@ Subcommand add_verify(CLI::App& parent) {
   app->add_option("--threads", args->threads, "Worker threads")->check(CLI::PositiveNumber);
   app->add_option("--wind-directions", args->wind_directions,
                   "Real air: angles of the constant winds of the bound (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--air-samples", args->air_samples,
+                  "Real air: flights per region and label through the detector, the noise "
+                  "and the lag (0: none)")
       ->check(CLI::NonNegativeNumber);
   app->add_option("--report", args->report, "Report (.json)");
   add_assume_certified_flag(*app, args->assume_certified);

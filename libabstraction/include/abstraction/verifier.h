@@ -43,10 +43,14 @@ struct VerifyOptions {
   /// under the constant winds of norm W at this many evenly spaced angles, each angle
   /// with ceil(samples / wind_directions) points per region and label (0: not).
   std::size_t wind_directions = 8;
+  /// In real air: flights per region and label as the detector sees them (noisy fixes,
+  /// hysteresis, the regulation lag, a constant wind of the bound in direction k mod
+  /// wind_directions), each until the detector declares a region (0: not).
+  std::size_t air_samples = 20;
 };
 
-enum class Check : std::uint8_t { region, finite_exit, transition, closed_loop };
-/// "region", "finite_exit", "transition", "closed_loop".
+enum class Check : std::uint8_t { region, finite_exit, transition, air, closed_loop };
+/// "region", "finite_exit", "transition", "air", "closed_loop".
 std::string_view check_name(Check check);
 
 struct Counterexample {
@@ -90,6 +94,7 @@ struct VerifyResult {
   std::size_t region_trajectories = 0;
   std::size_t transition_trajectories = 0;
   std::size_t wind_trajectories = 0;      // region level under constant winds
+  std::size_t air_trajectories = 0;       // region level through the detector and the lag
   double largest_wind_bound_ratio = 0;    // exit time / (exit distance / (margin - W))
   std::size_t closed_loop_runs = 0;
   std::size_t closed_loop_skipped = 0;  // starts in forbidden or unranked regions
@@ -107,7 +112,8 @@ struct VerifyResult {
   std::vector<Counterexample> counterexamples;  // sorted by check, region, label, index
 
   std::size_t trajectories() const {
-    return region_trajectories + transition_trajectories + wind_trajectories + closed_loop_runs;
+    return region_trajectories + transition_trajectories + wind_trajectories + air_trajectories +
+           closed_loop_runs;
   }
   bool clean() const { return violations == 0 && bisimilar; }
 };
