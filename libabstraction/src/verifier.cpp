@@ -20,21 +20,19 @@
 #include <nlohmann/json.hpp>
 
 #include "abstraction/actuator.h"
+#include "abstraction/closed_loop_starts.h"
 #include "abstraction/controller.h"
-#include "abstraction/detector.h"
 #include "abstraction/exit_analysis.h"
 #include "abstraction/run_summary.h"
 #include "abstraction/simulation.h"
 #include "des/bisimulation.h"
 #include "des/parallel_for.h"
-#include "des/error.h"
 
 namespace abstraction {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Sample points keep this local distance from the edges, so that they start inside.
 constexpr double kEdgeOffset = 1e-4;
 // Entry-edge starts: just inside the entered region.
@@ -44,10 +42,6 @@ constexpr std::int64_t kStay = -2;
 constexpr std::int64_t kOut = -1;
 // Keys of the closed-loop starts use this region, which no partition reaches.
 constexpr RegionId kClosedLoopKey = 0xFFFFFFFFu;
-
-double unit_interval(std::uint64_t key) {
-  return static_cast<double>(key >> 11) * 0x1.0p-53;
-}
 
 // The sample point of index k of n in local coordinates: the four corners, then points
 // near each edge (stratified along it), a jittered grid, and uniform points.
@@ -539,38 +533,6 @@ class Verifier {
     });
   }
 
-  // The reach bound of each start region, from the abstract path the controller takes
-  // from it, fixed before any run: the exit-time bounds and transition times of its
-  // moves until C0 in the target ring; infinite where that path does not form.
-  std::vector<double> reach_bounds(Controller& planner) const {
-    const Detector detector(model_);
-    std::vector<double> bounds(n_, kInfinity);
-    for (RegionId start = 0; start < n_; ++start) {
-      if (model_.forbidden(start)) continue;
-      planner.reset();
-      try {
-        std::optional<RegionId> region = start;
-        double bound = 0;
-        for (RegionId hops = 0; region && hops <= 2 * n_; ++hops) {
-          for (const des::EventId event : detector.events(region)) planner.observe(event);
-          const std::optional<Label> label = planner.decide();
-          if (!label) break;
-          if (*label == Label::C0) {
-            if (model_.in_target(*region)) bounds[start] = bound;
-            break;
-          }
-          bound += exit_time_bound(partition_, *region, *label,
-                                   certification_.at(*region, *label).margin) +
-                   model_.scenario().transition_time;
-          region = partition_.neighbour(*region, *exit_edge(*label));
-        }
-      } catch (const des::ModelError&) {
-        // The supervisor does not allow this start: such runs are skipped.
-      }
-    }
-    return bounds;
-  }
-
   // The events and labels of a run, interleaved in time.
   std::vector<std::string> run_trace(const SimulationResult& outcome) const {
     std::vector<std::string> trace;
@@ -589,7 +551,7 @@ class Verifier {
   void check_closed_loop(const des::Automaton& supervisor) {
     const auto policy = std::make_shared<const ControlPolicy>(model_.plant(), supervisor);
     Controller planner(policy);
-    const std::vector<double> reach_bound = reach_bounds(planner);
+    const std::vector<double> reach_bound = reach_bounds(model_, planner);
     double speed = 0;
     for (RegionId id = 0; id < n_; ++id)
       for (Label label : kLabels) speed = std::max(speed, table_speed(tables_.table(id, label)));
@@ -600,14 +562,12 @@ class Verifier {
     des::parallel_for(options_.samples, options_.threads, [&](unsigned worker, std::size_t k) {
       TaskResult& task = loop_tasks_[k];
       const std::uint64_t key = sample_key(options_.seed, kClosedLoopKey, Label::C0, k);
-      const double r = partition_.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);
-      const double theta = 2 * kPi * unit_interval(splitmix64(key));
-      const Vec2 initial(r * std::cos(theta), r * std::sin(theta));
+      const Vec2 initial = disc_start(partition_, key);
       const std::optional<RegionId> start = partition_.locate(initial);
       if (!start || !std::isfinite(reach_bound[*start])) return;
       if (!controllers[worker]) controllers[worker].emplace(policy);
       SimulationOptions sim = base;
-      sim.duration = std::max(sim.duration, reach_bound[*start] + 2 * sim.transition_time + 1);
+      sim.duration = run_duration(sim.duration, sim.transition_time, reach_bound[*start]);
       if (real_air) {
         // Each run its own gusts and noise, keyed past the starts' indices as the
         // transition starts are, so a run is one seed pair away from des run.
