@@ -20,6 +20,10 @@ des_add_bench(des_bench_abstraction bench_abstraction.cpp des::abstraction)
 # and label.
 des_add_bench(des_bench_verify bench_verify.cpp des::abstraction)
 
+# The Monte-Carlo flight campaign of the windy flight test: 1000 flights from keyed
+# admissible starts, each in its own gusts and noise, on 2 threads.
+des_add_bench(des_bench_campaign bench_campaign.cpp des::abstraction)
+
 # Writing a supervisor of transfer-line 9 3's size atomically: format, write, fsync.
 des_add_bench(des_bench_write bench_write.cpp des::des)
 
