@@ -43,6 +43,8 @@ if(TARGET des_cli)
   target_link_libraries(cli_codegen_test PRIVATE des::des des::abstraction)
   target_compile_definitions(cli_formation_codegen_test PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
   target_link_libraries(cli_formation_codegen_test PRIVATE des::abstraction)
+  # A campaign's flights are flown in process, then again by the command.
+  target_link_libraries(cli_campaign_test PRIVATE des::abstraction)
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, the id index, the

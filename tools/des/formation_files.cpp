@@ -1,6 +1,7 @@
 #include <iostream>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "command.h"
 #include "des/control_data.h"
@@ -24,6 +25,45 @@ void add_plant_option(CLI::App& app, std::string& path) {
                  "Plant of the scenario written before (des abstract -o, des run): read and "
                  "checked instead of certifying and abstracting again")
       ->check(CLI::ExistingFile);
+}
+
+void add_flight_options(CLI::App& app, FlightArgs& args) {
+  // A negative seed would wrap around to a large one, as a negative --max-states would.
+  args.realisation = app.add_option("--realisation-seed", args.realisation_seed,
+                                    "Real air: the gust seed, instead of the scenario's")
+                         ->check(CLI::NonNegativeNumber);
+  args.noise = app.add_option("--noise-seed", args.noise_seed,
+                              "Real air: the noise seed, instead of the scenario's noise_seed")
+                   ->check(CLI::NonNegativeNumber);
+  app.add_option("--relative-start", args.relative_start,
+                 "The follower's start X,Y relative to its desired position, instead of "
+                 "the scenario's follower_start")
+      ->expected(2)
+      ->delimiter(',');
+}
+
+abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
+                               abstraction::SimulationOptions& options) {
+  const abstraction::Scenario& scenario = model.scenario();
+  for (const CLI::Option* seed : {args.realisation, args.noise})
+    if (seed->count() > 0 && !scenario.real_air.declared)
+      throw InputError(seed->get_name(), "",
+                       "the scenario is not in real air (it names none of disturbance, "
+                       "position_noise_m, noise_seed, detector_hysteresis_m, regulation_lag_s)");
+  if (args.realisation->count() > 0) options.realisation_seed = args.realisation_seed;
+  if (args.noise->count() > 0) options.noise_seed = args.noise_seed;
+  if (args.relative_start.empty()) return scenario.follower_start;
+  const abstraction::Vec2 start(args.relative_start[0], args.relative_start[1]);
+  if (!start.allFinite())
+    throw InputError("--relative-start", "", "the start must be finite");
+  if (start.norm() > model.partition().horizon()) {
+    std::ostringstream reason;
+    reason << "the follower starts " << start.norm()
+           << " m from its desired position, beyond the horizon Rm = "
+           << model.partition().horizon() << " m";
+    throw InputError("--relative-start", "", reason.str());
+  }
+  return start;
 }
 
 abstraction::FormationModel read_formation_model(const std::string& scenario_path,

@@ -2,7 +2,9 @@
 // What the formation subcommands share: reading a scenario (and a given plant) into the
 // formation model, writing the artefacts of a design, drawing the figures.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "abstraction/formation_design.h"
 #include "abstraction/formation_model.h"
@@ -19,6 +21,23 @@ void add_assume_certified_flag(CLI::App& app, bool& value);
 
 /// --plant FILE: a plant written before by des abstract or des run.
 void add_plant_option(CLI::App& app, std::string& path);
+
+/// --realisation-seed N, --noise-seed N, --relative-start X,Y: one flight of a campaign
+/// or one closed-loop run of des verify, flown again.
+struct FlightArgs {
+  std::uint64_t realisation_seed = 0, noise_seed = 0;
+  std::vector<double> relative_start;
+  CLI::Option* realisation = nullptr;  // to tell a given seed from the default
+  CLI::Option* noise = nullptr;
+};
+void add_flight_options(CLI::App& app, FlightArgs& args);
+
+/// Where the model's flight starts (the scenario's follower_start unless
+/// --relative-start), with `options` given the seeds asked. Throws InputError naming the
+/// option for a seed when the scenario is not in real air, and for a start that is not
+/// finite or lies beyond the horizon.
+abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
+                               abstraction::SimulationOptions& options);
 
 /// The model of the scenario at `scenario_path`, over the plant at `plant_path` when it
 /// is not empty (checked against the scenario, neither rebuilt nor re-certified), else

@@ -19,6 +19,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out;
   bool fig3 = false, no_figures = false, assume_certified = false;
+  FlightArgs flight;
 };
 
 nlohmann::ordered_json region_map(const abstraction::FormationModel& model,
@@ -57,6 +58,8 @@ RunOutcome run_formation(const RunArgs& args) {
   abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model(abstraction::read_scenario_file(args.scenario), options);
+  abstraction::SimulationOptions simulation = abstraction::simulation_options(model.scenario());
+  const abstraction::Vec2 start = flight_start(args.flight, model, simulation);
   const abstraction::FormationSupervisor design = abstraction::design_supervisor(
       model, args.fig3 ? abstraction::SupervisorSource::fig3
                        : abstraction::SupervisorSource::synthesis);
@@ -69,12 +72,11 @@ RunOutcome run_formation(const RunArgs& args) {
   const auto labels = abstraction::entry_labels(model, controller);
 
   const abstraction::Scenario& scenario = model.scenario();
-  abstraction::SimulationOptions simulation = abstraction::simulation_options(scenario);
   const abstraction::SimulationResult smoothed =
-      abstraction::simulate(model, controller, scenario.follower_start, simulation);
+      abstraction::simulate(model, controller, start, simulation);
   simulation.smoothing = false;
   const abstraction::SimulationResult unsmoothed =
-      abstraction::simulate(model, controller, scenario.follower_start, simulation);
+      abstraction::simulate(model, controller, start, simulation);
   const abstraction::RunSummary summary = abstraction::summarize_run(model, smoothed, unsmoothed);
 
   std::error_code error;
@@ -124,6 +126,7 @@ Subcommand add_run(CLI::App& parent) {
   app->add_flag("--fig3", args->fig3, "Use the paper's Fig. 3 supervisor instead of synthesis");
   app->add_flag("--no-figures", args->no_figures, "Do not run the plotting script (des plot)");
   add_assume_certified_flag(*app, args->assume_certified);
+  add_flight_options(*app, args->flight);
   return {app, [args] {
             const RunOutcome outcome = run_formation(*args);
             if (outcome.summary.is_null()) return outcome.code;

@@ -14,6 +14,7 @@ namespace {
 struct SimulateArgs {
   std::string scenario, supervisor, plant, output;
   bool no_smoothing = false, assume_certified = false;
+  FlightArgs flight;
 };
 
 int run_simulate(const SimulateArgs& args) {
@@ -21,12 +22,13 @@ int run_simulate(const SimulateArgs& args) {
   model_options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model =
       read_formation_model(args.scenario, args.plant, model_options);
-  const Automaton supervisor = read_automata({args.supervisor}).front();
-  abstraction::Controller controller(model.plant(), supervisor);
   abstraction::SimulationOptions options = abstraction::simulation_options(model.scenario());
   options.smoothing = !args.no_smoothing;
+  const abstraction::Vec2 start = flight_start(args.flight, model, options);
+  const Automaton supervisor = read_automata({args.supervisor}).front();
+  abstraction::Controller controller(model.plant(), supervisor);
   const abstraction::SimulationResult result =
-      abstraction::simulate(model, controller, model.scenario().follower_start, options);
+      abstraction::simulate(model, controller, start, options);
   write_simulation(args.output, model, result);
 
   nlohmann::ordered_json line;
@@ -62,6 +64,7 @@ Subcommand add_simulate(CLI::App& parent) {
                 "Switch all vertex values at once (no Theorem 3 rotation)");
   add_plant_option(*app, args->plant);
   add_assume_certified_flag(*app, args->assume_certified);
+  add_flight_options(*app, args->flight);
   return {app, [args] { return run_simulate(*args); }};
 }
 
