@@ -195,6 +195,7 @@ nlohmann::ordered_json campaign_report(const FormationModel& model, const Campai
                      "region's reach bound is finite";
   report["duration"] = "the scenario's duration_s, or the reach bound + 2 transition times + "
                        "1 s when longer";
+  report["target_ring"] = model.scenario().target_ring + 1;
   report["safety_radius_m"] = model.scenario().safety_radius;
   report["reached"] = summary.reached;
   report["reached_fraction"] =

@@ -82,12 +82,12 @@ struct CampaignSummary {
 };
 CampaignSummary summarize_campaign(const std::vector<FlightRecord>& records, std::size_t bins);
 
-/// {"scenario", "seed", "first", "flights", "starts", "duration", "safety_radius_m",
-/// "reached", "reached_fraction", "draws", "beyond_bound", "largest_reach_bound_s",
-/// "reach_time_s" and "min_leader_distance_m" ({"count", "min", "median", "p90", "p99",
-/// "max", "histogram"}), "failures" ([{"index", "start", "start_region",
-/// "realisation_seed", "noise_seed", "reason"}]), "records" (one object per flight, in
-/// index order)}.
+/// {"scenario", "seed", "first", "flights", "starts", "duration", "target_ring" (1-based),
+/// "safety_radius_m", "reached", "reached_fraction", "draws", "beyond_bound",
+/// "largest_reach_bound_s", "reach_time_s" and "min_leader_distance_m" ({"count", "min",
+/// "median", "p90", "p99", "max", "histogram": {"low", "high", "counts"}}), "failures"
+/// ([{"index", "start", "start_region", "realisation_seed", "noise_seed", "reason"}]),
+/// "records" (one object per flight, in index order, keyed as FlightRecord)}.
 nlohmann::ordered_json campaign_report(const FormationModel& model, const CampaignOptions& options,
                                        const std::vector<FlightRecord>& records);
 
