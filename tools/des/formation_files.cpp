@@ -29,12 +29,12 @@ void add_plant_option(CLI::App& app, std::string& path) {
 
 void add_flight_options(CLI::App& app, FlightArgs& args) {
   // A negative seed would wrap around to a large one, as a negative --max-states would.
-  args.realisation = app.add_option("--realisation-seed", args.realisation_seed,
-                                    "Real air: the gust seed, instead of the scenario's")
-                         ->check(CLI::NonNegativeNumber);
-  args.noise = app.add_option("--noise-seed", args.noise_seed,
-                              "Real air: the noise seed, instead of the scenario's noise_seed")
-                   ->check(CLI::NonNegativeNumber);
+  app.add_option("--realisation-seed", args.realisation_seed,
+                 "Real air: the gust seed, instead of the scenario's")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--noise-seed", args.noise_seed,
+                 "Real air: the noise seed, instead of the scenario's noise_seed")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--relative-start", args.relative_start,
                  "The follower's start X,Y relative to its desired position, instead of "
                  "the scenario's follower_start")
@@ -45,13 +45,16 @@ void add_flight_options(CLI::App& app, FlightArgs& args) {
 abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
                                abstraction::SimulationOptions& options) {
   const abstraction::Scenario& scenario = model.scenario();
-  for (const CLI::Option* seed : {args.realisation, args.noise})
-    if (seed->count() > 0 && !scenario.real_air.declared)
-      throw InputError(seed->get_name(), "",
+  const auto require_real_air = [&](const char* option) {
+    if (!scenario.real_air.declared)
+      throw InputError(option, "",
                        "the scenario is not in real air (it names none of disturbance, "
                        "position_noise_m, noise_seed, detector_hysteresis_m, regulation_lag_s)");
-  if (args.realisation->count() > 0) options.realisation_seed = args.realisation_seed;
-  if (args.noise->count() > 0) options.noise_seed = args.noise_seed;
+  };
+  if (args.realisation_seed) require_real_air("--realisation-seed");
+  if (args.noise_seed) require_real_air("--noise-seed");
+  options.realisation_seed = args.realisation_seed;
+  options.noise_seed = args.noise_seed;
   if (args.relative_start.empty()) return scenario.follower_start;
   const abstraction::Vec2 start(args.relative_start[0], args.relative_start[1]);
   if (!start.allFinite())

@@ -3,6 +3,7 @@
 // formation model, writing the artefacts of a design, drawing the figures.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,8 @@ void add_plant_option(CLI::App& app, std::string& path);
 /// --realisation-seed N, --noise-seed N, --relative-start X,Y: one flight of a campaign
 /// or one closed-loop run of des verify, flown again.
 struct FlightArgs {
-  std::uint64_t realisation_seed = 0, noise_seed = 0;
-  std::vector<double> relative_start;
-  CLI::Option* realisation = nullptr;  // to tell a given seed from the default
-  CLI::Option* noise = nullptr;
+  std::optional<std::uint64_t> realisation_seed, noise_seed;
+  std::vector<double> relative_start;  // empty, or X and Y
 };
 void add_flight_options(CLI::App& app, FlightArgs& args);
 
