@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -36,25 +36,23 @@ std::uint64_t flight_key(std::uint64_t seed, std::size_t k, std::uint64_t stream
   return splitmix64(sample_key(seed, kCampaignKey, Label::C0, k) ^ stream);
 }
 
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 // Why a flight failed, in des verify's words; empty when it did not.
 std::string failure_of(const FormationModel& model, const SimulationResult& run,
                        const FormationReach& reach) {
-  if (run.status != SimulationStatus::completed)
-    return std::string(status_name(run.status)) + " at " + format_number(run.stop_time) +
-           " s: " + run.stop_reason;
+  std::ostringstream reason;
+  if (run.status != SimulationStatus::completed) {
+    reason << status_name(run.status) << " at " << run.stop_time << " s: " << run.stop_reason;
+    return reason.str();
+  }
   for (const Sample& s : run.samples)
-    if (s.region && model.forbidden(*s.region))
-      return "entered the forbidden region " + model.partition().region_name(*s.region) +
-             " at " + format_number(s.t) + " s";
+    if (s.region && model.forbidden(*s.region)) {
+      reason << "entered the forbidden region " << model.partition().region_name(*s.region)
+             << " at " << s.t << " s";
+      return reason.str();
+    }
   if (!reach.time) return "never settled in the target ring";
-  if (reach.left_at) return "left the target ring at " + format_number(*reach.left_at) + " s";
-  return {};
+  if (reach.left_at) reason << "left the target ring at " << *reach.left_at << " s";
+  return reason.str();
 }
 
 FlightRecord fly(const FormationModel& model, Controller& controller,

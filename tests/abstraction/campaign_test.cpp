@@ -142,9 +142,11 @@ TEST_CASE("campaign starts lie in the horizon and in admissible regions", "[camp
   CHECK(summarize_campaign(records, 10).draws == records.size() + rejected);
 }
 
-TEST_CASE("a follower that cannot hold the ring fails its flights, with the reason",
+TEST_CASE("a follower that cannot reach the ring fails its flights, with the reason",
           "[campaign]") {
-  // C0 in ring 1 keeps 0.49 m/s, the gusts reach 0.8 m/s: offered anyway, it lets go.
+  // Gusts of up to 0.8 m/s, above every label's robust bound: offered anyway, the labels
+  // do not bring every follower in against the wind (with seed 1, flights 2 and 3 hover
+  // short of ring 1 until the end).
   const Designed d = design(load("broken_too_windy.json"), true);
   const std::vector<FlightRecord> records = run_campaign(d.model, d.supervisor, flights(4, 2));
   const CampaignSummary summary = summarize_campaign(records, 5);
