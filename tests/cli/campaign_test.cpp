@@ -30,19 +30,17 @@ TEST_CASE("des run and des simulate fly a campaign's flight again from its start
   options.threads = 2;
   const std::vector<abstraction::FlightRecord> records =
       abstraction::run_campaign(model, supervisor, options);
-  std::size_t compared = 0;
   for (const abstraction::FlightRecord& r : records) {
     INFO("flight " << r.index);
     REQUIRE(r.realisation_seed);
     REQUIRE(r.noise_seed);
-    // des run flies the scenario's duration, the same flight as far as it goes.
-    if (!r.reach_time || *r.reach_time >= model.scenario().duration) continue;
-    ++compared;
+    REQUIRE(r.reach_time);
     ScratchDir dir("campaign_" + std::to_string(r.index));
     const std::vector<std::string> flight = {
         "--realisation-seed", std::to_string(*r.realisation_seed),
         "--noise-seed",       std::to_string(*r.noise_seed),
-        "--relative-start",   exact(r.start.x()) + "," + exact(r.start.y())};
+        "--relative-start",   exact(r.start.x()) + "," + exact(r.start.y()),
+        "--duration",         exact(r.duration)};
     std::vector<std::string> run = {"run", uav("paper_flight_test_windy.json"), "--out",
                                     dir / "out", "--no-figures"};
     run.insert(run.end(), flight.begin(), flight.end());
@@ -63,7 +61,6 @@ TEST_CASE("des run and des simulate fly a campaign's flight again from its start
     CHECK(simulated.code == 0);
     CHECK(read_text(dir / "again.csv") == read_text(dir / "out/run.csv"));
   }
-  CHECK(compared > 0);
 }
 
 TEST_CASE("the flight options' errors exit 2") {
@@ -86,6 +83,7 @@ TEST_CASE("the flight options' errors exit 2") {
         std::vector<std::string>{"run", windy, "--out", out, "--relative-start", "1,2,3"},
         std::vector<std::string>{"run", windy, "--out", out, "--relative-start", "1,x"},
         std::vector<std::string>{"run", windy, "--out", out, "--noise-seed", "-1"},
+        std::vector<std::string>{"run", windy, "--out", out, "--duration", "0"},
         std::vector<std::string>{"simulate", windy, "--supervisor", windy, "-o", dir / "t.csv",
                                  "--realisation-seed", "x"}}) {
     const Run run = run_des(args);

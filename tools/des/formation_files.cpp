@@ -40,6 +40,10 @@ void add_flight_options(CLI::App& app, FlightArgs& args) {
                  "the scenario's follower_start")
       ->expected(2)
       ->delimiter(',');
+  app.add_option("--duration", args.duration,
+                 "Seconds to fly, instead of the scenario's duration_s (a campaign flight "
+                 "or a verify run may fly longer)")
+      ->check(CLI::PositiveNumber);
 }
 
 abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
@@ -55,6 +59,7 @@ abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::Format
   if (args.noise_seed) require_real_air("--noise-seed");
   options.realisation_seed = args.realisation_seed;
   options.noise_seed = args.noise_seed;
+  if (args.duration) options.duration = *args.duration;
   if (args.relative_start.empty()) return scenario.follower_start;
   const abstraction::Vec2 start(args.relative_start[0], args.relative_start[1]);
   if (!start.allFinite())

@@ -28,13 +28,14 @@ void add_plant_option(CLI::App& app, std::string& path);
 struct FlightArgs {
   std::optional<std::uint64_t> realisation_seed, noise_seed;
   std::vector<double> relative_start;  // empty, or X and Y
+  std::optional<double> duration;      // s, in place of duration_s
 };
 void add_flight_options(CLI::App& app, FlightArgs& args);
 
 /// Where the model's flight starts (the scenario's follower_start unless
-/// --relative-start), with `options` given the seeds asked. Throws InputError naming the
-/// option for a seed when the scenario is not in real air, and for a start that is not
-/// finite or lies beyond the horizon.
+/// --relative-start), with `options` given the seeds and duration asked. Throws
+/// InputError naming the option for a seed when the scenario is not in real air, and
+/// for a start that is not finite or lies beyond the horizon.
 abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
                                abstraction::SimulationOptions& options);
 
