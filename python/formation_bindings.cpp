@@ -165,7 +165,8 @@ py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supe
 
 py::object verify_scenario(const ab::Scenario& scenario, const py::object& supervisor,
                            const py::object& plant, std::size_t samples, std::uint64_t seed,
-                           unsigned threads, bool assume_certified) {
+                           unsigned threads, bool assume_certified, std::size_t wind_directions,
+                           std::size_t air_samples) {
   if (!plant.is_none() && supervisor.is_none())
     throw des::InputError("plant", "", "a given plant needs the supervisor made for it (supervisor=)");
   const AutomatonList given = optional_automaton(plant, "plant");
@@ -186,6 +187,8 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
     verify_options.samples = samples;
     verify_options.threads = threads;
     verify_options.seed = seed;
+    verify_options.wind_directions = wind_directions;
+    verify_options.air_samples = air_samples;
     const auto start = std::chrono::steady_clock::now();
     const ab::VerifyResult result = ab::verify(model, used, verify_options);
     report = ab::verify_report(model, verify_options, result);
@@ -284,9 +287,11 @@ void bind_formation(py::module_& m) {
   m.def("verify", &verify_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("supervisor") = py::none(), py::arg("plant") = py::none(),
         py::arg("samples") = 1000, py::arg("seed") = 1, py::arg("threads") = 1,
-        py::arg("assume_certified") = false,
+        py::arg("assume_certified") = false, py::arg("wind_directions") = 8,
+        py::arg("air_samples") = 20,
         "des verify --report: the report dict (supervisor: synthesised when None; plant: "
-        "one written before, which needs its supervisor).");
+        "one written before, which needs its supervisor; wind_directions and air_samples "
+        "as --wind-directions and --air-samples, in real air).");
 }
 
 }  // namespace des::python

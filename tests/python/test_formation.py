@@ -14,6 +14,7 @@ from des_command import SOURCE_DIR, run_des
 UAV = SOURCE_DIR / "specs" / "uav"
 PAPER = UAV / "paper_flight_test.json"
 ON_PATH = UAV / "leader_on_path.json"
+WINDY = UAV / "paper_flight_test_windy.json"
 
 
 @pytest.fixture(name="paper_run", scope="module")
@@ -160,6 +161,18 @@ def test_bad_scenarios_raise_input_error_with_file_place_and_reason(tmp_path):
         des.Scenario.load(path)
     with pytest.raises(des.InputError, match="missing.json"):
         des.Scenario.load(tmp_path / "missing.json")
+
+
+def test_verify_in_real_air_matches_des_verify(tmp_path):
+    report_file = tmp_path / "report.json"
+    run_des("verify", WINDY, "--samples", 3, "--wind-directions", 2, "--air-samples", 2,
+            "--report", report_file)
+    expected = json.loads(report_file.read_text())
+    got = des.verify(des.Scenario.load(WINDY), samples=3, wind_directions=2, air_samples=2)
+    got.pop("seconds")
+    expected.pop("seconds")
+    assert got == expected
+    assert got["real_air"]["air_samples"] == 2
 
 
 def test_bad_verify_arguments_raise():
