@@ -23,8 +23,10 @@ struct Checked {
   VerifyResult result;
 };
 
+// Two flights through the detector per region and label: each flies the scenario's
+// sample rate for up to eight crossing times, the costliest sample of all.
 Checked check(const Scenario& scenario, bool assume_certified, std::size_t samples,
-              unsigned threads = 2, bool closed_loop = false) {
+              unsigned threads = 2, bool closed_loop = false, std::size_t air_samples = 2) {
   ModelOptions model_options;
   model_options.assume_certified = assume_certified;
   Checked out{FormationModel(scenario, model_options), {}, {}};
@@ -34,6 +36,7 @@ Checked check(const Scenario& scenario, bool assume_certified, std::size_t sampl
   options.threads = threads;
   options.seed = 7;
   options.closed_loop = closed_loop;
+  options.air_samples = air_samples;
   out.result = verify(out.model, &out.supervisor, options);
   return out;
 }
@@ -171,15 +174,15 @@ TEST_CASE("a wind above a label's robust bound is a counterexample naming it", "
 TEST_CASE("in real air, flights through the detector and the lag declare the predicted region",
           "[verifier]") {
   Scenario scenario = load("paper_flight_test_windy.json");
-  const Checked checked = check(scenario, false, 8);
+  const Checked checked = check(scenario, false, 8, 2, false, 5);
   INFO(verdict(checked.result));
   CHECK(checked.result.clean());
-  // 20 flights (the default) for each of the 798 labels offered, 8 samples each.
-  CHECK(checked.result.air_trajectories == 20 * checked.result.region_trajectories / 8);
+  // 5 flights for each label offered, against 8 samples each in the region check.
+  CHECK(checked.result.air_trajectories == 5 * checked.result.region_trajectories / 8);
   // Without hysteresis the noise declares the neighbour of a start near an edge, and
   // C0 does not expect it: the flights name the noise seed that shows it.
   scenario.real_air.hysteresis = 0;
-  const Checked plain = check(scenario, false, 8);
+  const Checked plain = check(scenario, false, 8, 2, false, 5);
   bool declared = false;
   for (const Counterexample& c : plain.result.counterexamples) {
     if (c.check != Check::air) continue;

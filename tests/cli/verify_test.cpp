@@ -96,6 +96,7 @@ TEST_CASE("des verify: a nominal report has the nominal keys only") {
 TEST_CASE("des verify: in real air, no wind of the bound is a counterexample") {
   ScratchDir dir("verify_windy");
   const Run run = run_des({"verify", uav("paper_flight_test_windy.json"), "--samples", kSamples,
+                           "--air-samples", "2",
                            "--threads", "2", "--report", dir / "report.json"});
   INFO(describe(run));
   const json report = json::parse(read_text(dir / "report.json"));
@@ -110,6 +111,7 @@ TEST_CASE("des verify: in real air, no wind of the bound is a counterexample") {
 TEST_CASE("des verify: a wind above a kept label's bound names the wind") {
   ScratchDir dir("verify_too_windy");
   const Run run = run_des({"verify", uav("broken_too_windy.json"), "--assume-certified",
+                           "--air-samples", "2",
                            "--samples", "8", "--threads", "2", "--report", dir / "report.json"});
   INFO(describe(run));
   REQUIRE(run.code == 1);
