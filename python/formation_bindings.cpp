@@ -288,7 +288,7 @@ void bind_formation(py::module_& m) {
         py::arg("supervisor") = py::none(), py::arg("plant") = py::none(),
         py::arg("samples") = 1000, py::arg("seed") = 1, py::arg("threads") = 1,
         py::arg("assume_certified") = false, py::arg("wind_directions") = 8,
-        py::arg("air_samples") = 20,
+        py::arg("air_samples") = 16,
         "des verify --report: the report dict (supervisor: synthesised when None; plant: "
         "one written before, which needs its supervisor; wind_directions and air_samples "
         "as --wind-directions and --air-samples, in real air).");

@@ -308,9 +308,14 @@ class Verifier {
   }
 
   // What a trajectory of `label` from region `id` must do, and how long to follow it.
+  // Under C0, `extra` (a rotation in progress) is followed by entry_invariant_horizon
+  // crossing times instead of invariant_horizon: once the rotation has ended the flight
+  // is one the region check samples.
   double horizon_of(RegionId id, Label label, double speed, double extra, double wind) const {
     const double crossing = region_extent(partition_, id) / speed;
-    if (label == Label::C0) return step_.invariant_horizon * crossing;
+    if (label == Label::C0)
+      return extra > 0 ? extra + step_.entry_invariant_horizon * crossing
+                       : step_.invariant_horizon * crossing;
     const double bound = bound_of(id, label, wind);
     return std::isfinite(bound) ? step_.cap_factor * bound + extra
                                 : step_.uncertified_cap * crossing + extra;
@@ -587,6 +592,12 @@ class Verifier {
         FlightState state{start, actuator.control(start, 0)};
         double t = 0;
         bool declared = false;
+        // Under C0 a flight settles; once it could not reach a declaration even moving
+        // on for the rest of the horizon at its rate of the last kWatch steps, it stops.
+        // A declaration needs the true position past the edge, or within N - H of it.
+        constexpr long long kWatch = 64;
+        const double reach = std::max(0.0, air.position_noise - air.hysteresis);
+        Vec2 watched = start;
         for (long long step = 0; t < horizon; ++step) {
           state = flight_step(actuator, wind, state, t, dt, air.regulation_lag);
           t = static_cast<double>(step + 1) * dt;
@@ -594,6 +605,10 @@ class Verifier {
             declared = true;
             break;
           }
+          if (exit || (step + 1) % kWatch != 0) continue;
+          const double travel = (state.x - watched).norm() * (horizon - t) / (kWatch * dt);
+          if (travel < depth_inside(partition_, id, state.x) - reach) break;
+          watched = state.x;
         }
         ++task.trajectories;
         const std::optional<RegionId> seen = detector.believed();
@@ -866,6 +881,9 @@ nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOp
       {"invariant_horizon", format_number(step.invariant_horizon) +
                                 " crossing times under C0, or until a step moves less than " +
                                 format_number(step.rest_fraction) + " x speed x step"},
+      {"entry_invariant_horizon", "C0 entered during a rotation: the transition time plus " +
+                                      format_number(step.entry_invariant_horizon) +
+                                      " crossing times"},
       {"edge_offset", kEdgeOffset},
       {"entry_offset", kEntryOffset}};
   report["bisimulation"] = {{"bisimilar", result.bisimilar},

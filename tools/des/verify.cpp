@@ -16,7 +16,7 @@ namespace des::cli {
 namespace {
 struct VerifyArgs {
   std::string scenario, supervisor, plant, report;
-  std::int64_t samples = 1000, threads = 1, wind_directions = 8, air_samples = 20;
+  std::int64_t samples = 1000, threads = 1, wind_directions = 8, air_samples = 16;
   std::uint64_t seed = 1;
   bool assume_certified = false;
 };

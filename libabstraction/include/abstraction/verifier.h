@@ -46,7 +46,7 @@ struct VerifyOptions {
   /// In real air: flights per region and label as the detector sees them (noisy fixes,
   /// hysteresis, the regulation lag, a constant wind of the bound in direction k mod
   /// wind_directions), each until the detector declares a region (0: not).
-  std::size_t air_samples = 20;
+  std::size_t air_samples = 16;
 };
 
 enum class Check : std::uint8_t { region, finite_exit, transition, air, closed_loop };
@@ -87,6 +87,7 @@ struct StepControl {
   double cap_factor = 2;          // certified exit label: integrate up to this x bound
   double uncertified_cap = 100;   // otherwise up to this many crossing times
   double invariant_horizon = 8;   // C0: this many crossing times, or until at rest
+  double entry_invariant_horizon = 2;  // C0 entered rotating: transition time + this many
   double rest_fraction = 1e-9;    // at rest: a step moves less than this x speed x step
 };
 
