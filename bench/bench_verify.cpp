@@ -26,6 +26,7 @@ int main(int argc, char** argv) try {
   options.threads = threads;
   options.transitions = false;
   options.closed_loop = false;
+  options.air_samples = 0;  // the region level (and its winds) only
   const auto start = std::chrono::steady_clock::now();
   const abstraction::VerifyResult result =
       abstraction::verify(model, nullptr, options);
