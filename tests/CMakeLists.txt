@@ -53,6 +53,9 @@ foreach(target des_product_explorer_test des_fault_ahead_test des_id_index_test
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 endforeach()
 
+# The process group's test knows whether the build joins MPI worlds.
+target_compile_definitions(des_process_group_test PRIVATE DES_MPI_BUILT=$<BOOL:${DES_HAVE_MPI}>)
+
 # The symbolic engine and the reduction are tested on the benchmark families, built by
 # bench/families.h.
 foreach(target des_symbolic_supcon_test des_supervisor_reduction_test)

@@ -1,0 +1,76 @@
+#pragma once
+// The processes one computation is spread over: this one's rank, the task indices it
+// owns (every size-th from its rank) and an all-gather of one byte string per rank. The
+// MPI world when an MPI launcher started the process and the build has MPI, else one
+// process. An all-gather costs O(total bytes) on every rank.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace des {
+
+class ProcessGroup {
+ public:
+  virtual ~ProcessGroup() = default;
+  virtual unsigned rank() const = 0;
+  virtual unsigned size() const = 0;
+  /// Every rank's `local`, in rank order, on every rank. Collective: each rank calls it
+  /// the same number of times, in the same order among its collectives.
+  virtual std::vector<std::string> all_gather(std::string_view local) const = 0;
+
+  /// Whether this rank computes task `k`: k mod size == rank. Neighbouring tasks tend
+  /// to cost alike (one region's labels, one stretch of closed-loop starts), so dealing
+  /// them out in turn splits each costly stretch evenly, where blocks could hand one
+  /// rank all the slow ones.
+  bool owns(std::size_t k) const { return k % size() == rank(); }
+  /// The tasks below `count` this rank owns, ascending.
+  std::vector<std::size_t> owned(std::size_t count) const;
+};
+
+/// One process: rank 0 of 1, whose all-gather returns {local}.
+const ProcessGroup& single_process();
+
+/// What the environment says of an MPI launch (mpirun, mpiexec, srun with PMI or
+/// PMIx): whether a launcher started this process, and, where it says so, how many it
+/// started (0: not said) and this one's rank.
+struct Launch {
+  bool launched = false;
+  unsigned size = 0;
+  unsigned rank = 0;
+};
+Launch launch_from_environment();
+
+/// Whether this build of libdes can join an MPI world (DES_MPI, docs/install.md).
+bool mpi_built();
+
+/// The processes launched with this one. In an MPI build started by a launcher, MPI's
+/// world: MPI is initialised here (unless the program already did) and finalised by the
+/// destructor; MPI errors throw std::runtime_error naming the call. Otherwise one
+/// process, without MPI. Throws std::runtime_error when a launcher started several
+/// processes but the build has no MPI, since each would then do all the work alone.
+/// At most one per process.
+class ProcessWorld final : public ProcessGroup {
+ public:
+  ProcessWorld();
+  ~ProcessWorld() override;
+  ProcessWorld(const ProcessWorld&) = delete;
+  ProcessWorld& operator=(const ProcessWorld&) = delete;
+
+  unsigned rank() const override { return rank_; }
+  unsigned size() const override { return size_; }
+  std::vector<std::string> all_gather(std::string_view local) const override;
+
+  /// Ends every process of the world with exit status `code` (MPI_Abort): what a rank
+  /// does when it fails alone, so that the others do not wait for it in a collective.
+  [[noreturn]] void abort(int code) const;
+
+ private:
+  struct Mpi;
+  std::unique_ptr<Mpi> mpi_;  // null without MPI
+  unsigned rank_ = 0, size_ = 1;
+};
+
+}  // namespace des
