@@ -53,6 +53,10 @@ foreach(target des_product_explorer_test des_fault_ahead_test des_id_index_test
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/libdes/src)
 endforeach()
 
+# The verifier's byte form of counterexamples is private to libabstraction.
+target_include_directories(abstraction_verify_processes_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/libabstraction/src)
+
 # The process group's test knows whether the build joins MPI worlds.
 target_compile_definitions(des_process_group_test PRIVATE DES_MPI_BUILT=$<BOOL:${DES_HAVE_MPI}>)
 

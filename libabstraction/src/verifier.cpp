@@ -4,7 +4,7 @@
 // compared with the abstraction by strong bisimulation, and closed-loop runs against
 // bounds fixed before sampling; in real air also under constant winds of the bound and
 // with a gust and noise realisation per closed-loop run. O(regions x labels x samples x
-// steps per trajectory), spread over threads by region and label.
+// steps per trajectory), spread over processes and threads by region and label.
 
 #include "abstraction/verifier.h"
 
@@ -26,8 +26,10 @@
 #include "abstraction/run_summary.h"
 #include "abstraction/simulation.h"
 #include "des/bisimulation.h"
+#include "des/byte_codec.h"
 #include "des/parallel_for.h"
 #include "des/error.h"
+#include "verify_codec.h"
 
 namespace abstraction {
 
@@ -174,6 +176,52 @@ struct TaskResult {
   double largest_step = 0, largest_step_ratio = 0, reach = 0, reach_bound = 0;
 };
 
+// Every field of TaskResult, in order: one added there must be added here.
+void put_task(des::ByteWriter& writer, const TaskResult& task) {
+  writer.put_u64(task.trajectories);
+  writer.put_f64(task.largest_exit_time);
+  writer.put_f64(task.largest_ratio);
+  writer.put_u64(task.destinations.size());
+  for (std::int64_t destination : task.destinations) writer.put_i64(destination);
+  writer.put_u64(task.violations);
+  writer.put_u64(task.examples.size());
+  for (const Counterexample& example : task.examples) put_counterexample(writer, example);
+  writer.put_bool(task.ran);
+  for (double value : {task.largest_step, task.largest_step_ratio, task.reach, task.reach_bound})
+    writer.put_f64(value);
+}
+
+TaskResult read_task(des::ByteReader& reader) {
+  TaskResult task;
+  task.trajectories = reader.unsigned_as<std::size_t>();
+  task.largest_exit_time = reader.f64();
+  task.largest_ratio = reader.f64();
+  const std::size_t destinations = reader.unsigned_as<std::size_t>();
+  for (std::size_t k = 0; k < destinations; ++k) task.destinations.push_back(reader.i64());
+  task.violations = reader.unsigned_as<std::size_t>();
+  const std::size_t examples = reader.unsigned_as<std::size_t>();
+  for (std::size_t k = 0; k < examples; ++k) task.examples.push_back(read_counterexample(reader));
+  task.ran = reader.boolean();
+  for (double* value : {&task.largest_step, &task.largest_step_ratio, &task.reach, &task.reach_bound})
+    *value = reader.f64();
+  return task;
+}
+
+// Hands every process the tasks the others computed: each sends those it owns, in
+// index order, and reads the others' back into their places.
+void gather_tasks(std::vector<TaskResult>& tasks, const des::ProcessGroup& group) {
+  des::ByteWriter writer;
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+    if (group.owner(k) == group.rank()) put_task(writer, tasks[k]);
+  const std::vector<std::string> sent = group.all_gather(writer.bytes());
+  if (sent.size() != group.size()) throw std::logic_error("verify: an all-gather lost a rank");
+  std::vector<des::ByteReader> readers(sent.begin(), sent.end());
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+    if (group.owner(k) != group.rank()) tasks[k] = read_task(readers[group.owner(k)]);
+  for (unsigned r = 0; r < group.size(); ++r)
+    if (r != group.rank()) readers[r].finish();
+}
+
 void add_destination(TaskResult& result, std::int64_t destination) {
   if (std::find(result.destinations.begin(), result.destinations.end(), destination) ==
       result.destinations.end())
@@ -309,6 +357,19 @@ class Verifier {
     return exit_time_bound(partition_, id, label, certification_.at(id, label).margin - wind);
   }
 
+  // Runs body(worker, k) on the threads for the tasks below `count` this process owns,
+  // then gathers the others' results, so that every process ends with `tasks` as one
+  // process alone fills it.
+  template <class Body>
+  void run_tasks(std::vector<TaskResult>& tasks, std::size_t count, const Body& body) const {
+    const des::ProcessGroup& group = *options_.processes;
+    tasks.assign(count, TaskResult{});
+    const std::vector<std::size_t> mine = group.owned(count);
+    des::parallel_for(mine.size(), options_.threads,
+                      [&](unsigned worker, std::size_t j) { body(worker, mine[j]); });
+    if (group.size() > 1) gather_tasks(tasks, group);
+  }
+
   // What a trajectory of `label` from region `id` must do, and how long to follow it.
   double horizon_of(RegionId id, Label label, double speed, double extra, double wind) const {
     const double crossing = region_extent(partition_, id) / speed;
@@ -376,8 +437,7 @@ class Verifier {
 
   // Region level (check 1) and finite exit (check 2), one task per region and label.
   void check_regions() {
-    region_tasks_.resize(pairs_.size());
-    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+    run_tasks(region_tasks_, pairs_.size(), [&](unsigned, std::size_t task_index) {
       const auto [id, label] = pairs_[task_index];
       TaskResult& task = region_tasks_[task_index];
       const VertexTable& table = tables_.table(id, label);
@@ -463,8 +523,7 @@ class Verifier {
         }
       }
     }
-    transition_tasks_.resize(pairs_.size());
-    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+    run_tasks(transition_tasks_, pairs_.size(), [&](unsigned, std::size_t task_index) {
       const auto [id, label] = pairs_[task_index];
       const std::vector<Entry>& from = entries[task_index];
       if (from.empty()) return;
@@ -506,8 +565,7 @@ class Verifier {
   void check_winds() {
     const double bound = model_.scenario().real_air.disturbance_bound;
     const std::size_t directions = options_.wind_directions;
-    wind_tasks_.resize(pairs_.size());
-    des::parallel_for(pairs_.size(), options_.threads, [&](unsigned, std::size_t task_index) {
+    run_tasks(wind_tasks_, pairs_.size(), [&](unsigned, std::size_t task_index) {
       const auto [id, label] = pairs_[task_index];
       TaskResult& task = wind_tasks_[task_index];
       // The step and the rest test follow the fastest the follower can move in the wind.
@@ -595,9 +653,8 @@ class Verifier {
       for (Label label : kLabels) speed = std::max(speed, table_speed(tables_.table(id, label)));
     const SimulationOptions base = simulation_options(model_.scenario());
     const bool real_air = model_.scenario().real_air.declared;
-    loop_tasks_.resize(options_.samples);
     std::vector<std::optional<Controller>> controllers(options_.threads);
-    des::parallel_for(options_.samples, options_.threads, [&](unsigned worker, std::size_t k) {
+    run_tasks(loop_tasks_, options_.samples, [&](unsigned worker, std::size_t k) {
       TaskResult& task = loop_tasks_[k];
       const std::uint64_t key = sample_key(options_.seed, kClosedLoopKey, Label::C0, k);
       const double r = partition_.horizon() * std::sqrt(unit_interval(key)) * (1 - 1e-9);
@@ -751,6 +808,7 @@ VerifyResult verify(const FormationModel& model, const des::Automaton* superviso
                     const VerifyOptions& options) {
   if (options.samples == 0) throw std::invalid_argument("verify: samples must be positive");
   if (options.threads == 0) throw std::invalid_argument("verify: threads must be positive");
+  if (!options.processes) throw std::invalid_argument("verify: no process group");
   return Verifier(model, options).run(supervisor);
 }
 

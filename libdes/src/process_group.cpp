@@ -19,7 +19,8 @@ namespace des {
 
 std::vector<std::size_t> ProcessGroup::owned(std::size_t count) const {
   std::vector<std::size_t> tasks;
-  for (std::size_t k = rank(); k < count; k += size()) tasks.push_back(k);
+  for (std::size_t k = 0; k < count; ++k)
+    if (owner(k) == rank()) tasks.push_back(k);
   return tasks;
 }
 

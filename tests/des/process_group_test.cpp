@@ -74,7 +74,7 @@ TEST_CASE("process group: the ranks own disjoint tasks that cover them all") {
       for (unsigned r = 0; r < size; ++r) {
         const Rank rank(r, size);
         const std::vector<std::size_t> tasks = rank.owned(count);
-        for (std::size_t k = 0; k < count; ++k) CHECK(rank.owns(k) == (k % size == r));
+        for (std::size_t k = 0; k < count; ++k) CHECK((rank.owner(k) == r) == (k % size == r));
         for (std::size_t k : tasks) ++owners[k];
         // Dealt in turn: no rank has more than one task over another.
         CHECK(tasks.size() >= count / size);

@@ -20,6 +20,7 @@
 #include "abstraction/formation_model.h"
 #include "des/splitmix64.h"
 #include "des/automaton.h"
+#include "des/process_group.h"
 
 namespace abstraction {
 
@@ -43,6 +44,9 @@ struct VerifyOptions {
   /// under the constant winds of norm W at this many evenly spaced angles, each angle
   /// with ceil(samples / wind_directions) points per region and label (0: not).
   std::size_t wind_directions = 8;
+  /// The processes the tasks are spread over (des/process_group.h), each on `threads`
+  /// threads: every one of them calls verify() alike and gets the whole result.
+  const des::ProcessGroup* processes = &des::single_process();
 };
 
 enum class Check : std::uint8_t { region, finite_exit, transition, closed_loop };
@@ -114,7 +118,7 @@ struct VerifyResult {
 
 /// Runs the checks on a certified model. `supervisor` may be null (no closed loop);
 /// otherwise it must use only the plant's events (the caller checks). Deterministic for
-/// a seed whatever the thread count. Throws std::invalid_argument when samples or
+/// a seed whatever the thread and process counts. Throws std::invalid_argument when samples or
 /// threads is 0, std::logic_error when the model holds no certificates.
 VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options);

@@ -1,7 +1,7 @@
 #pragma once
-// The processes one computation is spread over: this one's rank, the task indices it
-// owns (every size-th from its rank) and an all-gather of one byte string per rank. The
-// MPI world when an MPI launcher started the process and the build has MPI, else one
+// The processes one computation is spread over: this one's rank, the owner of each task
+// index (dealt out in turn) and an all-gather of one byte string per rank. The MPI
+// world when an MPI launcher started the process and the build has MPI, else one
 // process. An all-gather costs O(total bytes) on every rank.
 
 #include <cstddef>
@@ -21,12 +21,12 @@ class ProcessGroup {
   /// the same number of times, in the same order among its collectives.
   virtual std::vector<std::string> all_gather(std::string_view local) const = 0;
 
-  /// Whether this rank computes task `k`: k mod size == rank. Neighbouring tasks tend
-  /// to cost alike (one region's labels, one stretch of closed-loop starts), so dealing
-  /// them out in turn splits each costly stretch evenly, where blocks could hand one
-  /// rank all the slow ones.
-  bool owns(std::size_t k) const { return k % size() == rank(); }
-  /// The tasks below `count` this rank owns, ascending.
+  /// The rank that computes task `k`: k mod size. Neighbouring tasks tend to cost alike
+  /// (one region's labels, one stretch of closed-loop starts), so dealing them out in
+  /// turn splits each costly stretch evenly, where blocks could hand one rank all the
+  /// slow ones.
+  unsigned owner(std::size_t k) const { return static_cast<unsigned>(k % size()); }
+  /// The tasks below `count` whose owner is this rank, ascending.
   std::vector<std::size_t> owned(std::size_t count) const;
 };
 

@@ -1,0 +1,221 @@
+// The verifier spread over a process group: counterexamples survive their byte form
+// exactly (optional fields, infinities, NaNs), and ranks simulated by threads of one
+// process, meeting in an in-memory all-gather, each end with the result one process
+// computes alone; a gather that loses a rank's bytes is refused, not merged.
+
+#include <catch2/catch.hpp>
+
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/formation_design.h"
+#include "abstraction/scenario.h"
+#include "abstraction/verifier.h"
+#include "verify_codec.h"
+
+using namespace abstraction;
+
+namespace {
+
+std::uint64_t bits(double value) {
+  std::uint64_t word;
+  std::memcpy(&word, &value, sizeof word);
+  return word;
+}
+
+void require_same(const Counterexample& a, const Counterexample& b) {
+  CHECK(a.check == b.check);
+  CHECK(a.region == b.region);
+  CHECK(a.label == b.label);
+  CHECK(a.index == b.index);
+  CHECK(bits(a.initial.x()) == bits(b.initial.x()));
+  CHECK(bits(a.initial.y()) == bits(b.initial.y()));
+  CHECK(a.trace == b.trace);
+  CHECK(a.reason == b.reason);
+  REQUIRE(a.wind.has_value() == b.wind.has_value());
+  if (a.wind) {
+    CHECK(bits(a.wind->x()) == bits(b.wind->x()));
+    CHECK(bits(a.wind->y()) == bits(b.wind->y()));
+  }
+  CHECK(a.wind_direction == b.wind_direction);
+  CHECK(a.realisation_seed == b.realisation_seed);
+  CHECK(a.noise_seed == b.noise_seed);
+}
+
+// Ranks of one group as threads of this process: all_gather waits until every rank has
+// put its bytes, and may lose one rank's on the way (to see the loss refused).
+class ThreadWorld {
+ public:
+  explicit ThreadWorld(unsigned size, std::optional<unsigned> lose = std::nullopt)
+      : size_(size), lose_(lose), slots_(size) {}
+
+  class Rank final : public des::ProcessGroup {
+   public:
+    Rank(ThreadWorld& world, unsigned rank) : world_(world), rank_(rank) {}
+    unsigned rank() const override { return rank_; }
+    unsigned size() const override { return world_.size_; }
+    std::vector<std::string> all_gather(std::string_view local) const override {
+      return world_.gather(rank_, local);
+    }
+
+   private:
+    ThreadWorld& world_;
+    unsigned rank_;
+  };
+
+  // Runs verify() on every rank at once; the results in rank order.
+  std::vector<VerifyResult> verify_on_all(const FormationModel& model,
+                                          const des::Automaton& supervisor,
+                                          VerifyOptions options) {
+    std::vector<VerifyResult> results(size_);
+    std::vector<std::exception_ptr> failures(size_);
+    std::vector<std::thread> threads;
+    for (unsigned r = 0; r < size_; ++r)
+      threads.emplace_back([&, r, options]() mutable {
+        const Rank rank(*this, r);
+        options.processes = &rank;
+        try {
+          results[r] = verify(model, &supervisor, options);
+        } catch (...) {
+          failures[r] = std::current_exception();
+          const std::lock_guard<std::mutex> lock(mutex_);
+          broken_ = true;
+          changed_.notify_all();
+        }
+      });
+    for (std::thread& thread : threads) thread.join();
+    for (const std::exception_ptr& failure : failures)
+      if (failure) std::rethrow_exception(failure);
+    return results;
+  }
+
+ private:
+  std::vector<std::string> gather(unsigned rank, std::string_view local) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    slots_[rank] = std::string(local);
+    const std::size_t round = round_;
+    if (++arrived_ == size_) {
+      gathered_ = slots_;
+      if (lose_) gathered_[*lose_].clear();
+      arrived_ = 0;
+      ++round_;
+      changed_.notify_all();
+    } else {
+      changed_.wait(lock, [&] { return round_ != round || broken_; });
+      if (round_ == round) throw std::runtime_error("another rank failed");
+    }
+    return gathered_;
+  }
+
+  unsigned size_;
+  std::optional<unsigned> lose_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::string> slots_, gathered_;
+  unsigned arrived_ = 0;
+  std::size_t round_ = 0;
+  bool broken_ = false;
+};
+
+struct Setup {
+  FormationModel model;
+  des::Automaton supervisor;
+  VerifyOptions options;
+};
+
+// W = 0.8 m/s with every label kept: region counterexamples name their wind, and
+// closed-loop ones their seeds.
+Setup too_windy() {
+  ModelOptions model_options;
+  model_options.assume_certified = true;
+  Setup setup{FormationModel(read_scenario_file(std::string(DES_SOURCE_DIR) +
+                                                "/specs/uav/broken_too_windy.json"),
+                             model_options),
+              {},
+              {}};
+  setup.supervisor = design_supervisor(setup.model).supervisor;
+  setup.options.samples = 6;
+  setup.options.seed = 3;
+  setup.options.threads = 2;
+  return setup;
+}
+
+}  // namespace
+
+TEST_CASE("counterexamples return from their bytes exactly", "[verifier][processes]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Counterexample> examples(4);
+  examples[0].trace = {"d_1_1", "C0"};
+  examples[0].reason = "plain";
+  examples[0].initial = Vec2(0.1, -0.0);
+  examples[1] = {Check::region, 7, Label::Cr_plus, 12, Vec2(inf, nan), {"d_2_3", "Cr+", ""},
+                 std::string("with \0 inside", 13), Vec2(-inf, 4.9e-324), 5, std::nullopt,
+                 std::nullopt};
+  examples[2] = {Check::closed_loop, 0xFFFFFFFEu, Label::Ctheta_minus, ~0ull,
+                 Vec2(-1e300, 1e-300), {}, "", std::nullopt, 0, 0ull, ~0ull};
+  examples[3] = {Check::finite_exit, 3, Label::Ctheta_plus, 0, Vec2::Zero(), {"x"}, "seed only",
+                 std::nullopt, 0, 42ull, std::nullopt};
+  des::ByteWriter writer;
+  for (const Counterexample& example : examples) put_counterexample(writer, example);
+  des::ByteReader reader(writer.bytes());
+  for (const Counterexample& example : examples) {
+    const Counterexample back = read_counterexample(reader);
+    require_same(back, example);
+  }
+  CHECK_NOTHROW(reader.finish());
+  // A cut anywhere is refused.
+  for (std::size_t cut : {std::size_t{0}, std::size_t{9}, writer.bytes().size() / 2}) {
+    des::ByteReader part(std::string_view(writer.bytes()).substr(0, cut));
+    CHECK_THROWS_AS(
+        [&] {
+          for (std::size_t k = 0; k < examples.size(); ++k) read_counterexample(part);
+        }(),
+        std::runtime_error);
+  }
+}
+
+TEST_CASE("every rank of a group gets the result of one process", "[verifier][processes]") {
+  const Setup setup = too_windy();
+  const VerifyResult alone = verify(setup.model, &setup.supervisor, setup.options);
+  bool wind = false, seeds = false;
+  for (const Counterexample& c : alone.counterexamples) {
+    wind = wind || c.wind.has_value();
+    seeds = seeds || c.realisation_seed.has_value();
+  }
+  // Both kinds of optional field travel.
+  REQUIRE(wind);
+  REQUIRE(seeds);
+  const std::string expected = verify_report(setup.model, setup.options, alone).dump();
+  for (unsigned size : {2u, 3u}) {
+    ThreadWorld world(size);
+    const std::vector<VerifyResult> results =
+        world.verify_on_all(setup.model, setup.supervisor, setup.options);
+    for (unsigned r = 0; r < size; ++r) {
+      INFO("rank " << r << " of " << size);
+      const VerifyResult& result = results[r];
+      CHECK(verify_report(setup.model, setup.options, result).dump() == expected);
+      CHECK(verdict(result) == verdict(alone));
+      REQUIRE(result.counterexamples.size() == alone.counterexamples.size());
+      for (std::size_t k = 0; k < alone.counterexamples.size(); ++k)
+        require_same(result.counterexamples[k], alone.counterexamples[k]);
+    }
+  }
+}
+
+TEST_CASE("a gather that loses a rank's results is refused", "[verifier][processes]") {
+  const Setup setup = too_windy();
+  ThreadWorld world(2, 1u);
+  CHECK_THROWS_WITH(world.verify_on_all(setup.model, setup.supervisor, setup.options),
+                    Catch::Contains("byte string"));
+}
