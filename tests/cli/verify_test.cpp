@@ -88,8 +88,8 @@ TEST_CASE("des verify: a nominal report has the nominal keys only") {
   std::sort(keys.begin(), keys.end());
   CHECK(keys == std::vector<std::string>{
                     "assume_certified", "bisimulation", "closed_loop", "counterexamples",
-                    "equilibria_checked", "labels", "region_trajectories", "samples",
-                    "scenario", "seconds", "seed", "step_control", "threads",
+                    "equilibria_checked", "labels", "processes", "region_trajectories",
+                    "samples", "scenario", "seconds", "seed", "step_control", "threads",
                     "trajectories", "transition_trajectories", "verdict", "violations"});
 }
 

@@ -1,5 +1,6 @@
 // des verify: the sampled bisimulation check of a scenario's abstraction against its
-// continuous dynamics, region by region, across smooth transitions and in closed loop.
+// continuous dynamics, region by region, across smooth transitions and in closed loop;
+// under mpirun spread over its processes, of which the first reports.
 
 #include <cstdint>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "abstraction/verifier.h"
 #include "command.h"
 #include "des/error.h"
+#include "des/process_group.h"
 #include "formation_files.h"
 
 namespace des::cli {
@@ -20,6 +22,50 @@ struct VerifyArgs {
   std::uint64_t seed = 1;
   bool assume_certified = false;
 };
+
+// verify() on every process of `world`. A failure of one process alone (memory, an
+// interrupt) would leave the others waiting in an all-gather, so it ends them all, with
+// the message and exit code guarded() gives it.
+abstraction::VerifyResult verify_everywhere(const ProcessWorld& world,
+                                            const abstraction::FormationModel& model,
+                                            const Automaton& supervisor,
+                                            const abstraction::VerifyOptions& options) {
+  try {
+    return abstraction::verify(model, &supervisor, options);
+  } catch (...) {
+    if (world.size() == 1) throw;
+    world.abort(guarded([]() -> int { throw; }));
+  }
+}
+
+// The report, and the verdict and counterexamples on stdout.
+int write_outputs(const VerifyArgs& args, const abstraction::FormationModel& model,
+                  const abstraction::VerifyOptions& options,
+                  const abstraction::VerifyResult& result, unsigned processes, double seconds) {
+  nlohmann::ordered_json report = abstraction::verify_report(model, options, result);
+  report["assume_certified"] = args.assume_certified;
+  report["threads"] = args.threads;
+  report["processes"] = processes;
+  report["seconds"] = seconds;
+  if (!args.report.empty()) write_json(args.report, report);
+
+  std::cout << abstraction::verdict(result) << '\n';
+  for (const abstraction::Counterexample& c : result.counterexamples) {
+    std::cout << "  " << abstraction::check_name(c.check) << ' '
+              << model.partition().region_name(c.region) << ' '
+              << abstraction::label_name(c.label) << " #" << c.index << " from ("
+              << c.initial.x() << ", " << c.initial.y() << ")";
+    if (c.wind) std::cout << " in the wind (" << c.wind->x() << ", " << c.wind->y() << ")";
+    if (c.realisation_seed && c.noise_seed)
+      std::cout << " with realisation seed " << *c.realisation_seed << " and noise seed "
+                << *c.noise_seed;
+    std::cout << ": " << c.reason << '\n';
+  }
+  // Out before MPI is finalised: once all have finalised, mpirun ends the job at the
+  // first non-zero exit, and with it what this process had not yet written.
+  std::cout.flush();
+  return result.clean() ? kSuccess : kPropertyFails;
+}
 
 int run_verify(const VerifyArgs& args) {
   if (!args.plant.empty() && args.supervisor.empty())
@@ -40,28 +86,23 @@ int run_verify(const VerifyArgs& args) {
   options.threads = static_cast<unsigned>(args.threads);
   options.seed = args.seed;
   options.wind_directions = static_cast<std::size_t>(args.wind_directions);
+  // Every process has read the same files and built the same model by now, so an input
+  // error has ended them all alike, before any joined MPI.
+  const ProcessWorld world;
+  options.processes = &world;
   const Stopwatch clock;
-  const abstraction::VerifyResult result =
-      abstraction::verify(model, &supervisor, options);
-  nlohmann::ordered_json report = abstraction::verify_report(model, options, result);
-  report["assume_certified"] = args.assume_certified;
-  report["threads"] = args.threads;
-  report["seconds"] = clock.elapsed_ms() / 1000;
-  if (!args.report.empty()) write_json(args.report, report);
-
-  std::cout << abstraction::verdict(result) << '\n';
-  for (const abstraction::Counterexample& c : result.counterexamples) {
-    std::cout << "  " << abstraction::check_name(c.check) << ' '
-              << model.partition().region_name(c.region) << ' '
-              << abstraction::label_name(c.label) << " #" << c.index << " from ("
-              << c.initial.x() << ", " << c.initial.y() << ")";
-    if (c.wind) std::cout << " in the wind (" << c.wind->x() << ", " << c.wind->y() << ")";
-    if (c.realisation_seed && c.noise_seed)
-      std::cout << " with realisation seed " << *c.realisation_seed << " and noise seed "
-                << *c.noise_seed;
-    std::cout << ": " << c.reason << '\n';
-  }
-  return result.clean() ? kSuccess : kPropertyFails;
+  const abstraction::VerifyResult result = verify_everywhere(world, model, supervisor, options);
+  const double seconds = clock.elapsed_ms() / 1000;
+  if (world.size() == 1) return write_outputs(args, model, options, result, 1, seconds);
+  // The others hold the same result. The first process writes it, and all exit with its
+  // code, which also says whether the outputs could be written.
+  const std::string code =
+      world.rank() == 0
+          ? std::string(1, static_cast<char>(guarded([&] {
+              return write_outputs(args, model, options, result, world.size(), seconds);
+            })))
+          : std::string();
+  return world.all_gather(code).front().at(0);
 }
 }  // namespace
 
@@ -79,7 +120,7 @@ Subcommand add_verify(CLI::App& parent) {
                   "Trajectories per region and label, and closed-loop runs")
       ->check(CLI::PositiveNumber);
   app->add_option("--seed", args->seed, "Seed of the sample keys");
-  app->add_option("--threads", args->threads, "Worker threads")->check(CLI::PositiveNumber);
+  app->add_option("--threads", args->threads, "Worker threads (per process under mpirun)")->check(CLI::PositiveNumber);
   app->add_option("--wind-directions", args->wind_directions,
                   "Real air: angles of the constant winds of the bound (0: none)")
       ->check(CLI::NonNegativeNumber);
