@@ -2,20 +2,24 @@ include(Catch)
 add_library(des_catch_main OBJECT catch_main.cpp)
 target_link_libraries(des_catch_main PUBLIC Catch2::Catch2)
 
-# One executable per test file keeps rebuilds small and failures easy to place. The
-# targets made are listed in ${dir}_TEST_TARGETS.
+# One executable per test file keeps rebuilds small and failures easy to place.
+function(des_add_test target source)
+  add_executable(${target} ${source} $<TARGET_OBJECTS:des_catch_main>)
+  target_link_libraries(${target} PRIVATE ${ARGN} Catch2::Catch2 des_warnings)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    DES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DES_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${target} COMMAND ${target})
+endfunction()
+
+# The tests of a directory's *_test.cpp, listed in ${dir}_TEST_TARGETS.
 function(des_add_test_dir dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   set(targets)
   foreach(source ${sources})
     get_filename_component(stem ${source} NAME_WE)
     set(target ${dir}_${stem})
-    add_executable(${target} ${source} $<TARGET_OBJECTS:des_catch_main>)
-    target_link_libraries(${target} PRIVATE ${ARGN} Catch2::Catch2 des_warnings)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${target} PRIVATE
-      DES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DES_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    add_test(NAME ${target} COMMAND ${target})
+    des_add_test(${target} ${source} ${ARGN})
     list(APPEND targets ${target})
   endforeach()
   set(${dir}_TEST_TARGETS ${targets} PARENT_SCOPE)
@@ -43,6 +47,21 @@ if(TARGET des_cli)
   target_link_libraries(cli_codegen_test PRIVATE des::des des::abstraction)
   target_compile_definitions(cli_formation_codegen_test PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
   target_link_libraries(cli_formation_codegen_test PRIVATE des::abstraction)
+  # des verify under mpirun against one process, where the build has MPI and a launcher.
+  # Open MPI's mpirun must be told that two processes may share fewer cores, and that
+  # root (a CI container) may run them.
+  if(DES_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+    execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE des_mpiexec_version
+                    ERROR_QUIET)
+    if(des_mpiexec_version MATCHES "Open MPI|OpenRTE")
+      set(des_mpiexec_flags "--oversubscribe --allow-run-as-root")
+    endif()
+    des_add_test(cli_verify_mpi_test cli/mpi/verify_mpi_test.cpp nlohmann_json::nlohmann_json)
+    target_compile_definitions(cli_verify_mpi_test PRIVATE DES_COMMAND="$<TARGET_FILE:des_cli>"
+      DES_MPIEXEC="${MPIEXEC_EXECUTABLE}" DES_MPIEXEC_NUMPROC_FLAG="${MPIEXEC_NUMPROC_FLAG}"
+      DES_MPIEXEC_FLAGS="${des_mpiexec_flags} ${MPIEXEC_PREFLAGS}")
+    add_dependencies(cli_verify_mpi_test des_cli)
+  endif()
 endif()
 
 # White-box tests of private parts of libdes: the product explorer, the id index, the
