@@ -37,21 +37,23 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # Boost.Graph is header-only
 find_package(Threads REQUIRED)
 # MPI spreads des verify over the processes mpirun starts (docs/install.md says why Open
-# MPI); without it, or with DES_MPI off, the process group is this one process.
-option(DES_MPI "Spread des verify over mpirun's processes when MPI is found" ON)
-set(DES_HAVE_MPI OFF)
-if(DES_MPI)
+# MPI). DES_MPI defaults to whether MPI is found; on, MPI is required (scripts/build.sh);
+# off, it is not looked for and the process group is this one process.
+if(NOT DEFINED DES_MPI OR DES_MPI)
   # MPI's C interface only: the C++ bindings' header is deprecated, and gone from MPI 3.
   set(MPI_CXX_SKIP_MPICXX ON)
   find_package(MPI COMPONENTS CXX)
-  if(MPI_CXX_FOUND)
-    set(DES_HAVE_MPI ON)
-  endif()
 endif()
-if(DES_HAVE_MPI)
+option(DES_MPI "Spread des verify over mpirun's processes (default: when MPI is found)"
+       ${MPI_CXX_FOUND})
+if(DES_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "DES_MPI is on but no MPI was found (scripts/install-deps.sh installs "
+                      "Open MPI; -DDES_MPI=OFF builds without)")
+endif()
+if(DES_MPI)
   message(STATUS "MPI ${MPI_CXX_VERSION}: des verify spreads over the processes of ${MPIEXEC_EXECUTABLE}")
 else()
-  message(STATUS "MPI: not used (DES_MPI is off, or no MPI was found): des verify runs in one process")
+  message(STATUS "MPI: not used (DES_MPI is off): des verify runs in one process")
 endif()
 # BuDDy, the BDD package of the symbolic engine (docs/symbolic.md says why this one).
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

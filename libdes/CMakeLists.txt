@@ -12,7 +12,7 @@ target_include_directories(des PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # neither links nor looks for it.
 target_link_libraries(des PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                           PRIVATE BuDDy::bdd $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:des_warnings>)
-if(DES_HAVE_MPI)
+if(DES_MPI)
   # Only the process group calls MPI. Private, but a static library's consumers link it
   # all the same, so desConfig.cmake looks for MPI too.
   set_property(SOURCE src/process_group.cpp APPEND PROPERTY COMPILE_DEFINITIONS DES_HAVE_MPI)

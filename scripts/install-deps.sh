@@ -6,7 +6,7 @@
 set -euo pipefail
 packages=(g++ cmake ninja-build libeigen3-dev libboost-graph-dev nlohmann-json3-dev catch2
           libcli11-dev libbdd-dev python3 python3-matplotlib graphviz time
-          pybind11-dev python3-dev python3-numpy python3-pytest)
+          pybind11-dev python3-dev python3-numpy python3-pytest libopenmpi-dev openmpi-bin)
 [ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do

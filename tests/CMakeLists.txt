@@ -50,7 +50,7 @@ if(TARGET des_cli)
   # des verify under mpirun against one process, where the build has MPI and a launcher.
   # Open MPI's mpirun must be told that two processes may share fewer cores, and that
   # root (a CI container) may run them.
-  if(DES_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  if(DES_MPI AND MPIEXEC_EXECUTABLE)
     execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE des_mpiexec_version
                     ERROR_QUIET)
     if(des_mpiexec_version MATCHES "Open MPI|OpenRTE")
@@ -77,7 +77,7 @@ target_include_directories(abstraction_verify_processes_test PRIVATE
   ${PROJECT_SOURCE_DIR}/libabstraction/src)
 
 # The process group's test knows whether the build joins MPI worlds.
-target_compile_definitions(des_process_group_test PRIVATE DES_MPI_BUILT=$<BOOL:${DES_HAVE_MPI}>)
+target_compile_definitions(des_process_group_test PRIVATE DES_MPI_BUILT=$<BOOL:${DES_MPI}>)
 
 # The symbolic engine and the reduction are tested on the benchmark families, built by
 # bench/families.h.
