@@ -202,7 +202,8 @@ TaskResult read_task(des::ByteReader& reader) {
   const std::size_t examples = reader.unsigned_as<std::size_t>();
   for (std::size_t k = 0; k < examples; ++k) task.examples.push_back(read_counterexample(reader));
   task.ran = reader.boolean();
-  for (double* value : {&task.largest_step, &task.largest_step_ratio, &task.reach, &task.reach_bound})
+  for (double* value :
+       {&task.largest_step, &task.largest_step_ratio, &task.reach, &task.reach_bound})
     *value = reader.f64();
   return task;
 }

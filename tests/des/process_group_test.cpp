@@ -63,7 +63,8 @@ TEST_CASE("process group: one process owns everything and gathers itself") {
   CHECK(group.size() == 1);
   CHECK(group.owned(4) == std::vector<std::size_t>{0, 1, 2, 3});
   CHECK(group.owned(0).empty());
-  CHECK(group.all_gather(std::string("x\0y", 3)) == std::vector<std::string>{std::string("x\0y", 3)});
+  const std::string bytes("x\0y", 3);
+  CHECK(group.all_gather(bytes) == std::vector<std::string>{bytes});
 }
 
 TEST_CASE("process group: the ranks own disjoint tasks that cover them all") {
@@ -92,7 +93,8 @@ TEST_CASE("process group: the launch is read from the launchers' variables") {
     CHECK(launch.size == 0);
   }
   {
-    const LaunchEnvironment open_mpi({{"OMPI_COMM_WORLD_SIZE", "4"}, {"OMPI_COMM_WORLD_RANK", "3"}});
+    const LaunchEnvironment open_mpi(
+        {{"OMPI_COMM_WORLD_SIZE", "4"}, {"OMPI_COMM_WORLD_RANK", "3"}});
     const Launch launch = launch_from_environment();
     CHECK(launch.launched);
     CHECK(launch.size == 4);
