@@ -360,7 +360,8 @@ class Verifier {
 
   // Runs body(worker, k) on the threads for the tasks below `count` this process owns,
   // then gathers the others' results, so that every process ends with `tasks` as one
-  // process alone fills it.
+  // process alone fills it. Every process has the same model and options and so runs
+  // the same checks, in the same order: their all-gathers pair up.
   template <class Body>
   void run_tasks(std::vector<TaskResult>& tasks, std::size_t count, const Body& body) const {
     const des::ProcessGroup& group = *options_.processes;
