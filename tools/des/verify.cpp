@@ -120,7 +120,8 @@ Subcommand add_verify(CLI::App& parent) {
                   "Trajectories per region and label, and closed-loop runs")
       ->check(CLI::PositiveNumber);
   app->add_option("--seed", args->seed, "Seed of the sample keys");
-  app->add_option("--threads", args->threads, "Worker threads (per process under mpirun)")->check(CLI::PositiveNumber);
+  app->add_option("--threads", args->threads, "Worker threads (per process under mpirun)")
+      ->check(CLI::PositiveNumber);
   app->add_option("--wind-directions", args->wind_directions,
                   "Real air: angles of the constant winds of the bound (0: none)")
       ->check(CLI::NonNegativeNumber);
