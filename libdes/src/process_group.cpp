@@ -1,15 +1,19 @@
 // The process groups of des/process_group.h: one process, and the world an MPI
 // launcher started, joined through MPI's C interface when the build has it
-// (DES_HAVE_MPI). An all-gather is two collectives: the sizes, then the bytes.
+// (DES_HAVE_MPI). An all-gather is two collectives, the sizes and then the bytes, each
+// waited for asleep.
 
 #include "des/process_group.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #ifdef DES_HAVE_MPI
 #include <mpi.h>
@@ -84,6 +88,20 @@ void check(int code, const char* call) {
                            (length > 0 ? std::string(text, static_cast<std::size_t>(length))
                                        : "MPI error " + std::to_string(code)));
 }
+// Waits for `request` without holding a core. A process that has finished its share
+// would otherwise spin in MPI's progress loop until the last one arrives, and on a
+// shared machine take the CPU from those still computing. The pauses grow from 10 us to
+// 2 ms, a delay no collective of ours notices.
+void wait_sleeping(MPI_Request& request, const char* call) {
+  std::chrono::microseconds pause(10);
+  for (;;) {
+    int done = 0;
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), call);
+    if (done) return;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(2 * pause, std::chrono::microseconds(2000));
+  }
+}
 }  // namespace
 
 // Undoes what the constructor did, also when it throws half way.
@@ -132,7 +150,10 @@ std::vector<std::string> ProcessWorld::all_gather(std::string_view local) const 
     throw std::runtime_error("all_gather: more than INT_MAX bytes from one rank");
   const int mine = static_cast<int>(local.size());
   std::vector<int> counts(size_), offsets(size_);
-  check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, mpi_->comm), "MPI_Allgather");
+  MPI_Request request;
+  check(MPI_Iallgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, mpi_->comm, &request),
+        "MPI_Iallgather");
+  wait_sleeping(request, "MPI_Iallgather");
   long long total = 0;
   for (unsigned r = 0; r < size_; ++r) {
     offsets[r] = static_cast<int>(total);
@@ -141,9 +162,10 @@ std::vector<std::string> ProcessWorld::all_gather(std::string_view local) const 
     if (total > INT_MAX) throw std::runtime_error("all_gather: more than INT_MAX bytes in all");
   }
   std::string bytes(static_cast<std::size_t>(total), '\0');
-  check(MPI_Allgatherv(local.data(), mine, MPI_BYTE, bytes.data(), counts.data(), offsets.data(),
-                       MPI_BYTE, mpi_->comm),
-        "MPI_Allgatherv");
+  check(MPI_Iallgatherv(local.data(), mine, MPI_BYTE, bytes.data(), counts.data(),
+                        offsets.data(), MPI_BYTE, mpi_->comm, &request),
+        "MPI_Iallgatherv");
+  wait_sleeping(request, "MPI_Iallgatherv");
   std::vector<std::string> gathered;
   for (unsigned r = 0; r < size_; ++r)
     gathered.push_back(bytes.substr(static_cast<std::size_t>(offsets[r]),
