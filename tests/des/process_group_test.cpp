@@ -67,7 +67,7 @@ TEST_CASE("process group: one process owns everything and gathers itself") {
   CHECK(group.all_gather(bytes) == std::vector<std::string>{bytes});
 }
 
-TEST_CASE("process group: the ranks own disjoint tasks that cover them all") {
+TEST_CASE("process group: the ranks own disjoint tasks that cover them all, evenly") {
   for (unsigned size : {1u, 2u, 3u, 7u})
     for (std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{5}, std::size_t{100}}) {
       INFO(size << " ranks, " << count << " tasks");
@@ -75,14 +75,31 @@ TEST_CASE("process group: the ranks own disjoint tasks that cover them all") {
       for (unsigned r = 0; r < size; ++r) {
         const Rank rank(r, size);
         const std::vector<std::size_t> tasks = rank.owned(count);
-        for (std::size_t k = 0; k < count; ++k) CHECK((rank.owner(k) == r) == (k % size == r));
-        for (std::size_t k : tasks) ++owners[k];
-        // Dealt in turn: no rank has more than one task over another.
+        for (std::size_t k : tasks) {
+          CHECK(rank.owner(k) == r);
+          ++owners[k];
+        }
+        // Dealt in rounds: no rank has more than one task over another.
         CHECK(tasks.size() >= count / size);
         CHECK(tasks.size() <= count / size + 1);
       }
       for (std::size_t k = 0; k < count; ++k) CHECK(owners[k] == 1);
+      // Each round of `size` tasks gives every rank one.
+      for (std::size_t round = 0; round + size <= count; round += size) {
+        std::vector<int> got(size, 0);
+        for (std::size_t k = round; k < round + size; ++k) ++got[Rank(0, size).owner(k)];
+        CHECK(got == std::vector<int>(size, 1));
+      }
     }
+}
+
+TEST_CASE("process group: a period of the tasks does not fall to one rank") {
+  // Every fourth task, on two ranks: k mod 2 would give them all to rank 0.
+  const Rank rank(0, 2);
+  std::size_t mine = 0;
+  for (std::size_t k = 0; k < 400; k += 4) mine += rank.owner(k) == 0;
+  CHECK(mine > 30);
+  CHECK(mine < 70);
 }
 
 TEST_CASE("process group: the launch is read from the launchers' variables") {

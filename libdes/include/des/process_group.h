@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "des/splitmix64.h"
+
 namespace des {
 
 class ProcessGroup {
@@ -21,11 +23,16 @@ class ProcessGroup {
   /// the same number of times, in the same order among its collectives.
   virtual std::vector<std::string> all_gather(std::string_view local) const = 0;
 
-  /// The rank that computes task `k`: k mod size. Neighbouring tasks tend to cost alike
-  /// (one region's labels, one stretch of closed-loop starts), so dealing them out in
-  /// turn splits each costly stretch evenly, where blocks could hand one rank all the
-  /// slow ones.
-  unsigned owner(std::size_t k) const { return static_cast<unsigned>(k % size()); }
+  /// The rank that computes task `k`. Tasks are dealt in rounds of `size`, one to each
+  /// rank, task k to rank (k + r) mod size for a key r of its round. Neighbouring tasks
+  /// tend to cost alike (one region's labels), so each rank gets its share of every
+  /// costly stretch, where blocks could hand one rank all the slow ones; the turn by r
+  /// keeps a period of the costs (a costly label every fourth task) from falling to one
+  /// rank, as it would under k mod size.
+  unsigned owner(std::size_t k) const {
+    const std::size_t n = size();
+    return static_cast<unsigned>((k % n + splitmix64(k / n) % n) % n);
+  }
   /// The tasks below `count` whose owner is this rank, ascending.
   std::vector<std::size_t> owned(std::size_t count) const;
 };
