@@ -194,6 +194,7 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
     report = ab::verify_report(model, verify_options, result);
     report["assume_certified"] = assume_certified;
     report["threads"] = threads;
+    report["processes"] = 1;
     report["seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

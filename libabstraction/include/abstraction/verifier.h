@@ -20,6 +20,7 @@
 #include "abstraction/formation_model.h"
 #include "des/splitmix64.h"
 #include "des/automaton.h"
+#include "des/process_group.h"
 
 namespace abstraction {
 
@@ -47,6 +48,9 @@ struct VerifyOptions {
   /// hysteresis, the regulation lag, a constant wind of the bound in direction k mod
   /// wind_directions), each until the detector declares a region (0: not).
   std::size_t air_samples = 16;
+  /// The processes the tasks are spread over (des/process_group.h), each on `threads`
+  /// threads: every one of them calls verify() alike and gets the whole result.
+  const des::ProcessGroup* processes = &des::single_process();
 };
 
 enum class Check : std::uint8_t { region, finite_exit, transition, air, closed_loop };
@@ -121,7 +125,7 @@ struct VerifyResult {
 
 /// Runs the checks on a certified model. `supervisor` may be null (no closed loop);
 /// otherwise it must use only the plant's events (the caller checks). Deterministic for
-/// a seed whatever the thread count. Throws std::invalid_argument when samples or
+/// a seed whatever the thread and process counts. Throws std::invalid_argument when samples or
 /// threads is 0, std::logic_error when the model holds no certificates.
 VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options);
