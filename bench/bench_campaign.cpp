@@ -2,7 +2,9 @@
 // flight test) under its synthesised supervisor: 1000 flights on 2 threads from keyed
 // admissible starts, each with its own gusts and noise. Optional arguments: flights,
 // threads, scenario file, seed. Prints the campaign report as one JSON document, with
-// the wall time and flights per second added; exit 1 when a flight fails.
+// the wall time and flights per second added; exit 1 when a flight fails. Under mpirun
+// the flights are spread over the processes and the first prints the report, the same
+// as one process's but for "threads", "processes" and the times.
 
 #include <chrono>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include "abstraction/campaign.h"
 #include "abstraction/formation_design.h"
 #include "abstraction/formation_model.h"
+#include "des/process_group.h"
 
 int main(int argc, char** argv) try {
   abstraction::CampaignOptions options;
@@ -25,6 +28,8 @@ int main(int argc, char** argv) try {
   options.seed = argc > 4 ? std::stoull(argv[4]) : 1;
   const abstraction::FormationModel model(abstraction::read_scenario_file(file));
   const des::Automaton supervisor = abstraction::design_supervisor(model).supervisor;
+  const des::ProcessWorld world;
+  options.processes = &world;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<abstraction::FlightRecord> records =
       abstraction::run_campaign(model, supervisor, options);
@@ -32,9 +37,10 @@ int main(int argc, char** argv) try {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::ordered_json report = abstraction::campaign_report(model, options, records);
   report["threads"] = options.threads;
+  report["processes"] = world.size();
   report["seconds"] = seconds;
   report["flights_per_second"] = static_cast<double>(records.size()) / seconds;
-  std::cout << report.dump(1) << '\n';
+  if (world.rank() == 0) std::cout << report.dump(1) << std::endl;
   return report["failures"].empty() ? 0 : 1;
 } catch (const std::exception& e) {
   std::cerr << "des_bench_campaign: " << e.what() << '\n';

@@ -24,6 +24,60 @@ namespace abstraction {
 
 namespace {
 
+// Every field of FlightRecord, in order: one added there must be added here.
+void put_optional(des::ByteWriter& writer, const std::optional<std::uint64_t>& value) {
+  writer.put_bool(value.has_value());
+  writer.put_u64(value.value_or(0));
+}
+std::optional<std::uint64_t> read_optional(des::ByteReader& reader) {
+  const bool present = reader.boolean();
+  const std::uint64_t value = reader.u64();
+  return present ? std::optional<std::uint64_t>(value) : std::nullopt;
+}
+
+void put_record(des::ByteWriter& writer, const FlightRecord& r) {
+  writer.put_u64(r.index);
+  writer.put_f64(r.start.x());
+  writer.put_f64(r.start.y());
+  writer.put_u64(r.start_region);
+  writer.put_u64(r.draws);
+  put_optional(writer, r.realisation_seed);
+  put_optional(writer, r.noise_seed);
+  writer.put_f64(r.duration);
+  writer.put_f64(r.reach_bound);
+  writer.put_u64(static_cast<std::uint64_t>(r.status));
+  writer.put_bool(r.reached);
+  writer.put_bool(r.reach_time.has_value());
+  writer.put_f64(r.reach_time.value_or(0));
+  writer.put_f64(r.min_leader_distance);
+  writer.put_f64(r.max_control_step);
+  writer.put_bool(r.entered_forbidden);
+  writer.put_text(r.failure);
+}
+
+FlightRecord read_record(des::ByteReader& reader) {
+  FlightRecord r;
+  r.index = reader.unsigned_as<std::size_t>();
+  const double x = reader.f64();
+  r.start = Vec2(x, reader.f64());
+  r.start_region = reader.unsigned_as<RegionId>();
+  r.draws = reader.unsigned_as<std::size_t>();
+  r.realisation_seed = read_optional(reader);
+  r.noise_seed = read_optional(reader);
+  r.duration = reader.f64();
+  r.reach_bound = reader.f64();
+  r.status = static_cast<SimulationStatus>(reader.unsigned_as<std::uint8_t>());
+  r.reached = reader.boolean();
+  const bool formed = reader.boolean();
+  const double reach_time = reader.f64();
+  if (formed) r.reach_time = reach_time;
+  r.min_leader_distance = reader.f64();
+  r.max_control_step = reader.f64();
+  r.entered_forbidden = reader.boolean();
+  r.failure = reader.text();
+  return r;
+}
+
 // Keys of a campaign use this region, which no partition reaches (des verify's closed
 // loop uses the next one up), so a campaign's draws are not verify's.
 constexpr RegionId kCampaignKey = 0xFFFFFFFEu;
@@ -124,10 +178,16 @@ std::vector<FlightRecord> run_campaign(const FormationModel& model,
                           "supervisor's abstract path form");
   std::vector<FlightRecord> records(options.flights);
   std::vector<std::optional<Controller>> controllers(options.threads);
-  des::parallel_for(options.flights, options.threads, [&](unsigned worker, std::size_t k) {
+  const des::ProcessGroup& group = *options.processes;
+  const std::vector<std::size_t> mine = group.owned(options.flights);
+  des::parallel_for(mine.size(), options.threads, [&](unsigned worker, std::size_t j) {
     if (!controllers[worker]) controllers[worker].emplace(policy);
-    records[k] = fly(model, *controllers[worker], bounds, options, options.first + k);
+    records[mine[j]] = fly(model, *controllers[worker], bounds, options, options.first + mine[j]);
   });
+  des::gather_owned(
+      group, options.flights,
+      [&](des::ByteWriter& writer, std::size_t k) { put_record(writer, records[k]); },
+      [&](des::ByteReader& reader, std::size_t k) { records[k] = read_record(reader); });
   return records;
 }
 

@@ -204,21 +204,6 @@ TaskResult read_task(des::ByteReader& reader) {
   return task;
 }
 
-// Hands every process the tasks the others computed: each sends those it owns, in
-// index order, and reads the others' back into their places.
-void gather_tasks(std::vector<TaskResult>& tasks, const des::ProcessGroup& group) {
-  des::ByteWriter writer;
-  for (std::size_t k = 0; k < tasks.size(); ++k)
-    if (group.owner(k) == group.rank()) put_task(writer, tasks[k]);
-  const std::vector<std::string> sent = group.all_gather(writer.bytes());
-  if (sent.size() != group.size()) throw std::logic_error("verify: an all-gather lost a rank");
-  std::vector<des::ByteReader> readers(sent.begin(), sent.end());
-  for (std::size_t k = 0; k < tasks.size(); ++k)
-    if (group.owner(k) != group.rank()) tasks[k] = read_task(readers[group.owner(k)]);
-  for (unsigned r = 0; r < group.size(); ++r)
-    if (r != group.rank()) readers[r].finish();
-}
-
 void add_destination(TaskResult& result, std::int64_t destination) {
   if (std::find(result.destinations.begin(), result.destinations.end(), destination) ==
       result.destinations.end())
@@ -367,7 +352,9 @@ class Verifier {
     const std::vector<std::size_t> mine = group.owned(count);
     des::parallel_for(mine.size(), options_.threads,
                       [&](unsigned worker, std::size_t j) { body(worker, mine[j]); });
-    if (group.size() > 1) gather_tasks(tasks, group);
+    des::gather_owned(
+        group, count, [&](des::ByteWriter& writer, std::size_t k) { put_task(writer, tasks[k]); },
+        [&](des::ByteReader& reader, std::size_t k) { tasks[k] = read_task(reader); });
   }
 
   // What a trajectory of `label` from region `id` must do, and how long to follow it.

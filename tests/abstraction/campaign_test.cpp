@@ -11,6 +11,7 @@
 #include "abstraction/formation_design.h"
 #include "abstraction/run_summary.h"
 #include "abstraction/scenario.h"
+#include "abstraction/thread_world.h"
 #include "des/error.h"
 
 using namespace abstraction;
@@ -164,6 +165,36 @@ TEST_CASE("a follower that cannot reach the ring fails its flights, with the rea
   CHECK(report["failures"][0]["realisation_seed"].is_number_unsigned());
   CHECK(report["records"].size() == 4);
   CHECK(report["reached_fraction"].get<double>() < 1);
+}
+
+TEST_CASE("spread over processes, every rank ends with the records of one process",
+          "[campaign]") {
+  // Failing flights too, so that their reasons travel between the ranks.
+  const Designed d = design(load("broken_too_windy.json"), true);
+  const std::vector<FlightRecord> alone = run_campaign(d.model, d.supervisor, flights(5, 1));
+  REQUIRE(std::any_of(alone.begin(), alone.end(),
+                      [](const FlightRecord& r) { return !r.failure.empty(); }));
+  for (unsigned size : {2u, 3u}) {
+    ThreadWorld world(size);
+    const std::vector<std::vector<FlightRecord>> ranks =
+        world.on_all([&](const des::ProcessGroup& rank) {
+          CampaignOptions options = flights(5, 1);
+          options.processes = &rank;
+          return run_campaign(d.model, d.supervisor, options);
+        });
+    for (unsigned r = 0; r < size; ++r) {
+      INFO("rank " << r << " of " << size);
+      REQUIRE(ranks[r].size() == alone.size());
+      for (std::size_t k = 0; k < alone.size(); ++k) check_same(ranks[r][k], alone[k]);
+    }
+  }
+  // A gather that loses a rank's records is refused.
+  ThreadWorld lossy(2, 1u);
+  CHECK_THROWS(lossy.on_all([&](const des::ProcessGroup& rank) {
+    CampaignOptions options = flights(5, 1);
+    options.processes = &rank;
+    return run_campaign(d.model, d.supervisor, options);
+  }));
 }
 
 TEST_CASE("a campaign without an admissible start, or without threads, is refused",

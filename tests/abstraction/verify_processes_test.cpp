@@ -21,11 +21,23 @@
 #include "abstraction/formation_design.h"
 #include "abstraction/scenario.h"
 #include "abstraction/verifier.h"
+#include "abstraction/thread_world.h"
 #include "verify_codec.h"
 
 using namespace abstraction;
 
 namespace {
+
+// verify() on every rank of `world`.
+std::vector<VerifyResult> verify_on_all(ThreadWorld& world, const FormationModel& model,
+                                        const des::Automaton& supervisor,
+                                        const VerifyOptions& options) {
+  return world.on_all([&](const des::ProcessGroup& rank) {
+    VerifyOptions mine = options;
+    mine.processes = &rank;
+    return verify(model, &supervisor, mine);
+  });
+}
 
 std::uint64_t bits(double value) {
   std::uint64_t word;
@@ -51,81 +63,6 @@ void require_same(const Counterexample& a, const Counterexample& b) {
   CHECK(a.realisation_seed == b.realisation_seed);
   CHECK(a.noise_seed == b.noise_seed);
 }
-
-// Ranks of one group as threads of this process: all_gather waits until every rank has
-// put its bytes, and may lose one rank's on the way (to see the loss refused).
-class ThreadWorld {
- public:
-  explicit ThreadWorld(unsigned size, std::optional<unsigned> lose = std::nullopt)
-      : size_(size), lose_(lose), slots_(size) {}
-
-  class Rank final : public des::ProcessGroup {
-   public:
-    Rank(ThreadWorld& world, unsigned rank) : world_(world), rank_(rank) {}
-    unsigned rank() const override { return rank_; }
-    unsigned size() const override { return world_.size_; }
-    std::vector<std::string> all_gather(std::string_view local) const override {
-      return world_.gather(rank_, local);
-    }
-
-   private:
-    ThreadWorld& world_;
-    unsigned rank_;
-  };
-
-  // Runs verify() on every rank at once; the results in rank order.
-  std::vector<VerifyResult> verify_on_all(const FormationModel& model,
-                                          const des::Automaton& supervisor,
-                                          VerifyOptions options) {
-    std::vector<VerifyResult> results(size_);
-    std::vector<std::exception_ptr> failures(size_);
-    std::vector<std::thread> threads;
-    for (unsigned r = 0; r < size_; ++r)
-      threads.emplace_back([&, r, options]() mutable {
-        const Rank rank(*this, r);
-        options.processes = &rank;
-        try {
-          results[r] = verify(model, &supervisor, options);
-        } catch (...) {
-          failures[r] = std::current_exception();
-          const std::lock_guard<std::mutex> lock(mutex_);
-          broken_ = true;
-          changed_.notify_all();
-        }
-      });
-    for (std::thread& thread : threads) thread.join();
-    for (const std::exception_ptr& failure : failures)
-      if (failure) std::rethrow_exception(failure);
-    return results;
-  }
-
- private:
-  std::vector<std::string> gather(unsigned rank, std::string_view local) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    slots_[rank] = std::string(local);
-    const std::size_t round = round_;
-    if (++arrived_ == size_) {
-      gathered_ = slots_;
-      if (lose_) gathered_[*lose_].clear();
-      arrived_ = 0;
-      ++round_;
-      changed_.notify_all();
-    } else {
-      changed_.wait(lock, [&] { return round_ != round || broken_; });
-      if (round_ == round) throw std::runtime_error("another rank failed");
-    }
-    return gathered_;
-  }
-
-  unsigned size_;
-  std::optional<unsigned> lose_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::vector<std::string> slots_, gathered_;
-  unsigned arrived_ = 0;
-  std::size_t round_ = 0;
-  bool broken_ = false;
-};
 
 struct Setup {
   FormationModel model;
@@ -200,7 +137,7 @@ TEST_CASE("every rank of a group gets the result of one process", "[verifier][pr
   for (unsigned size : {2u, 3u}) {
     ThreadWorld world(size);
     const std::vector<VerifyResult> results =
-        world.verify_on_all(setup.model, setup.supervisor, setup.options);
+        verify_on_all(world, setup.model, setup.supervisor, setup.options);
     for (unsigned r = 0; r < size; ++r) {
       INFO("rank " << r << " of " << size);
       const VerifyResult& result = results[r];
@@ -216,6 +153,6 @@ TEST_CASE("every rank of a group gets the result of one process", "[verifier][pr
 TEST_CASE("a gather that loses a rank's results is refused", "[verifier][processes]") {
   const Setup setup = too_windy();
   ThreadWorld world(2, 1u);
-  CHECK_THROWS_WITH(world.verify_on_all(setup.model, setup.supervisor, setup.options),
+  CHECK_THROWS_WITH(verify_on_all(world, setup.model, setup.supervisor, setup.options),
                     Catch::Contains("byte string"));
 }

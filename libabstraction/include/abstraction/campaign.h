@@ -16,6 +16,7 @@
 #include "abstraction/formation_model.h"
 #include "abstraction/simulation.h"
 #include "des/automaton.h"
+#include "des/process_group.h"
 
 namespace abstraction {
 
@@ -27,6 +28,9 @@ struct CampaignOptions {
   std::uint64_t seed = 1;
   unsigned threads = 1;
   std::size_t bins = 20;  // of each histogram in the summary
+  /// The processes the flights are spread over (des/process_group.h), each on `threads`
+  /// threads: every one of them calls run_campaign() alike and gets every record.
+  const des::ProcessGroup* processes = &des::single_process();
 };
 
 /// One flight. The start is relative to the follower's desired position.

@@ -6,10 +6,12 @@
 
 #include <cstddef>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "des/byte_codec.h"
 #include "des/splitmix64.h"
 
 namespace des {
@@ -36,6 +38,26 @@ class ProcessGroup {
   /// The tasks below `count` whose owner is this rank, ascending.
   std::vector<std::size_t> owned(std::size_t count) const;
 };
+
+/// Hands every process the items below `count` the others computed: each rank writes
+/// put(writer, k) for the items it owns, in index order, and reads every other rank's
+/// with read(reader, k) into their places. Collective, as all_gather. Throws
+/// std::logic_error when a rank is missing, std::runtime_error (ByteReader) when bytes
+/// are short or left over.
+template <class Put, class Read>
+void gather_owned(const ProcessGroup& group, std::size_t count, const Put& put, const Read& read) {
+  if (group.size() == 1) return;
+  ByteWriter writer;
+  for (std::size_t k = 0; k < count; ++k)
+    if (group.owner(k) == group.rank()) put(writer, k);
+  const std::vector<std::string> sent = group.all_gather(writer.bytes());
+  if (sent.size() != group.size()) throw std::logic_error("gather_owned: an all-gather lost a rank");
+  std::vector<ByteReader> readers(sent.begin(), sent.end());
+  for (std::size_t k = 0; k < count; ++k)
+    if (group.owner(k) != group.rank()) read(readers[group.owner(k)], k);
+  for (unsigned r = 0; r < group.size(); ++r)
+    if (r != group.rank()) readers[r].finish();
+}
 
 /// One process: rank 0 of 1, whose all-gather returns {local}.
 const ProcessGroup& single_process();
