@@ -1,5 +1,6 @@
 // des abstract: certification report, plant and formation specification of a scenario.
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -24,22 +25,28 @@ int run_abstract(const AbstractArgs& args) {
                                               options);
   const abstraction::Abstraction& model = formation.abstraction();
 
-  const nlohmann::ordered_json report =
-      abstraction::certification_report(formation.partition(), formation.certification());
   write_result(args.plant, model.plant);
   if (!args.spec.empty()) write_result(args.spec, model.spec);
-  if (!args.report.empty()) write_json(args.report, report);
+  // The whole report holds a margin per label: on 10^6 regions, more than the plant.
+  if (!args.report.empty())
+    write_json(args.report,
+               abstraction::certification_report(formation.partition(), formation.certification()));
+  const abstraction::CertificationSummary certified =
+      abstraction::summarize_certification(formation.certification());
+  const auto number_or_null = [](double value) {
+    return std::isnan(value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
+  };
 
   std::size_t forbidden = 0, obstacle = 0;
   for (std::uint8_t f : model.forbidden) forbidden += f;
   for (std::uint8_t o : model.obstacle) obstacle += o;
   nlohmann::ordered_json line;
   line["regions"] = formation.partition().num_regions();
-  line["labels_available"] = report["labels_available"];
-  line["labels_failed"] = report["labels_failed"];
-  line["worst_margin"] = report["worst_margin"];
-  if (report.contains("max_disturbance_mps"))
-    line["max_disturbance_mps"] = report["max_disturbance_mps"];
+  line["labels_available"] = certified.available;
+  line["labels_failed"] = certified.failed;
+  line["worst_margin"] = number_or_null(certified.worst_margin);
+  if (formation.certification().robust())
+    line["max_disturbance_mps"] = number_or_null(certified.max_disturbance);
   line["forbidden_regions"] = forbidden;
   line["obstacle_regions"] = obstacle;
   line["plant_states"] = model.plant.num_states();

@@ -2,11 +2,23 @@
 // The machine-readable certification report (`des abstract --report`): per region and
 // label, whether the label is offered, its worst margin and why it fails. O(regions).
 
+#include <cstddef>
+
 #include <nlohmann/json_fwd.hpp>
 
 #include "abstraction/certification.h"
 
 namespace abstraction {
+
+/// The report's counts: labels available and failed (structurally excluded ones are
+/// neither), the least margin of an available label (NaN when none is) and, for a
+/// robust certification, the least max_disturbance of one (NaN when none or nominal).
+struct CertificationSummary {
+  std::size_t available = 0, failed = 0;
+  double worst_margin = 0;
+  double max_disturbance = 0;
+};
+CertificationSummary summarize_certification(const Certification& certification);
 
 /// {"regions", "labels_available", "labels_failed", "worst_margin" (the least margin of
 /// an available label, m/s), "failures": [{"region", "label", "margin", "reason"}],
