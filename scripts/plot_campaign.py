@@ -27,6 +27,16 @@ def bars(axis, distribution, colour):
     axis.bar(edges, counts, width=width, align="edge", color=colour, edgecolor="white")
 
 
+def panel(axis, distribution, colour, line, line_label, xlabel, title):
+    """One histogram with its reference line, axes and title."""
+    bars(axis, distribution, colour)
+    axis.axvline(line, color="#e41a1c", linestyle="--", label=line_label)
+    axis.set_xlabel(xlabel)
+    axis.set_ylabel("flights")
+    axis.set_title(title)
+    axis.legend(loc="upper right")
+
+
 def main(argv):
     if len(argv) != 3:
         sys.stderr.write(__doc__)
@@ -39,25 +49,14 @@ def main(argv):
         f"and kept ring {report['target_ring']} (seed {report['seed']})")
 
     times = report["reach_time_s"]
-    bars(reach, times, "#377eb8")
     bound = report["largest_reach_bound_s"]
-    reach.axvline(bound, color="#e41a1c", linestyle="--",
-                  label=f"largest reach bound {bound:.1f} s")
-    reach.set_xlabel("reach time (s)")
-    reach.set_ylabel("flights")
-    reach.set_title(f"median {times['median']:.1f} s, p99 {times['p99']:.1f} s, "
-                    f"max {times['max']:.1f} s")
-    reach.legend(loc="upper right")
-
+    panel(reach, times, "#377eb8", bound, f"largest reach bound {bound:.1f} s", "reach time (s)",
+          f"median {times['median']:.1f} s, p99 {times['p99']:.1f} s, max {times['max']:.1f} s")
     least = report["min_leader_distance_m"]
-    bars(distance, least, "#4daf4a")
     radius = report["safety_radius_m"]
-    distance.axvline(radius, color="#e41a1c", linestyle="--",
-                     label=f"safety radius {radius:g} m")
-    distance.set_xlabel("least distance to the leader (m)")
-    distance.set_ylabel("flights")
-    distance.set_title(f"min {least['min']:.2f} m, median {least['median']:.2f} m")
-    distance.legend(loc="upper right")
+    panel(distance, least, "#4daf4a", radius, f"safety radius {radius:g} m",
+          "least distance to the leader (m)",
+          f"min {least['min']:.2f} m, median {least['median']:.2f} m")
 
     figure.tight_layout()
     figure.savefig(argv[2], dpi=110)
