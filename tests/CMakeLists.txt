@@ -63,6 +63,11 @@ if(TARGET des_cli)
       DES_MPIEXEC="${MPIEXEC_EXECUTABLE}" DES_MPIEXEC_NUMPROC_FLAG="${MPIEXEC_NUMPROC_FLAG}"
       DES_MPIEXEC_FLAGS="${des_mpiexec_flags} ${MPIEXEC_PREFLAGS}")
     add_dependencies(cli_verify_mpi_test des_cli)
+    if(TARGET des_bench_campaign)
+      target_compile_definitions(cli_verify_mpi_test PRIVATE
+        DES_BENCH_CAMPAIGN="$<TARGET_FILE:des_bench_campaign>")
+      add_dependencies(cli_verify_mpi_test des_bench_campaign)
+    endif()
   endif()
 endif()
 

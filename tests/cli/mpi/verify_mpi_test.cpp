@@ -1,7 +1,8 @@
 // des verify under mpirun, two processes of one thread each, against one process on two
 // threads: stdout byte for byte and the report but for "seconds", "threads" and
 // "processes" are the same, on a scenario with counterexamples of every kind (winds,
-// closed-loop seeds) and on the windy flight test; and every process exits alike.
+// closed-loop seeds) and on the windy flight test; and every process exits alike. The
+// flight campaign likewise, where the benchmarks are built.
 
 #include <sstream>
 
@@ -14,12 +15,12 @@ namespace {
 
 std::string uav(const std::string& name) { return DES_SOURCE_DIR "/specs/uav/" + name; }
 
-// mpirun [flags] -n 2 des ARGS...
-Run run_mpi(const std::vector<std::string>& args) {
+// mpirun [flags] -n 2 PROGRAM ARGS... (by default the des command).
+Run run_mpi(const std::vector<std::string>& args, const std::string& program = DES_COMMAND) {
   std::vector<std::string> words{"mpirun"};
   std::istringstream flags(DES_MPIEXEC_FLAGS);
   for (std::string flag; flags >> flag;) words.push_back(flag);
-  words.insert(words.end(), {DES_MPIEXEC_NUMPROC_FLAG, "2", DES_COMMAND});
+  words.insert(words.end(), {DES_MPIEXEC_NUMPROC_FLAG, "2", program});
   words.insert(words.end(), args.begin(), args.end());
   return run_program(DES_MPIEXEC, std::move(words));
 }
@@ -77,3 +78,23 @@ TEST_CASE("des verify under mpirun: a report that cannot be written fails the wh
   CHECK(run.out.empty());
   CHECK_THAT(run.err, Catch::Contains("des: error: "));
 }
+
+#ifdef DES_BENCH_CAMPAIGN
+TEST_CASE("the flight campaign under mpirun: the same report as on two threads") {
+  // 30 flights of the windy test, on 2 processes of 1 thread and on 1 process of 2.
+  const std::string windy = uav("paper_flight_test_windy.json");
+  const Run distributed = run_mpi({"30", "1", windy, "3"}, DES_BENCH_CAMPAIGN);
+  const Run alone = run_program(DES_BENCH_CAMPAIGN, {"des_bench_campaign", "30", "2", windy, "3"});
+  INFO("mpirun: " << describe(distributed));
+  INFO("one process: " << describe(alone));
+  REQUIRE(distributed.code == alone.code);
+  json many = json::parse(distributed.out), one = json::parse(alone.out);
+  CHECK(many["processes"] == 2);
+  CHECK(one["processes"] == 1);
+  for (json* report : {&many, &one})
+    for (const char* key : {"seconds", "threads", "processes", "flights_per_second"})
+      report->erase(key);
+  CHECK(many.dump() == one.dump());
+  CHECK(one["records"].size() == 30);
+}
+#endif
