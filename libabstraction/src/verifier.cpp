@@ -601,7 +601,9 @@ class Verifier {
     const double dt = 1 / model_.scenario().sample_rate;
     const std::size_t directions = options_.wind_directions;
     run_tasks(air_tasks_, pairs_.size(), [&](unsigned, std::size_t task_index) {
-      const auto [id, label] = pairs_[task_index];
+      // Named, not bound: the failure lambda below captures them.
+      const RegionId id = pairs_[task_index].first;
+      const Label label = pairs_[task_index].second;
       TaskResult& task = air_tasks_[task_index];
       const double speed =
           std::max(table_speed(tables_.table(id, label)), 1e-12 * model_.scenario().vertex_speed);
