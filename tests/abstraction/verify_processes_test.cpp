@@ -81,7 +81,11 @@ Setup too_windy() {
               {},
               {}};
   setup.supervisor = design_supervisor(setup.model).supervisor;
+  // Few samples, two wind directions and two air flights per label: every kind of
+  // counterexample still appears, at a fraction of the work under the sanitizers.
   setup.options.samples = 6;
+  setup.options.wind_directions = 2;
+  setup.options.air_samples = 2;
   setup.options.seed = 3;
   setup.options.threads = 2;
   return setup;
