@@ -1,12 +1,14 @@
 // A control policy from a supervisor: attractor ranks toward the marked states of the
-// closed loop plant || supervisor (the controllable-predecessor fixpoint of supervisory
-// control), by one backward worklist over the reverse index, O(states + transitions).
+// closed loop plant || supervisor, with urgent controllable events (des/attractor.h,
+// O(states + transitions)), and per state the label that achieves the rank, or waiting.
 
 #include "abstraction/controller.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
+#include "des/attractor.h"
 #include "des/error.h"
 #include "des/synchronous_product.h"
 
@@ -42,38 +44,7 @@ ControlPolicy::ControlPolicy(const des::Automaton& plant, const des::Automaton& 
     plant_event_names_[e] = plant_events[e].name;
   }
 
-  // pending[s]: uncontrollable transitions of s whose target has no rank yet.
-  const des::StateId n = closed_loop_.num_states();
-  std::vector<std::uint32_t> pending(n, 0);
-  std::vector<std::uint8_t> waits(n, 0);
-  for (des::StateId s = 0; s < n; ++s) {
-    for (const des::Transition& t : closed_loop_.transitions_from(s))
-      if (!events[t.event].controllable()) ++pending[s];
-    waits[s] = pending[s] > 0;
-  }
-  ranks_.assign(n, kNoRank);
-  // The queue holds ranked states in nondecreasing rank, so a controllable-only state is
-  // first reached from a successor of least rank, and a waiting state's count runs out
-  // at a successor of greatest rank.
-  std::vector<des::StateId> queue;
-  for (des::StateId s = 0; s < n; ++s)
-    if (closed_loop_.is_marked(s)) {
-      ranks_[s] = 0;
-      queue.push_back(s);
-    }
-  const des::ReverseIndex reverse = des::reverse_index(closed_loop_);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const des::StateId s = queue[head];
-    for (std::uint64_t i = reverse.offsets[s]; i < reverse.offsets[s + 1]; ++i) {
-      const des::StateId p = reverse.sources[i];
-      if (ranks_[p] != kNoRank) continue;
-      // A waiting state's controllable transitions do not count toward its rank.
-      const bool controllable = events[reverse.events[i]].controllable();
-      if (controllable ? waits[p] != 0 : --pending[p] != 0) continue;
-      ranks_[p] = ranks_[s] + 1;
-      queue.push_back(p);
-    }
-  }
+  ranks_ = des::attractor_ranks(closed_loop_);
 }
 
 Controller::Controller(std::shared_ptr<const ControlPolicy> policy) : policy_(std::move(policy)) {
@@ -108,8 +79,16 @@ void Controller::observe(des::EventId plant_event) {
 const des::Transition* ControlPolicy::decision(des::StateId s) const {
   const des::Alphabet& events = closed_loop_.alphabet();
   const des::Transition* best = nullptr;
+  // The worst uncontrollable successor; kNoRank is the largest value, so an unranked one
+  // makes waiting worthless.
+  std::size_t wait = kNoRank;
+  bool waits = false;
   for (const des::Transition& t : closed_loop_.transitions_from(s)) {
-    if (!events[t.event].controllable()) return nullptr;
+    if (!events[t.event].controllable()) {
+      wait = waits ? std::max(wait, ranks_[t.target]) : ranks_[t.target];
+      waits = true;
+      continue;
+    }
     const std::optional<Label> l = label(t.event);
     if (!l || ranks_[t.target] == kNoRank) continue;
     if (best == nullptr || ranks_[t.target] < ranks_[best->target] ||
@@ -117,6 +96,9 @@ const des::Transition* ControlPolicy::decision(des::StateId s) const {
          kTiePlace[static_cast<int>(*l)] < kTiePlace[static_cast<int>(*label(best->event))]))
       best = &t;
   }
+  // On a tie the label is issued: acting now is as short as waiting and does not depend
+  // on which uncontrollable event comes.
+  if (best == nullptr || (waits && wait < ranks_[best->target])) return nullptr;
   return best;
 }
 

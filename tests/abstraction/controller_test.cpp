@@ -79,9 +79,9 @@ std::vector<std::string> labels_of(const std::vector<std::string>& trace) {
 
 TEST_CASE("ranks: the worst uncontrollable successor, the best controllable one") {
   // 0 waits for u1 (to 1, one C0 from the goal) or u2 (to 2, which moves by Cr+ to 3 and
-  // then waits for u3 back to 1), so rank(0) = 1 + max(1, 3) = 4. Its Cr- to the dead
-  // end 5 is not the policy's to take. From 2, Ctheta- leads to 6, which loops on u4 and
-  // so cannot be forced anywhere.
+  // then waits for u3 back to 1), so rank(0) = 1 + max(1, 3) = 4. Its Cr- leads to the
+  // dead end 5, which is unranked, so waiting wins. From 2, Ctheta- leads to 6, which
+  // loops on u4 and so cannot be forced anywhere.
   const des::Automaton plant =
       build("P", 7,
             {{0, "u1", 1}, {0, "u2", 2}, {0, "Cr-", 5}, {1, "C0", 4}, {2, "Cr+", 3},
@@ -106,6 +106,34 @@ TEST_CASE("ranks: the worst uncontrollable successor, the best controllable one"
   std::size_t unranked = 0;
   for (std::size_t r : controller.ranks()) unranked += r == Controller::kNoRank;
   CHECK(unranked == 2);  // 5 and 6
+}
+
+TEST_CASE("a label is issued before an uncontrollable event unless waiting is shorter") {
+  // 0 can wait for u1 or issue a label; 3 is the goal, 4 a dead end.
+  struct Case {
+    const char* what;
+    std::vector<std::tuple<des::StateId, std::string, des::StateId>> edges;
+    std::size_t rank;
+    std::optional<Label> decision;
+  };
+  const std::vector<Case> cases = {
+      {"C0 into the goal beats waiting two steps",
+       {{0, "u1", 1}, {1, "Cr+", 2}, {2, "Cr+", 3}, {0, "C0", 3}}, 1, Label::C0},
+      {"waiting into the goal beats C0 two steps",
+       {{0, "u1", 3}, {0, "C0", 1}, {1, "Cr+", 3}}, 1, std::nullopt},
+      {"an unranked uncontrollable successor does not stop a ranked label",
+       {{0, "u1", 4}, {0, "C0", 3}}, 1, Label::C0},
+      {"on a tie the label is issued", {{0, "u1", 3}, {0, "Cr-", 3}}, 1, Label::Cr_minus},
+      {"waiting on every uncontrollable successor, the worst one counts",
+       {{0, "u1", 3}, {0, "u2", 2}, {1, "C0", 2}, {2, "C0", 3}, {0, "Cr+", 1}}, 2, std::nullopt},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    const des::Automaton plant = build("P", 5, c.edges, {3}, kLabelNames);
+    Controller controller(plant, plant);
+    CHECK(controller.rank() == c.rank);
+    CHECK(controller.decide() == c.decision);
+  }
 }
 
 TEST_CASE("ties go to C0, then Cr-, Ctheta+, Ctheta-, Cr+; a lower rank beats the order") {

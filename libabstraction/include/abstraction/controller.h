@@ -1,9 +1,9 @@
 #pragma once
-// A deterministic control policy from a supervisor: in each decision state of the closed
-// loop (plant || supervisor), the enabled label of least attractor rank toward the marked
-// states, with uncontrollable successors taken in the worst case, so that the loop
-// provably reaches the marked states. Ranks by a backward worklist, O(states + transitions),
-// once per supervisor; each step of a run is then O(log degree).
+// A deterministic control policy from a supervisor: in each state of the closed loop
+// (plant || supervisor), the enabled label of least attractor rank toward the marked
+// states, or waiting when the worst uncontrollable successor is nearer, so that the loop
+// provably reaches the marked states. Ranks by des::attractor_ranks, O(states +
+// transitions), once per supervisor; each step of a run is then O(degree).
 
 #include <cstddef>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "abstraction/control_label.h"
+#include "des/attractor.h"
 #include "des/automaton.h"
 
 namespace abstraction {
@@ -20,12 +21,12 @@ namespace abstraction {
 /// any number of controllers (one per thread of the verifier).
 class ControlPolicy {
  public:
-  /// Builds the closed loop (des::synchronous_product) and its ranks: marked states have
-  /// rank 0; a state with uncontrollable transitions has rank 1 + the largest rank of its
-  /// uncontrollable successors once all of them are ranked (its controllable transitions
-  /// are not the policy's to take); a state with only controllable transitions has rank
-  /// 1 + the least rank of its successors. Throws des::ModelError when the supervisor
-  /// uses an event the plant lacks.
+  /// Builds the closed loop (des::synchronous_product) and its ranks (des::attractor_ranks):
+  /// marked states have rank 0; any other has rank 1 + the smaller of the least rank of
+  /// its controllable successors (a decision is instantaneous, so a label can be issued
+  /// before any uncontrollable event occurs) and the largest rank of its uncontrollable
+  /// successors (waiting, which counts only when it has some and all of them are ranked).
+  /// Throws des::ModelError when the supervisor uses an event the plant lacks.
   ControlPolicy(const des::Automaton& plant, const des::Automaton& supervisor);
 
   const des::Automaton& closed_loop() const { return closed_loop_; }
@@ -40,11 +41,13 @@ class ControlPolicy {
   /// The label a closed-loop event issues; nullopt for the others.
   std::optional<Label> label(des::EventId loop_event) const { return label_of_event_[loop_event]; }
   /// The transition Controller::decide takes in closed-loop state `s`: the label of
-  /// least rank, ties to the first of C0, Cr-, Ctheta+, Ctheta-, Cr+; nullptr when `s`
-  /// waits for an uncontrollable event or has no ranked label. O(out-degree).
+  /// least rank, ties to the first of C0, Cr-, Ctheta+, Ctheta-, Cr+; nullptr (wait) when
+  /// `s` has no ranked label or its rank is achieved by waiting, that is the largest rank
+  /// of its uncontrollable successors is below the least rank of its labels' (on a tie
+  /// the label is issued). O(out-degree).
   const des::Transition* decision(des::StateId s) const;
 
-  static constexpr std::size_t kNoRank = static_cast<std::size_t>(-1);
+  static constexpr std::size_t kNoRank = des::kNoRank;
 
  private:
   des::Automaton closed_loop_;
@@ -67,9 +70,9 @@ class Controller {
   /// des::ModelError naming the event and the state when the closed loop does not allow
   /// it here.
   void observe(des::EventId plant_event);
-  /// In a state without uncontrollable transitions: takes the label of least rank and
-  /// returns it. Ties go to the first of C0, Cr-, Ctheta+, Ctheta-, Cr+. nullopt when
-  /// the state waits for an uncontrollable event or has no ranked label.
+  /// Takes the label ControlPolicy::decision chooses and returns it (the label of least
+  /// rank, ties to the first of C0, Cr-, Ctheta+, Ctheta-, Cr+); nullopt when the state
+  /// waits for an uncontrollable event (waiting is shorter) or has no ranked label.
   std::optional<Label> decide();
   /// The rank of the current state; nullopt when the marked states cannot be forced.
   std::optional<std::size_t> rank() const;
