@@ -4,6 +4,7 @@
 #include "symbolic/symbolic_model.h"
 
 #include <algorithm>
+#include <string>
 #include <unordered_map>
 
 #include "des/error.h"
@@ -291,6 +292,34 @@ DecisionDiagram SymbolicModel::export_diagram(const std::vector<bdd>& roots,
   ids.clear();
   for (const bdd& root : roots) ids.push_back(visit(visit, root.id()));
   return diagram;
+}
+
+std::vector<bdd> SymbolicModel::import_diagram(const DecisionDiagram& diagram,
+                                               const std::vector<std::uint32_t>& roots) const {
+  std::vector<bdd> variables;
+  for (const DecisionDiagram::Variable& v : diagram.variables) {
+    if (v.component >= components_.size() || v.bit >= encoding_.bits(v.component))
+      throw ModelError("decision diagram: bit " + std::to_string(v.bit) + " of component " +
+                       std::to_string(v.component) + " is not one of the model's state bits");
+    // The diagram counts bits from the least significant, the encoding from the most.
+    const unsigned bit = encoding_.bits(v.component) - 1 - v.bit;
+    variables.push_back(bdd_ithvarpp(encoding_.current_variable(v.component, bit)));
+  }
+  // Children come before their parents, so one pass in node order builds every node.
+  std::vector<bdd> node{bddfalse, bddtrue};
+  node.reserve(diagram.nodes.size() + 2);
+  for (const DecisionDiagram::Node& n : diagram.nodes) {
+    if (n.variable >= variables.size() || n.low >= node.size() || n.high >= node.size())
+      throw ModelError("decision diagram: node " + std::to_string(node.size()) +
+                       " refers to a variable or node that does not precede it");
+    node.push_back(bdd_ite(variables[n.variable], node[n.high], node[n.low]));
+  }
+  std::vector<bdd> sets;
+  for (std::uint32_t root : roots) {
+    if (root >= node.size()) throw ModelError("decision diagram: no node " + std::to_string(root));
+    sets.push_back(node[root]);
+  }
+  return sets;
 }
 
 }  // namespace des::detail

@@ -74,6 +74,12 @@ class SymbolicModel {
   /// The sets `roots` as one DecisionDiagram; `ids` receives the id of each root.
   DecisionDiagram export_diagram(const std::vector<bdd>& roots,
                                  std::vector<std::uint32_t>& ids) const;
+  /// The sets that `roots` of `diagram` stand for, as BDDs of this model: each diagram
+  /// variable {component, bit} becomes the model's variable of that bit, whatever the
+  /// order the diagram was built in. One if-then-else per node; ModelError when the
+  /// diagram tests a component or bit the encoding lacks.
+  std::vector<bdd> import_diagram(const DecisionDiagram& diagram,
+                                  const std::vector<std::uint32_t>& roots) const;
 
  private:
   struct Relation {
