@@ -86,9 +86,9 @@ target_include_directories(abstraction_verify_processes_test PRIVATE
 # The process group's test knows whether the build joins MPI worlds.
 target_compile_definitions(des_process_group_test PRIVATE DES_MPI_BUILT=$<BOOL:${DES_MPI}>)
 
-# The symbolic engine and the reduction are tested on the benchmark families, built by
-# bench/families.h.
-foreach(target des_symbolic_supcon_test des_supervisor_reduction_test)
+# The symbolic engine, its attractor and the reduction are tested on the benchmark
+# families, built by bench/families.h.
+foreach(target des_symbolic_supcon_test des_supervisor_reduction_test des_symbolic_attractor_test)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 endforeach()
 

@@ -1,0 +1,142 @@
+// Attractor ranks on BDDs (see des/symbolic_attractor.h): the layers of the explicit
+// worklist, a whole rank at a time. Each event's sources are where the loop allows it;
+// per uncontrollable event, the set of its sources whose successor is not ranked yet
+// plays the part of the explicit engine's pending counts.
+
+#include "des/symbolic_attractor.h"
+
+#include <string>
+
+#include "des/error.h"
+#include "des/interrupt.h"
+#include "des/synchronous_product.h"
+#include "symbolic/symbolic_model.h"
+
+namespace des {
+
+namespace {
+
+using detail::SymbolicModel;
+
+// The least k < count with holds(k), for a predicate monotone in k that holds at count - 1.
+template <class Holds>
+std::size_t first_layer(std::size_t count, const Holds& holds) {
+  std::size_t low = 0, high = count - 1;
+  while (low < high) {
+    const std::size_t mid = low + (high - low) / 2;
+    if (holds(mid)) {
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  return low;
+}
+
+struct LoopEvent {
+  EventId event;
+  bdd sources;  // the loop's states where the event may occur
+};
+
+// `states`: the loop's states, closed under its transitions; events[i].sources within
+// them. Layer k + 1 adds to R_k the sources of a controllable event whose successor
+// lies in the layer just added, and the states with an uncontrollable event none of
+// whose successors is still outside R_k.
+SymbolicRanks attract(const SymbolicModel& model, const bdd& states,
+                      const std::vector<LoopEvent>& events) {
+  std::vector<const LoopEvent*> controllable;
+  std::vector<bdd> pending;  // per uncontrollable event
+  std::vector<EventId> uncontrollable;
+  bdd waits = bddfalse;
+  for (const LoopEvent& e : events) {
+    if (e.sources == bddfalse) continue;
+    if (model.alphabet()[e.event].controllable()) {
+      controllable.push_back(&e);
+    } else {
+      uncontrollable.push_back(e.event);
+      pending.push_back(e.sources);
+      waits |= e.sources;
+    }
+  }
+  bdd ranked = states & model.marked();
+  std::vector<bdd> layers{ranked};
+  bdd added = ranked;
+  while (true) {
+    throw_if_stop_requested();
+    bdd next = bddfalse;
+    for (const LoopEvent* e : controllable) next |= e->sources & model.preimage(added, e->event);
+    bdd blocked = bddfalse;
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      pending[i] &= !model.preimage(added, uncontrollable[i]);
+      blocked |= pending[i];
+    }
+    next |= waits & !blocked;
+    added = next & !ranked;
+    if (added == bddfalse) break;
+    ranked |= added;
+    layers.push_back(ranked);
+  }
+
+  SymbolicRanks result;
+  const bdd initial = model.initial() & states;
+  if (initial != bddfalse && (initial & ranked) != bddfalse)
+    result.initial_rank = first_layer(
+        layers.size(), [&](std::size_t k) { return (initial & layers[k]) != bddfalse; });
+  result.reachable_states = model.count(states).decimal();
+  result.ranked_states = model.count(ranked).decimal();
+  result.diagram = model.export_diagram(layers, result.layers);
+  result.bdd_nodes_peak = model.peak_nodes();
+  return result;
+}
+
+}  // namespace
+
+std::size_t SymbolicRanks::rank(const StateId* local_states) const {
+  if (layers.empty() || !diagram.contains(layers.back(), local_states)) return kNoRank;
+  return first_layer(layers.size(),
+                     [&](std::size_t k) { return diagram.contains(layers[k], local_states); });
+}
+
+SymbolicRanks symbolic_attractor(const std::vector<const Automaton*>& components,
+                                 const SymbolicOptions& options) {
+  for (const Automaton* c : components) require_deterministic(*c, "the symbolic attractor");
+  const Alphabet alphabet = union_alphabet(components);
+  const SymbolicModel model(components, components.size(), alphabet, options);
+  // Codes beyond a component's states exist in the encoding; only reachable states count.
+  const bdd states = model.forward(model.initial(), bddtrue);
+  std::vector<LoopEvent> events;
+  for (EventId g = 0; g < alphabet.size(); ++g) events.push_back({g, states & model.enabled(g)});
+  return attract(model, states, events);
+}
+
+SymbolicRanks symbolic_attractor(const std::vector<const Automaton*>& components,
+                                 const SymbolicSupervisor& supervisor,
+                                 const SymbolicOptions& options) {
+  if (components.size() != supervisor.component_states.size())
+    throw ModelError("symbolic attractor: the supervisor has " +
+                     std::to_string(supervisor.component_states.size()) + " components, not " +
+                     std::to_string(components.size()));
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    require_deterministic(*components[c], "the symbolic attractor");
+    if (components[c]->num_states() != supervisor.component_states[c])
+      throw ModelError("symbolic attractor: component " + std::to_string(c) + " ('" +
+                       components[c]->name() + "') has " +
+                       std::to_string(components[c]->num_states()) + " states, the supervisor's " +
+                       std::to_string(supervisor.component_states[c]));
+  }
+  const SymbolicModel model(components, supervisor.num_plants, supervisor.alphabet, options);
+  std::vector<std::uint32_t> roots{supervisor.states};
+  for (const SymbolicSupervisor::Guard& guard : supervisor.guards) roots.push_back(guard.root);
+  const std::vector<bdd> sets = model.import_diagram(supervisor.diagram, roots);
+  const bdd& states = sets[0];
+  std::vector<LoopEvent> events;
+  for (EventId g = 0; g < supervisor.alphabet.size(); ++g)
+    events.push_back({g, states & model.enabled(g)});
+  // An unguarded controllable event is enabled wherever its participants move, as
+  // GuardedSupervisor runs it.
+  for (std::size_t i = 0; i < supervisor.guards.size(); ++i)
+    events[supervisor.guards[i].event].sources &= sets[i + 1];
+  return attract(model, states, events);
+}
+
+}  // namespace des
