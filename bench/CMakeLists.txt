@@ -24,6 +24,9 @@ des_add_bench(des_bench_verify bench_verify.cpp des::abstraction)
 # admissible starts, each in its own gusts and noise, on 2 threads.
 des_add_bench(des_bench_campaign bench_campaign.cpp des::abstraction)
 
+# Attractor ranks of the families' supervisors and products, explicit and symbolic.
+des_add_bench(des_bench_attractor bench_attractor.cpp des::des)
+
 # Writing a supervisor of transfer-line 9 3's size atomically: format, write, fsync.
 des_add_bench(des_bench_write bench_write.cpp des::des)
 
