@@ -174,6 +174,17 @@ TEST_CASE("the controller on supcon's supervisor forms from every allowed start"
     REQUIRE(supervisor.num_states() > 0);
     Controller controller(a.plant, supervisor);
     CHECK(controller.rank().has_value());  // from I, whatever the first detection
+    // No state offers both a label and an uncontrollable event, so urgent labels rank
+    // the loop as a rule without them would (docs/theory.md, "The controller").
+    const des::Automaton& loop = controller.closed_loop();
+    std::size_t mixed = 0;
+    for (des::StateId s = 0; s < loop.num_states(); ++s) {
+      bool controllable = false, uncontrollable = false;
+      for (const des::Transition& t : loop.transitions_from(s))
+        (loop.alphabet()[t.event].controllable() ? controllable : uncontrollable) = true;
+      mixed += controllable && uncontrollable;
+    }
+    CHECK(mixed == 0);
     const des::Automaton& plant = a.plant;
     for (const des::Transition& t : plant.transitions_from(a.layout.initial)) {
       const std::string start = plant.alphabet()[t.event].name;
