@@ -5,6 +5,7 @@
 #include "abstraction/scenario.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,8 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/leader_geometry.h"
 #include "abstraction/control_label.h"
+#include "abstraction/leader_geometry.h"
+#include "abstraction/sector_distance.h"
 #include "des/error.h"
 #include "des/json_input.h"
 
@@ -72,6 +74,11 @@ using json = nlohmann::json;
 
 // Beyond this the tables alone would take gigabytes.
 constexpr std::size_t kMaxRegions = 10'000'000;
+constexpr double kPi = 3.14159265358979323846;
+// Two regions must lie this much (relative) beyond the conflict distance to count as
+// apart, so that rounding never decides a formation exactly at the limit, and a search
+// at such a tie, where every bound equals the threshold, still prunes.
+constexpr double kTieMargin = 1e-9;
 
 std::string number_text(double value) {
   std::ostringstream out;
@@ -83,26 +90,256 @@ std::string point_text(const Vec2& p) {
   return "(" + number_text(p.x()) + ", " + number_text(p.y()) + ")";
 }
 
+// The regions of a follower's target ring that the leader's safety disc leaves free, the
+// places where it may hold its formation, as footprints in the leader's frame.
+struct HoldingRegions {
+  const PolarPartition* partition;
+  int ring;
+  Vec2 centre;               // the follower's offset
+  std::vector<int> sectors;  // ascending
+};
+
+// Holding regions [lo, hi) of one follower.
+struct Run {
+  const HoldingRegions* of;
+  std::size_t lo, hi;
+  std::size_t size() const { return hi - lo; }
+  double mid_angle(std::size_t k) const {
+    return of->partition->angle(of->sectors[k]) + of->partition->sector_width() / 2;
+  }
+  // From the first sector's middle to the last one's, in [0, 2pi).
+  double extent() const { return mid_angle(hi - 1) - mid_angle(lo); }
+};
+
+struct Disc {
+  Vec2 centre;
+  double radius;
+};
+
+// A disc that holds the points at distance rho from the run's centre at the middle
+// angle of each of its sectors (an arc; when it spans at most pi, the disc on its chord).
+Disc arc_disc(const Run& run, double rho) {
+  const double e = run.extent();
+  if (e > kPi) return {run.of->centre, rho};
+  const double middle = run.mid_angle(run.lo) + e / 2;
+  return {run.of->centre + rho * std::cos(e / 2) * Vec2(std::cos(middle), std::sin(middle)),
+          rho * std::sin(e / 2)};
+}
+
+// At least the distance of every pair of sectors, one of each run. Each sector holds
+// its points at the middle angle on the inner arc, halfway out and on the outer arc, so
+// two sectors are no farther apart than any such point of one from any of the other;
+// of the nine choices of radii, the least bound is the tightest. Raised by the rounding
+// of its terms (a few ulps of the magnitudes involved), so that it stays a bound.
+double farthest_bound(const Run& a, const Run& b) {
+  const auto radii = [](const Run& run) {
+    const double inner = run.of->partition->radius(run.of->ring);
+    const double outer = run.of->partition->radius(run.of->ring + 1);
+    return std::array<double, 3>{inner, (inner + outer) / 2, outer};
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (const double ra : radii(a))
+    for (const double rb : radii(b)) {
+      const Disc da = arc_disc(a, ra), db = arc_disc(b, rb);
+      const double terms = da.centre.norm() + db.centre.norm() + da.radius + db.radius;
+      best = std::min(best,
+                      (da.centre - db.centre).norm() + da.radius + db.radius + 1e-13 * terms);
+    }
+  return best;
+}
+
+// The run as one annular sector, when its sectors are adjacent and span at most pi.
+std::optional<AnnularSector> as_one_sector(const Run& run) {
+  const PolarPartition& p = *run.of->partition;
+  const int first = run.of->sectors[run.lo], last = run.of->sectors[run.hi - 1];
+  const double span = (last - first + 1) * p.sector_width();
+  if (static_cast<std::size_t>(last - first + 1) != run.size() || span > kPi) return std::nullopt;
+  AnnularSector sector = region_sector(p, p.id({run.of->ring, first}), run.of->centre);
+  sector.span = span;
+  return sector;
+}
+
+double region_pair_distance(const HoldingRegions& a, std::size_t k, const HoldingRegions& b,
+                            std::size_t l) {
+  const PolarPartition &p = *a.partition, &q = *b.partition;
+  return sector_distance(region_sector(p, p.id({a.ring, a.sectors[k]}), a.centre),
+                         region_sector(q, q.id({b.ring, b.sectors[l]}), b.centre));
+}
+
+// Whether some sector of `a` and some of `b` lie at least `apart` from each other, by
+// halving the runs: a pair of runs is settled at once when even its farthest bound
+// falls short (no pair qualifies) or its union sectors are that far apart (every pair
+// does). A clear answer is found after a few splits even on rings of 10^5 sectors
+// (tests/abstraction/team_scenario_test.cpp); where the bound is loose, as between
+// the apexes of two first rings at a separation just below their distance, runs are
+// split down to single sectors and the cost nears the product of the rings' sizes.
+bool some_pair_apart(const Run& a, const Run& b, double apart) {
+  if (a.size() == 0 || b.size() == 0) return false;
+  if (farthest_bound(a, b) < apart) return false;
+  const bool single = a.size() == 1 && b.size() == 1;
+  bool whole = single;
+  if (!single) {
+    const std::optional<AnnularSector> sa = as_one_sector(a), sb = as_one_sector(b);
+    whole = sa && sb && sector_distance(*sa, *sb) >= apart;
+  }
+  // The decision is the pairwise distance itself, so that a union rounding the other
+  // way cannot contradict it.
+  if (whole && region_pair_distance(*a.of, a.lo, *b.of, b.lo) >= apart) return true;
+  if (single) return false;
+  const bool split_a = b.size() == 1 || (a.size() > 1 && a.extent() >= b.extent());
+  const Run& whole_run = split_a ? a : b;
+  const std::size_t middle = whole_run.lo + whole_run.size() / 2;
+  Run first = whole_run, second = whole_run;
+  first.hi = middle;
+  second.lo = middle;
+  const auto with = [&](const Run& half) {
+    return split_a ? std::make_pair(half, b) : std::make_pair(a, half);
+  };
+  std::pair<Run, Run> near = with(first), far = with(second);
+  // The half that may lie farther away is the likelier to hold a pair far enough apart.
+  if (farthest_bound(near.first, near.second) > farthest_bound(far.first, far.second))
+    std::swap(near, far);
+  return some_pair_apart(far.first, far.second, apart) ||
+         some_pair_apart(near.first, near.second, apart);
+}
+
 class ScenarioReader {
  public:
   explicit ScenarioReader(const std::string& file) : file_(file) {}
 
   Scenario read(const json& document) const {
     des::JsonObject root = des::JsonValue(document, file_).object();
+    if (const auto followers = root.optional("followers"))
+      followers->fail("a team of followers: this command flies one follower");
+    const Formation formation = formation_keys(root, nullptr);
+    const Shared shared = shared_keys(root);
+    const des::JsonValue start_value = root.required("follower_start");
+    const Vec2 start = point(start_value);
+    const des::JsonValue leader_value = root.required("leader");
+    const Vec2 leader = point(leader_value);
+    if (const auto separation = root.optional("separation_m"))
+      separation->fail(
+          "allowed only with \"followers\": one follower has no one to keep apart from");
+    root.reject_other_keys();
+    return build(shared, formation, {"", start, start_value, leader, leader_value});
+  }
+
+  TeamScenario read_team(const json& document) const {
+    des::JsonObject root = des::JsonValue(document, file_).object();
+    const Formation formation = formation_keys(root, nullptr);
+    const Shared shared = shared_keys(root);
+    for (const char* key : {"follower_start", "leader"})
+      if (const auto value = root.optional(key))
+        value->fail("not allowed with \"followers\": positions are in the leader's frame");
+    const double separation = non_negative(root.required("separation_m"));
+    const des::JsonValue followers_value = root.required("followers");
+    root.reject_other_keys();
+    const std::vector<des::JsonValue> list =
+        followers_value.array("expected an array of followers");
+    if (list.empty()) followers_value.fail("expected at least one follower");
+
+    TeamScenario team{shared.name, separation, {}};
+    std::vector<des::JsonValue> offsets;
+    for (const des::JsonValue& entry : list) {
+      des::JsonObject object = entry.object();
+      const des::JsonValue name_value = object.required("name");
+      const std::string name = follower_name(name_value, team);
+      const des::JsonValue offset_value = object.required("offset");
+      const Vec2 offset = point(offset_value);
+      const des::JsonValue start_value = object.required("start");
+      const Vec2 start = point(start_value);
+      const Formation own = formation_keys(object, &formation);
+      object.reject_other_keys();
+      // In the follower's own frame its desired position is the origin.
+      Scenario scenario =
+          build(shared, own, {name, start - offset, start_value, -offset, offset_value});
+      if (start.norm() < shared.safety)
+        start_value.fail("follower \"" + name + "\" starts " + number_text(start.norm()) +
+                         " m from the leader, inside its safety disc of radius " +
+                         number_text(shared.safety) + " m");
+      for (const TeamMember& other : team.followers) {
+        const double apart = (start - other.start).norm();
+        if (apart < separation)
+          start_value.fail("follower \"" + name + "\" starts " + number_text(apart) +
+                           " m from follower \"" + other.name +
+                           "\", closer than the separation " + number_text(separation) + " m");
+      }
+      team.followers.push_back({name, offset, start, std::move(scenario)});
+      offsets.push_back(offset_value);
+    }
+    check_formations_compatible(team, offsets);
+    return team;
+  }
+
+ private:
+  // The keys a follower of a team may give for itself, the file's values otherwise.
+  struct Formation {
+    double Rm = 0;
+    int nr = 0, ntheta = 0;
+    double speed = 0;  // vertex_speed, m/s
+    int target = 1;    // 1-based
+    std::optional<des::JsonValue> target_value;  // where `target` was given
+  };
+
+  // What every follower of a file shares. The velocity bound and the vertex tables are
+  // kept as values: the default bound is each follower's vertex speed, and the tables
+  // are checked against each follower's partition.
+  struct Shared {
+    std::string name;
+    double safety, duration, transition, rate;
+    LeaderPath path;
+    std::optional<des::JsonValue> bound_value, tables_value;
+    RealAir air;
+  };
+
+  // Where one follower is, in its own frame, and the values that placed it there.
+  struct Placement {
+    std::string follower;  // empty in a file of one follower
+    Vec2 start;
+    des::JsonValue start_value;
+    Vec2 leader;
+    des::JsonValue leader_value;
+  };
+
+  // " of follower \"NAME\"" inside a team's messages, so that a shared key that fails
+  // for one follower says which; nothing for one follower, whose messages stay as they were.
+  static std::string of(const Placement& at) {
+    return at.follower.empty() ? std::string() : " of follower \"" + at.follower + "\"";
+  }
+
+  // The formation keys of the top level (`file` null: Rm, nr, ntheta and vertex_speed
+  // required) or of a follower (all optional, defaulting to `file`).
+  static Formation formation_keys(des::JsonObject& object, const Formation* file) {
+    Formation f = file ? *file : Formation{};
+    const auto key = [&](const char* name) {
+      return file ? object.optional(name) : std::optional<des::JsonValue>(object.required(name));
+    };
+    if (const auto value = key("Rm")) {
+      f.Rm = value->number();
+      if (!(f.Rm > 0)) value->fail("the horizon Rm must be positive");
+    }
+    const std::optional<des::JsonValue> nr_value = key("nr");
+    if (nr_value) f.nr = integer(*nr_value, 2, "nr must be at least 2");
+    const std::optional<des::JsonValue> ntheta_value = key("ntheta");
+    if (ntheta_value) f.ntheta = integer(*ntheta_value, 3, "ntheta must be at least 3");
+    const std::size_t regions =
+        static_cast<std::size_t>(f.nr - 1) * static_cast<std::size_t>(f.ntheta - 1);
+    // Only a key given here can make the partition too large: the file's was checked.
+    if (regions > kMaxRegions)
+      (ntheta_value ? *ntheta_value : *nr_value)
+          .fail("the partition would have " + std::to_string(regions) + " regions; at most " +
+                std::to_string(kMaxRegions) + " are supported");
+    if (const auto value = key("vertex_speed")) f.speed = positive(*value);
+    if (const auto value = object.optional("target_ring")) {
+      f.target = integer(*value, 1, "the target ring must be at least 1");
+      f.target_value = value;
+    }
+    return f;
+  }
+
+  static Shared shared_keys(des::JsonObject& root) {
     std::string name;
     if (const auto value = root.optional("name")) name = value->string();
-    const des::JsonValue Rm_value = root.required("Rm");
-    const double Rm = Rm_value.number();
-    if (!(Rm > 0)) Rm_value.fail("the horizon Rm must be positive");
-    const int nr = integer(root.required("nr"), 2, "nr must be at least 2");
-    const des::JsonValue ntheta_value = root.required("ntheta");
-    const int ntheta = integer(ntheta_value, 3, "ntheta must be at least 3");
-    const std::size_t regions =
-        static_cast<std::size_t>(nr - 1) * static_cast<std::size_t>(ntheta - 1);
-    if (regions > kMaxRegions)
-      ntheta_value.fail("the partition would have " + std::to_string(regions) +
-                        " regions; at most " + std::to_string(kMaxRegions) + " are supported");
-    const double speed = positive(root.required("vertex_speed"));
     const des::JsonValue safety_value = root.required("safety_radius_m");
     const double safety = safety_value.number();
     if (safety < 0) safety_value.fail("the safety radius must not be negative");
@@ -114,48 +351,48 @@ class ScenarioReader {
     }
     double rate = 100;
     if (const auto value = root.optional("sample_rate_hz")) rate = positive(*value);
-    const des::JsonValue start_value = root.required("follower_start");
-    const Vec2 start = point(start_value);
-    const des::JsonValue leader_value = root.required("leader");
-    const Vec2 leader = point(leader_value);
-    int target = 1;
-    const std::optional<des::JsonValue> target_value = root.optional("target_ring");
-    if (target_value) target = integer(*target_value, 1, "the target ring must be at least 1");
     LeaderPath path = leader_path(root.required("leader_path"));
-    const std::optional<des::JsonValue> bound_value = root.optional("velocity_bound");
-    const std::optional<des::JsonValue> tables_value = root.optional("vertex_tables");
-    RealAir air = real_air(root);
-    root.reject_other_keys();
-    VelocityBound bound = bound_value ? velocity_bound(*bound_value) : VelocityBound::disc(speed);
+    std::optional<des::JsonValue> bound_value = root.optional("velocity_bound");
+    std::optional<des::JsonValue> tables_value = root.optional("vertex_tables");
+    const RealAir air = real_air(root);
+    return Shared{std::move(name), safety,         duration, transition, rate, std::move(path),
+                  bound_value,     tables_value, air};
+  }
 
-    PolarPartition partition(Rm, nr, ntheta);
-    if (target_value && target > partition.num_rings())
-      target_value->fail("ring " + std::to_string(target) + " does not exist; the partition has " +
-                         std::to_string(partition.num_rings()) + " rings");
-    if (start.norm() > Rm)
-      start_value.fail("the follower starts " + number_text(start.norm()) +
-                       " m from its desired position, beyond the horizon Rm = " +
-                       number_text(Rm) + " m");
-    check_target_reachable(partition, leader_value, leader, safety, target - 1);
+  // One follower's scenario, with every check that concerns it alone.
+  Scenario build(const Shared& shared, const Formation& f, const Placement& at) const {
+    VelocityBound bound =
+        shared.bound_value ? velocity_bound(*shared.bound_value) : VelocityBound::disc(f.speed);
+    PolarPartition partition(f.Rm, f.nr, f.ntheta);
+    if (f.target_value && f.target > partition.num_rings())
+      f.target_value->fail("ring " + std::to_string(f.target) + " does not exist; the partition" +
+                           of(at) + " has " + std::to_string(partition.num_rings()) + " rings");
+    if (at.start.norm() > f.Rm)
+      at.start_value.fail((at.follower.empty() ? std::string("the follower")
+                                               : "follower \"" + at.follower + "\"") +
+                          " starts " + number_text(at.start.norm()) +
+                          " m from its desired position, beyond the horizon Rm = " +
+                          number_text(f.Rm) + " m");
+    check_target_reachable(partition, at, shared.safety, f.target - 1);
     std::vector<Override> overrides;
-    if (tables_value) overrides = vertex_tables(*tables_value, partition, bound);
+    if (shared.tables_value) overrides = vertex_tables(*shared.tables_value, partition, bound, at);
 
-    ControlTables tables(partition, speed);
+    ControlTables tables(partition, f.speed);
     for (const Override& o : overrides) tables.set_table(o.region, o.label, o.values);
-    return Scenario{std::move(name),
+    return Scenario{at.follower.empty() ? shared.name : at.follower,
                     partition,
                     std::move(tables),
                     std::move(bound),
-                    speed,
-                    safety,
-                    duration,
-                    transition,
-                    rate,
-                    start,
-                    leader,
-                    target - 1,
-                    std::move(path),
-                    air};
+                    f.speed,
+                    shared.safety,
+                    shared.duration,
+                    shared.transition,
+                    shared.rate,
+                    at.start,
+                    at.leader,
+                    f.target - 1,
+                    shared.path,
+                    shared.air};
   }
 
  private:
@@ -302,22 +539,21 @@ class ScenarioReader {
     }
   }
 
-  static void check_target_reachable(const PolarPartition& partition,
-                                     const des::JsonValue& leader_value, const Vec2& leader,
+  static void check_target_reachable(const PolarPartition& partition, const Placement& at,
                                      double safety, int ring) {
     // Only the target ring matters here; the formation model locates every forbidden
     // region once, with the same distance.
     for (int sector = 0; sector < partition.num_sectors(); ++sector)
-      if (region_distance(partition, partition.id({ring, sector}), leader) > safety) return;
-    leader_value.fail("the safety disc of radius " + number_text(safety) +
-                      " m about the leader at " + point_text(leader) +
-                      " touches every region of target ring " + std::to_string(ring + 1) +
-                      ": the formation is impossible");
+      if (region_distance(partition, partition.id({ring, sector}), at.leader) > safety) return;
+    at.leader_value.fail("the safety disc of radius " + number_text(safety) +
+                         " m about the leader at " + point_text(at.leader) +
+                         " touches every region of target ring " + std::to_string(ring + 1) +
+                         of(at) + ": the formation is impossible");
   }
 
   static std::vector<Override> vertex_tables(const des::JsonValue& list,
                                              const PolarPartition& partition,
-                                             const VelocityBound& bound) {
+                                             const VelocityBound& bound, const Placement& at) {
     std::vector<Override> out;
     std::set<std::pair<RegionId, Label>> seen;
     for (const des::JsonValue& entry : list.array("expected an array of tables")) {
@@ -326,7 +562,7 @@ class ScenarioReader {
       const des::JsonValue label_value = object.required("label");
       const des::JsonValue values = object.required("values");
       object.reject_other_keys();
-      const RegionId region = region_at(region_value, partition);
+      const RegionId region = region_at(region_value, partition, at);
       const std::string name = label_value.string();
       const std::optional<Label> label = parse_label(name);
       if (!label)
@@ -340,7 +576,7 @@ class ScenarioReader {
         table[m] = point(vertices[m]);
         if (!bound.contains(table[m]))
           vertices[m].fail("u(v" + std::to_string(m) + ") = " + point_text(table[m]) +
-                           " m/s lies outside the velocity bound U");
+                           " m/s lies outside the velocity bound U" + of(at));
       }
       if (!seen.insert({region, *label}).second)
         entry.fail("a second table for " + partition.region_name(region) + " and " + name);
@@ -349,18 +585,72 @@ class ScenarioReader {
     return out;
   }
 
-  static RegionId region_at(const des::JsonValue& value, const PolarPartition& partition) {
+  static RegionId region_at(const des::JsonValue& value, const PolarPartition& partition,
+                            const Placement& at) {
     const std::vector<des::JsonValue> ij = value.array("expected [i, j], 1-based");
     if (ij.size() != 2) value.fail("expected [i, j], 1-based");
     const int i = integer(ij[0], 1, "the ring index i is 1-based");
     const int j = integer(ij[1], 1, "the sector index j is 1-based");
     if (i > partition.num_rings())
-      ij[0].fail("ring " + std::to_string(i) + " does not exist; the partition has " +
-                 std::to_string(partition.num_rings()) + " rings");
+      ij[0].fail("ring " + std::to_string(i) + " does not exist; the partition" + of(at) +
+                 " has " + std::to_string(partition.num_rings()) + " rings");
     if (j > partition.num_sectors())
-      ij[1].fail("sector " + std::to_string(j) + " does not exist; the partition has " +
-                 std::to_string(partition.num_sectors()) + " sectors");
+      ij[1].fail("sector " + std::to_string(j) + " does not exist; the partition" + of(at) +
+                 " has " + std::to_string(partition.num_sectors()) + " sectors");
     return partition.id({i - 1, j - 1});
+  }
+
+  static std::string follower_name(const des::JsonValue& value, const TeamScenario& team) {
+    const std::string name = value.string();
+    const auto allowed = [](char c) {
+      return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    };
+    // Names become prefixes of the followers' events and parts of file names.
+    if (name.empty() || !std::all_of(name.begin(), name.end(), allowed))
+      value.fail("the follower name \"" + name +
+                 "\" is not letters, digits and underscores ([A-Za-z0-9_]+)");
+    for (std::size_t k = 0; k < team.followers.size(); ++k)
+      if (team.followers[k].name == name)
+        value.fail("a second follower named \"" + name + "\"; the first is /followers/" +
+                   std::to_string(k));
+    return name;
+  }
+
+  // Refuses, at the later follower's offset, a pair of followers that cannot both hold
+  // their target rings: the leader's disc leaves each some regions of it, but every
+  // pair of those regions comes closer than their conflict distance.
+  static void check_formations_compatible(const TeamScenario& team,
+                                          const std::vector<des::JsonValue>& offsets) {
+    std::vector<HoldingRegions> holding;
+    for (const TeamMember& member : team.followers) {
+      const Scenario& s = member.scenario;
+      HoldingRegions h{&s.partition, s.target_ring, member.offset, {}};
+      for (int sector = 0; sector < s.partition.num_sectors(); ++sector)
+        if (region_distance(s.partition, s.partition.id({s.target_ring, sector}), s.leader) >
+            s.safety_radius)
+          h.sectors.push_back(sector);
+      holding.push_back(std::move(h));
+    }
+    for (std::size_t j = 1; j < holding.size(); ++j)
+      for (std::size_t i = 0; i < j; ++i) {
+        const double apart = conflict_distance(team, i, j);
+        if (some_pair_apart(Run{&holding[i], 0, holding[i].sectors.size()},
+                            Run{&holding[j], 0, holding[j].sectors.size()},
+                            apart * (1 + kTieMargin)))
+          continue;
+        const double band_i = team.followers[i].scenario.real_air.band();
+        const double band_j = team.followers[j].scenario.real_air.band();
+        std::string needed = "the separation " + number_text(apart) + " m";
+        if (band_i > 0 || band_j > 0)
+          needed = number_text(apart) + " m (the separation " + number_text(team.separation) +
+                   " m plus the detector bands " + number_text(band_i) + " m and " +
+                   number_text(band_j) + " m)";
+        offsets[j].fail("followers \"" + team.followers[i].name + "\" and \"" +
+                        team.followers[j].name +
+                        "\" cannot hold their target rings together: every pair of their "
+                        "target-ring regions clear of the leader's safety disc comes closer "
+                        "than " + needed);
+      }
   }
 
   const std::string& file_;
@@ -374,6 +664,23 @@ Scenario read_scenario(const nlohmann::json& root, const std::string& file) {
 
 Scenario read_scenario_file(const std::string& path) {
   return read_scenario(des::read_json_file(path), path);
+}
+
+bool is_team_scenario(const nlohmann::json& root) {
+  return root.is_object() && root.contains("followers");
+}
+
+double conflict_distance(const TeamScenario& team, std::size_t i, std::size_t j) {
+  return team.separation + team.followers.at(i).scenario.real_air.band() +
+         team.followers.at(j).scenario.real_air.band();
+}
+
+TeamScenario read_team_scenario(const nlohmann::json& root, const std::string& file) {
+  return ScenarioReader(file).read_team(root);
+}
+
+TeamScenario read_team_scenario_file(const std::string& path) {
+  return read_team_scenario(des::read_json_file(path), path);
 }
 
 }  // namespace abstraction

@@ -3,6 +3,7 @@
 // a leader-follower mission (Karimoddini et al., Section V), read from JSON and validated
 // in full before anything is built. O(size of the file + regions).
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -105,9 +106,56 @@ struct Scenario {
 /// non-finite or out-of-range numbers, a follower start beyond the horizon, a vertex
 /// value outside U, a target ring out of range, a leader whose safety disc touches
 /// every region of the target ring (the formation is impossible), unknown label names,
-/// region indices out of range and a region and label given twice.
+/// region indices out of range and a region and label given twice; "separation_m"
+/// (only with "followers") and a team document (InputError at "/followers").
 Scenario read_scenario(const nlohmann::json& root, const std::string& file);
 /// Parses `path` as JSON (syntax errors as "line L, column C") and reads it.
 Scenario read_scenario_file(const std::string& path);
+
+/// One follower of a team: its own scenario, in which positions are relative to its
+/// desired position (the leader at -offset, follower_start = start - offset), with the
+/// file's partition, speed and target ring unless the follower overrides them. The
+/// scenario's name is the follower's.
+struct TeamMember {
+  std::string name;
+  Vec2 offset = Vec2::Zero();  // desired position relative to the leader, m
+  Vec2 start = Vec2::Zero();   // initial position relative to the leader, m
+  Scenario scenario;
+};
+
+/// Followers of one leader that must keep `separation` apart (docs/formats.md, "Teams").
+struct TeamScenario {
+  std::string name;
+  double separation = 0;  // m
+  std::vector<TeamMember> followers;
+};
+
+/// Whether a parsed document is a team ("followers" present in an object).
+bool is_team_scenario(const nlohmann::json& root);
+
+/// The least distance between region footprints that keeps followers i and j
+/// separation apart wherever their detectors may believe them: separation plus both
+/// followers' detector bands (RealAir::band()). Throws std::out_of_range for an index
+/// beyond the team.
+double conflict_distance(const TeamScenario& team, std::size_t i, std::size_t j);
+
+/// Reads a team: the keys of read_scenario but "follower_start" and "leader" (errors:
+/// positions are in the leader's frame), plus "separation_m" (m, >= 0) and "followers",
+/// a non-empty array of {"name": [A-Za-z0-9_]+ (unique), "offset": [x, y], "start":
+/// [x, y]} (both relative to the leader), each optionally overriding "Rm", "nr",
+/// "ntheta", "vertex_speed" and "target_ring". Every other key is shared, and
+/// vertex_tables are checked against each follower's partition. Throws
+/// des::InputError(file, JSON pointer, reason) for what read_scenario refuses in any
+/// follower's scenario, and for a duplicate or malformed name, a start beyond its
+/// follower's horizon or inside the leader's safety disc, two starts closer than the
+/// separation, and a pair of followers whose target-ring regions clear of the leader's
+/// disc all come closer than conflict_distance (at the later one's offset; a pair
+/// counts as apart from a relative 1e-9 beyond it, so that rounding decides no tie).
+/// O(size of the file + regions of every follower), plus a search of each pair's
+/// target rings that settles clear cases in a few steps and is at worst the product of
+/// their numbers of sectors.
+TeamScenario read_team_scenario(const nlohmann::json& root, const std::string& file);
+/// Parses `path` as JSON and reads it as a team.
+TeamScenario read_team_scenario_file(const std::string& path);
 
 }  // namespace abstraction
