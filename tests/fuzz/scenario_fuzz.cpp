@@ -1,6 +1,8 @@
-// Fuzz harness for parse_json + read_scenario: an input reads or fails with InputError;
-// what reads must be sane (partition, tables, ranges) and read the same from its JSON
-// re-serialised (there is no scenario writer). O(input size + regions) per input.
+// Fuzz harness for parse_json + read_scenario, and read_team_scenario for a document
+// with "followers": an input reads or fails with InputError; what reads must be sane
+// (partition, tables, ranges; for a team, each follower's frame, names, starts) and read
+// the same from its JSON re-serialised (there is no scenario writer). O(input size +
+// regions) per input, plus the pairwise search of a team's target rings.
 
 #include <cmath>
 #include <cstddef>
@@ -18,6 +20,8 @@
 namespace {
 
 using abstraction::Scenario;
+using abstraction::TeamMember;
+using abstraction::TeamScenario;
 using json = nlohmann::json;
 using des::fuzz::fail;
 
@@ -25,13 +29,29 @@ using des::fuzz::fail;
 // the reader's own bound on regions still gets fuzzed, as it lies far above this.
 constexpr std::int64_t kMaxFuzzedRegions = 4096;
 
-bool too_many_regions(const json& root) {
-  if (!root.is_object()) return false;
-  const auto nr = root.find("nr"), ntheta = root.find("ntheta");
-  if (nr == root.end() || ntheta == root.end()) return false;
-  if (!nr->is_number_integer() || !ntheta->is_number_integer()) return false;
+// The count of `object`'s partition, its keys falling back on those of `file`.
+bool too_many_regions(const json& object, const json& file) {
+  const auto key = [&](const char* name) -> const json* {
+    for (const json* in : {&object, &file}) {
+      const auto found = in->find(name);
+      if (found != in->end()) return &*found;
+    }
+    return nullptr;
+  };
+  const json *nr = key("nr"), *ntheta = key("ntheta");
+  if (!nr || !ntheta || !nr->is_number_integer() || !ntheta->is_number_integer()) return false;
   const double regions = (nr->get<double>() - 1) * (ntheta->get<double>() - 1);
   return regions > kMaxFuzzedRegions && regions <= 1e7;
+}
+
+bool too_many_regions(const json& root) {
+  if (!root.is_object()) return false;
+  if (too_many_regions(root, root)) return true;
+  const auto followers = root.find("followers");
+  if (followers == root.end() || !followers->is_array()) return false;
+  for (const json& follower : *followers)
+    if (follower.is_object() && too_many_regions(follower, root)) return true;
+  return false;
 }
 
 void require(bool condition, const std::string& what) {
@@ -98,6 +118,77 @@ std::optional<Scenario> read(const json& root, const std::string& file) {
   }
 }
 
+std::optional<TeamScenario> read_team(const json& root, const std::string& file) {
+  try {
+    return abstraction::read_team_scenario(root, file);
+  } catch (const des::InputError&) {
+    return std::nullopt;
+  }
+}
+
+bool valid_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
+      return false;
+  return true;
+}
+
+void require_sane(const TeamScenario& team) {
+  require(!team.followers.empty(), "a team has followers");
+  require(team.separation >= 0 && std::isfinite(team.separation), "separation");
+  const Scenario& first = team.followers.front().scenario;
+  for (std::size_t j = 0; j < team.followers.size(); ++j) {
+    const TeamMember& m = team.followers[j];
+    const Scenario& s = m.scenario;
+    require_sane(s);
+    require(valid_name(m.name) && s.name == m.name, "follower name");
+    require(m.offset.allFinite() && m.start.allFinite(), "offset and start");
+    require(s.leader == -m.offset && s.follower_start == m.start - m.offset,
+            "the follower's frame is its desired position's");
+    require(m.start.norm() >= s.safety_radius, "the start outside the leader's safety disc");
+    require(s.safety_radius == first.safety_radius && s.duration == first.duration &&
+                s.transition_time == first.transition_time && s.sample_rate == first.sample_rate &&
+                s.real_air.band() == first.real_air.band(),
+            "shared keys");
+    for (std::size_t i = 0; i < j; ++i) {
+      require(team.followers[i].name != m.name, "unique names");
+      require((m.start - team.followers[i].start).norm() >= team.separation,
+              "starts the separation apart");
+      const double conflict = abstraction::conflict_distance(team, i, j);
+      require(std::isfinite(conflict) && conflict >= team.separation, "conflict distance");
+    }
+  }
+}
+
+void require_same(const TeamScenario& a, const TeamScenario& b) {
+  if (a.name != b.name || a.separation != b.separation || a.followers.size() != b.followers.size())
+    fail("team read again", "differs in name, separation or followers");
+  for (std::size_t k = 0; k < a.followers.size(); ++k) {
+    const TeamMember &x = a.followers[k], &y = b.followers[k];
+    if (x.name != y.name || x.offset != y.offset || x.start != y.start)
+      fail("team read again", "differs in follower " + std::to_string(k));
+    require_same(x.scenario, y.scenario);
+  }
+}
+
+void check_team(const json& root) {
+  // One reader per command: the single-follower reader must refuse every team.
+  try {
+    abstraction::read_scenario(root, "fuzz.json");
+    fail("team", "read_scenario read a team");
+  } catch (const des::InputError& error) {
+    if (error.place() != "/followers") fail("team", "read_scenario refused it at " + error.place());
+  }
+  const std::optional<TeamScenario> team = read_team(root, "fuzz.json");
+  if (!team) return;
+  require_sane(*team);
+  const std::optional<TeamScenario> again =
+      read_team(des::parse_json(root.dump(), "again.json"), "again.json");
+  if (!again) fail("team read again", "its re-serialised JSON is rejected");
+  require_same(*team, *again);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -108,6 +199,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (too_many_regions(root)) return 0;
+  if (abstraction::is_team_scenario(root)) {
+    check_team(root);
+    return 0;
+  }
   const std::optional<Scenario> scenario = read(root, "fuzz.json");
   if (!scenario) return 0;
   require_sane(*scenario);
