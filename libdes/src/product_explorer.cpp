@@ -4,6 +4,7 @@
 #include "product_explorer.h"
 
 #include <algorithm>
+#include <map>
 #include <new>
 
 #include "des/error.h"
@@ -59,6 +60,7 @@ ProductExplorer::ProductExplorer(std::vector<const Automaton*> components,
     used += bits;
   }
   words_ = word + 1;
+  index_patterns();
 
   const std::size_t num_events = alphabet_.size();
   local_event_.assign(k, std::vector<EventId>(num_events, Alphabet::kNoEvent));
@@ -236,15 +238,42 @@ void ProductExplorer::note_bad(StateId state, EventId event) {
   if (options_.stop_at_first_bad) stopped_ = true;
 }
 
+void ProductExplorer::index_patterns() {
+  std::map<std::vector<std::size_t>, std::size_t> group_of;
+  for (ForbiddenStates pattern : options_.forbidden) {
+    std::sort(pattern.begin(), pattern.end());
+    pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
+    // A component named twice with two states matches no tuple.
+    bool contradicts = false;
+    for (std::size_t i = 1; i < pattern.size(); ++i) contradicts |= pattern[i].first == pattern[i - 1].first;
+    if (contradicts) continue;
+    std::vector<std::size_t> components;
+    std::uint64_t hash = kHashSeed;
+    for (const auto& [c, state] : pattern) {
+      components.push_back(c);
+      hash = mix64(hash + state);
+    }
+    const auto [at, added] = group_of.emplace(components, pattern_groups_.size());
+    if (added) pattern_groups_.push_back({std::move(components), {}, {}});
+    PatternGroup& group = pattern_groups_[at->second];
+    group.by_hash[hash].push_back(static_cast<std::uint32_t>(group.locals.size() / std::max<std::size_t>(1, pattern.size())));
+    for (const auto& entry : pattern) group.locals.push_back(entry.second);
+  }
+}
+
 bool ProductExplorer::forbidden(const std::uint64_t* key) const {
-  for (const ForbiddenStates& pattern : options_.forbidden) {
-    bool all = true;
-    for (const auto& [c, local] : pattern)
-      if (((key[word_[c]] & mask_[c]) >> shift_[c]) != local) {
-        all = false;
-        break;
-      }
-    if (all) return true;
+  for (const PatternGroup& group : pattern_groups_) {
+    const std::size_t n = group.components.size();
+    if (n == 0) return true;  // the empty pattern matches every tuple
+    std::uint64_t hash = kHashSeed;
+    for (std::size_t c : group.components) hash = mix64(hash + local(key, c));
+    const auto found = group.by_hash.find(hash);
+    if (found == group.by_hash.end()) continue;
+    for (const std::uint32_t p : found->second) {
+      bool all = true;
+      for (std::size_t i = 0; i < n && all; ++i) all = local(key, group.components[i]) == group.locals[p * n + i];
+      if (all) return true;
+    }
   }
   return false;
 }

@@ -28,6 +28,7 @@
 #include <new>
 #include <string>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 #include "des/automaton.h"
@@ -194,6 +195,19 @@ class ProductExplorer {
   std::size_t num_plants_;
   Alphabet alphabet_;
   ExplorerOptions options_;
+  // The forbidden patterns grouped by the components they name, each group's patterns
+  // hashed by their local states: a state is matched against a group in one lookup
+  // (a team's separation gives 10^4 patterns and more, all over the same two followers).
+  struct PatternGroup {
+    std::vector<std::size_t> components;  // ascending
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> by_hash;
+    std::vector<StateId> locals;  // components.size() per pattern, pattern by pattern
+  };
+  std::vector<PatternGroup> pattern_groups_;
+  void index_patterns();
+  std::uint64_t local(const std::uint64_t* key, std::size_t c) const {
+    return (key[word_[c]] & mask_[c]) >> shift_[c];
+  }
   std::size_t words_ = 1;
   std::vector<unsigned> shift_, word_;  // where each component's bits live
   std::vector<std::uint64_t> mask_;

@@ -1,0 +1,73 @@
+#pragma once
+// The team's supervisor, by one of two routes. Modular (de Queiroz & Cury 2000): one
+// local supervisor per follower (its plant and formation specification) and one per
+// interacting pair (the two plants, their conflicting regions forbidden), proved
+// nonconflicting by des::check_nonconflict; their conjunction is then the monolithic
+// supervisor. Monolithic: des::symbolic_supcon over all plants and specifications with
+// every pair's separation forbidden, the fallback when the modules conflict. Then the
+// closed loop's attractor ranks (des/symbolic_attractor.h), the team controller's
+// progress bound. Cost: the local products (each pair about 1.4 * 10^6 states on the
+// paper's partition) or the BDD sizes, plus the nonconflict check.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "abstraction/team_model.h"
+#include "des/automaton.h"
+#include "des/nonconflict.h"
+#include "des/symbolic_attractor.h"
+#include "des/symbolic_supcon.h"
+
+namespace abstraction {
+
+enum class TeamRoute { automatic, modular, monolithic };
+
+/// "automatic", "modular", "monolithic".
+std::string team_route_name(TeamRoute route);
+
+struct TeamSynthesisOptions {
+  /// automatic: modular, and monolithic when the modules conflict (or the check cannot
+  /// decide).
+  TeamRoute route = TeamRoute::automatic;
+  des::SymbolicOptions engine;
+};
+
+struct TeamModule {
+  std::string name;                   // "<follower>" or "<follower>|<follower>"
+  std::vector<std::size_t> followers;  // whose plants it was synthesised over
+  des::Automaton supervisor;
+};
+
+/// Refers to the model's plants and specifications and to its own modules: moved, never
+/// copied.
+struct TeamSupervision {
+  TeamSupervision() = default;
+  TeamSupervision(TeamSupervision&&) = default;
+  TeamSupervision& operator=(TeamSupervision&&) = default;
+  TeamSupervision(const TeamSupervision&) = delete;
+  TeamSupervision& operator=(const TeamSupervision&) = delete;
+
+  TeamRoute route = TeamRoute::modular;  // the one used: modular or monolithic
+  std::vector<TeamModule> modules;       // modular: the local supervisors
+  /// The closed loop as components: the followers' team plants (component i is
+  /// follower i), then the modules (modular) or the specifications (monolithic).
+  std::vector<const des::Automaton*> components;
+  /// Guards over the components: the synthesis's (monolithic), none (modular, where the
+  /// modules already restrict the plants).
+  des::SymbolicSupervisor supervisor;
+  des::SymbolicRanks ranks;
+  /// The modular route's nonconflict check, also when it failed and the monolithic
+  /// supervisor replaced the modules.
+  std::optional<des::NonconflictResult> nonconflict;
+  std::string states = "0";  // the closed loop's reachable states, exact decimal
+  bool empty() const { return states == "0"; }
+  std::size_t bdd_nodes_peak = 0;
+};
+
+/// Throws des::ModelError when a module is empty on the modular route asked for (no
+/// fallback), and what the engines throw (des::ResourceLimit for a full node table).
+TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options = {});
+
+}  // namespace abstraction

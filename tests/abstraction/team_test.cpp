@@ -1,0 +1,191 @@
+// A team of two followers end to end on a small partition: the team plant admits starts,
+// the modular route's conjunction has the monolithic supervisor's languages (de Queiroz
+// & Cury 2000, Theorem 4.1, checked against the explicit engine), the controller's rank
+// falls by one at every abstract step from every admitted joint start whatever order the
+// detections come in, no joint state it reaches puts the two in conflicting regions
+// (measured by sector_distance, not through the conflict list), and a flight keeps the
+// separation.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "abstraction/sector_distance.h"
+#include "abstraction/team_controller.h"
+#include "abstraction/team_model.h"
+#include "abstraction/team_simulation.h"
+#include "abstraction/team_separation.h"
+#include "abstraction/team_summary.h"
+#include "abstraction/team_synthesis.h"
+#include "des/json_input.h"
+#include "des/language.h"
+#include "des/splitmix64.h"
+#include "des/supcon.h"
+#include "des/symbolic_supcon.h"
+
+using namespace abstraction;
+
+namespace {
+
+// Two followers 8 m apart whose partitions (radius 10 m) overlap around the leader.
+const char* const kTwo = R"({
+  "name": "two",
+  "Rm": 10, "nr": 4, "ntheta": 7, "vertex_speed": 1, "safety_radius_m": 1,
+  "separation_m": 2, "duration_s": 80, "sample_rate_hz": 100,
+  "leader_path": {"type": "line", "start": [0, 0], "velocity": [0.2, 0]},
+  "followers": [
+    {"name": "a", "offset": [-4, 0], "start": [3, 1]},
+    {"name": "b", "offset": [4, 0], "start": [-3, -1]}
+  ]
+})";
+
+TeamModel two_followers() {
+  ModelOptions options;
+  options.assume_certified = true;  // the paper's tables certify little on this coarse grid
+  return TeamModel(read_team_scenario(des::parse_json(kTwo, "two.json"), "two.json"), options);
+}
+
+// The regions follower i may occupy in team-plant state s: the inverse of region_states.
+std::vector<RegionId> occupied(const TeamFollower& f, des::StateId s) {
+  std::vector<RegionId> where;
+  for (RegionId r = 0; r < f.model.partition().num_regions(); ++r) {
+    const std::vector<des::StateId> states = region_states(f.model.partition(), f.layout, r);
+    if (std::binary_search(states.begin(), states.end(), s)) where.push_back(r);
+  }
+  return where;
+}
+
+}  // namespace
+
+TEST_CASE("team plant: the supervisor admits the start, then the detection follows") {
+  const TeamModel model = two_followers();
+  const TeamFollower& a = model.follower(0);
+  const PolarPartition& p = a.model.partition();
+  const RegionId r = p.id({1, 2});
+  const des::EventId start = model.start_event(0, r);
+  CHECK(a.plant.alphabet()[start].name == "a.start_2_3");
+  CHECK(a.plant.alphabet()[start].controllable());
+  const des::StateId started = a.plant.successor(a.plant.initial_state(), start);
+  REQUIRE(started == a.layout.started[r]);
+  CHECK(a.plant.state_label(started) == "P_2_3");
+  CHECK(a.plant.successor(started, a.model.events().detection(r)) == a.layout.decision[r]);
+  // The initial state raises no detection any more.
+  CHECK(a.plant.successor(a.plant.initial_state(), a.model.events().detection(r)) == des::kNoState);
+  for (RegionId q = 0; q < p.num_regions(); ++q)
+    CHECK((a.layout.started[q] == des::kNoState) == a.model.forbidden(q));
+}
+
+TEST_CASE("team: the modules' conjunction is the monolithic supervisor") {
+  const TeamModel model = two_followers();
+  REQUIRE(model.interacting_pairs().size() == 1);
+  TeamSynthesisOptions options;
+  options.route = TeamRoute::modular;
+  const TeamSupervision modular = synthesise_team(model, options);
+  REQUIRE(modular.nonconflict);
+  CHECK(modular.nonconflict->verdict == des::ConflictVerdict::nonconflicting);
+  REQUIRE(modular.modules.size() == 3);
+  CHECK(modular.modules[2].name == "a|b");
+
+  // The explicit engine's monolithic supervisor, from the same plants, specifications
+  // and separation patterns.
+  const TeamFollower& a = model.follower(0);
+  const TeamFollower& b = model.follower(1);
+  des::SupconOptions explicit_options;
+  explicit_options.forbidden = model.separation(0, 1, 0, 1);
+  const des::Automaton monolithic = des::supcon({&a.plant, &b.plant}, {&a.spec, &b.spec}, explicit_options).supervisor;
+  REQUIRE(monolithic.num_states() > 0);
+  std::vector<const des::Automaton*> modules;
+  for (const TeamModule& m : modular.modules) modules.push_back(&m.supervisor);
+  const des::Automaton conjunction = des::synchronous_product(modules);
+  const des::Verdict same = des::languages_equal(conjunction, monolithic);
+  INFO(same.explanation);
+  CHECK(same.holds);
+
+  options.route = TeamRoute::monolithic;
+  const TeamSupervision symbolic = synthesise_team(model, options);
+  CHECK(symbolic.states == std::to_string(monolithic.num_states()));
+  CHECK(symbolic.ranks.initial_rank == modular.ranks.initial_rank);
+}
+
+TEST_CASE("team controller: the rank falls by one per step and the two stay apart") {
+  const TeamModel model = two_followers();
+  const TeamSupervision supervision = synthesise_team(model);
+  REQUIRE_FALSE(supervision.empty());
+  const TeamFollower& a = model.follower(0);
+  const TeamFollower& b = model.follower(1);
+  const double separation = model.scenario().separation;
+  des::SplitMix64 random(7);
+  std::size_t admitted = 0, waits = 0;
+  for (RegionId ra = 0; ra < a.model.partition().num_regions(); ++ra)
+    for (RegionId rb = 0; rb < b.model.partition().num_regions(); ++rb) {
+      if (a.model.forbidden(ra) || b.model.forbidden(rb)) continue;
+      TeamController controller(model, supervision);
+      if (!controller.admit(0, ra) || !controller.admit(1, rb)) continue;
+      controller.observe(0, a.model.events().detection(ra));
+      controller.observe(1, b.model.events().detection(rb));
+      std::optional<std::size_t> rank = controller.rank();
+      if (!rank) continue;
+      ++admitted;
+      INFO(a.model.partition().region_name(ra) << " and " << b.model.partition().region_name(rb));
+      // Walk: decisions while the controller takes them, else one pending event of a
+      // random follower (whatever the team plants allow next).
+      std::vector<des::StateId> state{a.plant.successor(a.plant.successor(a.plant.initial_state(),
+                                                                            model.start_event(0, ra)),
+                                                       a.model.events().detection(ra)),
+                                     b.plant.successor(b.plant.successor(b.plant.initial_state(),
+                                                                            model.start_event(1, rb)),
+                                                       b.model.events().detection(rb))};
+      const std::size_t bound = *rank;
+      for (std::size_t step = 0; !controller.formed(); ++step) {
+        REQUIRE(step < bound);
+        for (RegionId x : occupied(a, state[0]))
+          for (RegionId y : occupied(b, state[1]))
+            REQUIRE(sector_distance(region_sector(a.model.partition(), x, a.offset),
+                                    region_sector(b.model.partition(), y, b.offset)) >= separation);
+        const std::size_t before = *controller.rank();
+        if (const auto decision = controller.decide()) {
+          const TeamFollower& f = model.follower(decision->follower);
+          state[decision->follower] = f.plant.successor(state[decision->follower], FormationEvents::label(decision->label));
+        } else {
+          ++waits;
+          std::vector<std::pair<std::size_t, des::EventId>> pending;
+          for (std::size_t i = 0; i < 2; ++i)
+            for (const des::Transition& t : model.follower(i).plant.transitions_from(state[i]))
+              if (!model.follower(i).plant.alphabet()[t.event].controllable()) pending.emplace_back(i, t.event);
+          REQUIRE_FALSE(pending.empty());
+          const auto [i, event] = pending[random.next() % pending.size()];
+          controller.observe(i, event);
+          state[i] = model.follower(i).plant.successor(state[i], event);
+        }
+        REQUIRE(controller.rank());
+        CHECK(*controller.rank() < before);
+      }
+    }
+  CHECK(admitted > 50);
+  CHECK(waits > 0);
+}
+
+TEST_CASE("team flight: both form, apart, from the file's starts") {
+  const TeamModel model = two_followers();
+  const TeamSupervision supervision = synthesise_team(model);
+  std::vector<Vec2> starts;
+  for (const TeamMember& m : model.scenario().followers) starts.push_back(m.scenario.follower_start);
+  SimulationOptions options = simulation_options(model.follower(0).model.scenario());
+  const TeamSimulationResult smoothed = simulate_team(model, supervision, starts, options);
+  INFO(smoothed.stop_reason);
+  REQUIRE(smoothed.status == SimulationStatus::completed);
+  options.smoothing = false;
+  const TeamSimulationResult unsmoothed = simulate_team(model, supervision, starts, options);
+  const TeamSummary summary = summarize_team(model, supervision, smoothed, unsmoothed);
+  CHECK(summary.formation_kept);
+  CHECK_FALSE(summary.entered_forbidden);
+  CHECK(summary.min_separation >= model.scenario().separation);
+  REQUIRE(summary.progress_bound);
+  CHECK(summary.abstract_steps <= *summary.progress_bound);
+  CHECK(summary.succeeded());
+  // Both start 7 m and more from their desired positions, in the other's way.
+  CHECK(smoothed.followers[0].samples.front().relative.norm() > 3);
+}

@@ -1,0 +1,150 @@
+// des run on a team: the library's team model, synthesis, flight and summary, written
+// out.
+
+#include "team_run.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "abstraction/certification_report.h"
+#include "abstraction/team_model.h"
+#include "abstraction/team_simulation.h"
+#include "abstraction/team_summary.h"
+#include "abstraction/team_synthesis.h"
+#include "command.h"
+#include "des/guards_format.h"
+#include "formation_files.h"
+
+namespace des::cli {
+
+namespace {
+
+abstraction::TeamRoute parse_route(const std::string& name) {
+  for (const abstraction::TeamRoute route :
+       {abstraction::TeamRoute::automatic, abstraction::TeamRoute::modular, abstraction::TeamRoute::monolithic})
+    if (abstraction::team_route_name(route) == name) return route;
+  throw InputError("--synthesis", "", "expected automatic, modular or monolithic, not \"" + name + "\"");
+}
+
+nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
+                                   const abstraction::TeamSupervision& supervision,
+                                   const abstraction::TeamSimulationResult& run) {
+  using json = nlohmann::ordered_json;
+  json record;
+  json modules = json::array();
+  for (const abstraction::TeamModule& module : supervision.modules)
+    modules.push_back({{"name", module.name},
+                       {"states", module.supervisor.num_states()},
+                       {"transitions", module.supervisor.num_transitions()}});
+  record["modules"] = std::move(modules);
+  if (supervision.nonconflict) {
+    const des::NonconflictResult& check = *supervision.nonconflict;
+    record["nonconflict"] = {
+        {"verdict", check.verdict == des::ConflictVerdict::nonconflicting ? "nonconflicting"
+                    : check.verdict == des::ConflictVerdict::conflicting  ? "conflicting"
+                                                                          : "unknown"},
+        {"method", check.method},
+        {"witness", check.detail.witness},
+        {"explanation", check.detail.explanation}};
+  }
+  json pairs = json::array();
+  for (const auto& [i, j] : model.interacting_pairs())
+    pairs.push_back({{"followers", {model.follower(i).name, model.follower(j).name}},
+                     {"conflicting_region_pairs", model.conflicts(i, j).size()}});
+  record["interacting_pairs"] = std::move(pairs);
+  json trace = json::array();
+  for (const abstraction::TeamStep& step : run.trace) trace.push_back({{"t", step.t}, {"event", step.event}});
+  record["trace"] = std::move(trace);
+  json waits = json::array();
+  for (const abstraction::TeamWait& wait : run.waits)
+    waits.push_back({{"t", wait.t},
+                     {"follower", model.follower(wait.follower).name},
+                     {"region", model.follower(wait.follower).model.partition().region_name(wait.region)}});
+  record["waits"] = std::move(waits);
+  record["stop"] = run.status == abstraction::SimulationStatus::completed
+                       ? json(nullptr)
+                       : json({{"t", run.stop_time}, {"reason", run.stop_reason}});
+  return record;
+}
+
+}  // namespace
+
+TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args) {
+  namespace fs = std::filesystem;
+  const abstraction::TeamRoute route = parse_route(args.synthesis);
+  abstraction::ModelOptions model_options;
+  model_options.assume_certified = args.assume_certified;
+  std::vector<abstraction::Vec2> starts;
+  for (const abstraction::TeamMember& member : team.followers) {
+    if (member.scenario.real_air.declared)
+      throw InputError("", "", "a team is flown on the nominal path only: its scenario names real-air keys");
+    starts.push_back(member.scenario.follower_start);
+  }
+  const abstraction::TeamModel model(std::move(team), model_options);
+  abstraction::TeamSynthesisOptions synthesis;
+  synthesis.route = route;
+  const abstraction::TeamSupervision supervision = abstraction::synthesise_team(model, synthesis);
+  if (supervision.empty()) {
+    std::cerr << "des: error: the team's supervisor is empty: the followers cannot be forced "
+                 "into formation apart from each other and from the leader\n";
+    return {kPropertyFails, nullptr};
+  }
+  abstraction::SimulationOptions simulation =
+      abstraction::simulation_options(model.follower(0).model.scenario());
+  if (args.duration) simulation.duration = *args.duration;
+  const abstraction::TeamSimulationResult smoothed =
+      abstraction::simulate_team(model, supervision, starts, simulation);
+  simulation.smoothing = false;
+  const abstraction::TeamSimulationResult unsmoothed =
+      abstraction::simulate_team(model, supervision, starts, simulation);
+  const abstraction::TeamSummary summary = abstraction::summarize_team(model, supervision, smoothed, unsmoothed);
+
+  create_output_dir(args.out);
+  const fs::path out(args.out);
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const abstraction::TeamFollower& f = model.follower(i);
+    const fs::path dir = out / f.name;
+    create_output_dir(dir.string());
+    const auto in = [&](const char* name) { return (dir / name).string(); };
+    write_result(in("plant.json"), f.plant);
+    write_result(in("spec.json"), f.spec);
+    write_json(in("certification.json"),
+               abstraction::certification_report(f.model.partition(), f.model.certification()));
+    // Entry labels are the joint state's, not a region's: none are drawn.
+    write_json(in("regions.json"),
+               region_map(f.model, std::vector<std::optional<abstraction::Label>>(f.model.partition().num_regions())));
+    write_simulation(in("run.csv"), f.model, smoothed.followers[i]);
+    write_simulation(in("run.json"), f.model, smoothed.followers[i]);
+    write_simulation(in("run_unsmoothed.csv"), f.model, unsmoothed.followers[i]);
+    nlohmann::ordered_json single = abstraction::to_json(summary.followers[i]);
+    single["name"] = f.name;
+    write_json(in("summary.json"), single);
+  }
+  if (supervision.route == abstraction::TeamRoute::modular) {
+    create_output_dir((out / "supervisors").string());
+    for (const abstraction::TeamModule& module : supervision.modules)
+      write_result((out / "supervisors" / (module.name + ".json")).string(), module.supervisor);
+  } else {
+    write_file_atomically((out / "guards.json").string(), [&](std::ostream& stream) {
+      write_guards_json(stream, supervision.supervisor, supervision.components);
+    });
+  }
+  write_json((out / "team.json").string(), team_record(model, supervision, smoothed));
+
+  TeamRunOutcome outcome;
+  outcome.summary = abstraction::to_json(summary);
+  outcome.summary["scenario"] = model.scenario().name;
+  write_json((out / "summary.json").string(), outcome.summary);
+  if (!summary.succeeded()) {
+    if (smoothed.status != abstraction::SimulationStatus::completed)
+      std::cerr << "des: the team's closed loop stopped at t = " << smoothed.stop_time
+                << " s: " << smoothed.stop_reason << '\n';
+    else
+      std::cerr << "des: the team did not reach and keep the formation apart (least separation "
+                << summary.min_separation << " m of " << summary.separation << " m)\n";
+    outcome.code = kPropertyFails;
+  }
+  return outcome;
+}
+
+}  // namespace des::cli
