@@ -1,7 +1,8 @@
 // Attractor ranks on BDDs (see des/symbolic_attractor.h): the layers of the explicit
-// worklist, a whole rank at a time. Each event's sources are where the loop allows it;
-// per uncontrollable event, the set of its sources whose successor is not ranked yet
-// plays the part of the explicit engine's pending counts.
+// worklist, a whole rank at a time, over the model's event clusters (one merged
+// relation per set of participants and controllability). The states with an
+// uncontrollable successor not ranked yet play the part of the explicit engine's
+// pending counts.
 
 #include "des/symbolic_attractor.h"
 
@@ -33,42 +34,28 @@ std::size_t first_layer(std::size_t count, const Holds& holds) {
   return low;
 }
 
-struct LoopEvent {
-  EventId event;
-  bdd sources;  // the loop's states where the event may occur
-};
-
-// `states`: the loop's states, closed under its transitions; events[i].sources within
-// them. Layer k + 1 adds to R_k the sources of a controllable event whose successor
-// lies in the layer just added, and the states with an uncontrollable event none of
-// whose successors is still outside R_k.
+// `states`: the loop's states, closed under its transitions; each cluster's sources lie
+// within them (its events restricted to where the loop allows them). Layer k + 1 adds
+// to R_k the sources of a controllable event whose successor lies in the layer just
+// added, and the states with an uncontrollable event none of whose successors lies
+// outside R_k (each event has one successor: the automata are deterministic).
 SymbolicRanks attract(const SymbolicModel& model, const bdd& states,
-                      const std::vector<LoopEvent>& events) {
-  std::vector<const LoopEvent*> controllable;
-  std::vector<bdd> pending;  // per uncontrollable event
-  std::vector<EventId> uncontrollable;
+                      const std::vector<SymbolicModel::Cluster>& clusters) {
   bdd waits = bddfalse;
-  for (const LoopEvent& e : events) {
-    if (e.sources == bddfalse) continue;
-    if (model.alphabet()[e.event].controllable()) {
-      controllable.push_back(&e);
-    } else {
-      uncontrollable.push_back(e.event);
-      pending.push_back(e.sources);
-      waits |= e.sources;
-    }
-  }
+  for (const SymbolicModel::Cluster& c : clusters)
+    if (c.uncontrollable) waits |= model.preimage(states, c);
   bdd ranked = states & model.marked();
   std::vector<bdd> layers{ranked};
   bdd added = ranked;
   while (true) {
     throw_if_stop_requested();
-    bdd next = bddfalse;
-    for (const LoopEvent* e : controllable) next |= e->sources & model.preimage(added, e->event);
-    bdd blocked = bddfalse;
-    for (std::size_t i = 0; i < pending.size(); ++i) {
-      pending[i] &= !model.preimage(added, uncontrollable[i]);
-      blocked |= pending[i];
+    bdd next = bddfalse, blocked = bddfalse;
+    const bdd unranked = states & !ranked;
+    for (const SymbolicModel::Cluster& c : clusters) {
+      if (c.uncontrollable)
+        blocked |= model.preimage(unranked, c);
+      else
+        next |= model.preimage(added, c);
     }
     next |= waits & !blocked;
     added = next & !ranked;
@@ -104,9 +91,8 @@ SymbolicRanks symbolic_attractor(const std::vector<const Automaton*>& components
   const SymbolicModel model(components, components.size(), alphabet, options);
   // Codes beyond a component's states exist in the encoding; only reachable states count.
   const bdd states = model.forward(model.initial(), bddtrue);
-  std::vector<LoopEvent> events;
-  for (EventId g = 0; g < alphabet.size(); ++g) events.push_back({g, states & model.enabled(g)});
-  return attract(model, states, events);
+  const std::vector<bdd> sources(alphabet.size(), states);
+  return attract(model, states, model.clusters(&sources));
 }
 
 SymbolicRanks symbolic_attractor(const std::vector<const Automaton*>& components,
@@ -129,14 +115,12 @@ SymbolicRanks symbolic_attractor(const std::vector<const Automaton*>& components
   for (const SymbolicSupervisor::Guard& guard : supervisor.guards) roots.push_back(guard.root);
   const std::vector<bdd> sets = model.import_diagram(supervisor.diagram, roots);
   const bdd& states = sets[0];
-  std::vector<LoopEvent> events;
-  for (EventId g = 0; g < supervisor.alphabet.size(); ++g)
-    events.push_back({g, states & model.enabled(g)});
+  std::vector<bdd> sources(supervisor.alphabet.size(), states);
   // An unguarded controllable event is enabled wherever its participants move, as
   // GuardedSupervisor runs it.
   for (std::size_t i = 0; i < supervisor.guards.size(); ++i)
-    events[supervisor.guards[i].event].sources &= sets[i + 1];
-  return attract(model, states, events);
+    sources[supervisor.guards[i].event] &= sets[i + 1];
+  return attract(model, states, model.clusters(&sources));
 }
 
 }  // namespace des

@@ -4,6 +4,7 @@
 #include "symbolic/symbolic_model.h"
 
 #include <algorithm>
+#include <map>
 #include <string>
 #include <unordered_map>
 
@@ -146,13 +147,40 @@ void SymbolicModel::build_relations(const std::vector<std::vector<std::size_t>>&
     relation_of_[g] = relations_.size();
     relations_.push_back(std::move(r));
   }
-  // Chaining from the bottom of the order up: an event low in the order changes only
+  participants_ = participants;
+  clusters_ = clusters();
+  // Chaining from the bottom of the order up: a cluster low in the order changes only
   // the bottom of the BDD, which is cheap, before those above it see the result.
-  chain_.resize(relations_.size());
+  chain_.resize(clusters_.size());
   for (std::size_t i = 0; i < chain_.size(); ++i) chain_[i] = i;
   std::stable_sort(chain_.begin(), chain_.end(), [&](std::size_t a, std::size_t b) {
-    return relations_[a].top > relations_[b].top;
+    return relations_[clusters_[a].representative].top > relations_[clusters_[b].representative].top;
   });
+}
+
+std::vector<SymbolicModel::Cluster> SymbolicModel::clusters(const std::vector<bdd>* restrict_sources) const {
+  std::vector<Cluster> result;
+  std::map<std::pair<std::vector<std::size_t>, bool>, std::size_t> index;
+  for (std::size_t i = 0; i < relations_.size(); ++i) {
+    const Relation& r = relations_[i];
+    const bdd moves = restrict_sources ? r.transitions & (*restrict_sources)[r.event] : r.transitions;
+    const auto [at, added] = index.emplace(std::make_pair(participants_[r.event], r.uncontrollable), result.size());
+    if (added)
+      result.push_back({r.uncontrollable, moves, i});
+    else
+      result[at->second].transitions |= moves;
+  }
+  return result;
+}
+
+bdd SymbolicModel::image(const bdd& states, const Cluster& cluster) const {
+  const Relation& r = relations_[cluster.representative];
+  return bdd_replace(bdd_relprod(states, cluster.transitions, r.current), r.to_current);
+}
+
+bdd SymbolicModel::preimage(const bdd& states, const Cluster& cluster) const {
+  const Relation& r = relations_[cluster.representative];
+  return bdd_relprod(bdd_replace(states, r.to_next), cluster.transitions, r.next);
 }
 
 bdd SymbolicModel::blocks(EventId g) const {
@@ -179,8 +207,8 @@ bdd SymbolicModel::preimage(const bdd& states, EventId g) const {
 
 bdd SymbolicModel::reach(const bdd& from, const bdd& restrict_to, bool backward,
                          bool only_uncontrollable) const {
-  const auto step = [&](const bdd& states, const Relation& r) {
-    return backward ? preimage(states, r.event) & restrict_to : image(states & restrict_to, r.event);
+  const auto step = [&](const bdd& states, const Cluster& r) {
+    return backward ? preimage(states, r) & restrict_to : image(states & restrict_to, r);
   };
   bdd reached = from, frontier = from;
   std::size_t sweep = 0;
@@ -188,7 +216,7 @@ bdd SymbolicModel::reach(const bdd& from, const bdd& restrict_to, bool backward,
     throw_if_stop_requested();
     if (options_.schedule == ImageSchedule::breadth_first) {
       bdd found = bddfalse;
-      for (const Relation& r : relations_)
+      for (const Cluster& r : clusters_)
         if (!only_uncontrollable || r.uncontrollable) found |= step(frontier, r);
       frontier = found & !reached;
       reached |= frontier;
@@ -197,7 +225,7 @@ bdd SymbolicModel::reach(const bdd& from, const bdd& restrict_to, bool backward,
       // either direction crosses it in one sweep.
       bdd added = bddfalse;
       for (std::size_t j = 0; j < chain_.size(); ++j) {
-        const Relation& r = relations_[chain_[sweep % 2 == 0 ? j : chain_.size() - 1 - j]];
+        const Cluster& r = clusters_[chain_[sweep % 2 == 0 ? j : chain_.size() - 1 - j]];
         if (only_uncontrollable && !r.uncontrollable) continue;
         const bdd found = step(frontier, r) & !reached;
         if (found == bddfalse) continue;
@@ -226,7 +254,7 @@ std::optional<SymbolicModel::Path> SymbolicModel::shortest_path(const bdd& from,
   bdd reached = from;
   while ((layers.back() & target) == bddfalse) {
     bdd found = bddfalse;
-    for (const Relation& r : relations_) found |= image(layers.back() & expand, r.event);
+    for (const Cluster& r : clusters_) found |= image(layers.back() & expand, r);
     found &= !reached;
     if (found == bddfalse) return std::nullopt;
     reached |= found;

@@ -51,6 +51,20 @@ class SymbolicModel {
 
   bdd image(const bdd& states, EventId g) const;
   bdd preimage(const bdd& states, EventId g) const;
+
+  /// The events with one set of participants and one controllability, their relations
+  /// merged (disjunctive partitioning): a product whose components have many private
+  /// events (a team's followers, hundreds each) takes one image per cluster where it
+  /// would take one per event. `restrict_sources`, when given, restricts each event's
+  /// sources (one set per event id, e.g. a guard) before the merge.
+  struct Cluster {
+    bool uncontrollable = false;
+    bdd transitions;
+    std::size_t representative = 0;  // a member's index into relations_: cubes and pairs
+  };
+  std::vector<Cluster> clusters(const std::vector<bdd>* restrict_sources = nullptr) const;
+  bdd image(const bdd& states, const Cluster& cluster) const;
+  bdd preimage(const bdd& states, const Cluster& cluster) const;
   /// The states reachable from `from` when only states in `expand` are expanded (the
   /// others are reached, not left).
   bdd forward(const bdd& from, const bdd& expand) const;
@@ -115,7 +129,9 @@ class SymbolicModel {
   Pairs pairs_;
   std::vector<Relation> relations_;       // in event id order
   std::vector<std::size_t> relation_of_;  // event id -> index into relations_, or npos
-  std::vector<std::size_t> chain_;        // relation indices in chaining order
+  std::vector<std::vector<std::size_t>> participants_;  // per event: its components
+  std::vector<Cluster> clusters_;         // of every event, unrestricted
+  std::vector<std::size_t> chain_;        // cluster indices in chaining order
   std::vector<std::pair<EventId, bdd>> blocks_;
   bdd initial_, marked_, blocking_uncontrollable_;
 };
