@@ -5,7 +5,6 @@
 #include "abstraction/controller.h"
 
 #include <algorithm>
-#include <array>
 #include <string>
 
 #include "des/attractor.h"
@@ -13,15 +12,6 @@
 #include "des/synchronous_product.h"
 
 namespace abstraction {
-
-namespace {
-
-// Place of each label (indexed by Label) in the tie order C0, Cr-, Ctheta+, Ctheta-, Cr+:
-// among equally short routes, holding beats moving inward, which beats turning, and
-// moving outward comes last.
-constexpr std::array<int, kNumLabels> kTiePlace = {0, 4, 1, 2, 3};
-
-}  // namespace
 
 ControlPolicy::ControlPolicy(const des::Automaton& plant, const des::Automaton& supervisor) {
   for (const des::Event& event : supervisor.alphabet())
@@ -93,7 +83,7 @@ const des::Transition* ControlPolicy::decision(des::StateId s) const {
     if (!l || ranks_[t.target] == kNoRank) continue;
     if (best == nullptr || ranks_[t.target] < ranks_[best->target] ||
         (ranks_[t.target] == ranks_[best->target] &&
-         kTiePlace[static_cast<int>(*l)] < kTiePlace[static_cast<int>(*label(best->event))]))
+         tie_place(*l) < tie_place(*label(best->event))))
       best = &t;
   }
   // On a tie the label is issued: acting now is as short as waiting and does not depend

@@ -144,22 +144,7 @@ class Run {
     result_.stop_reason = std::move(reason);
   }
 
-  Sample sample(double t, const Vec2& x) const {
-    Sample s;
-    s.t = t;
-    s.leader = scenario_.leader_path.position(t);
-    s.relative = x;
-    // The desired position is the leader's less the leader's relative offset.
-    s.follower = s.leader - scenario_.leader + x;
-    const PolarPoint polar = to_polar(x);
-    s.r = polar.r;
-    s.theta = polar.theta;
-    s.region = scenario_.partition.locate(x);
-    s.label = actuator_.label();
-    s.u = actuator_.control(x, t);
-    s.follower_velocity = scenario_.leader_path.velocity(t) + s.u;
-    return s;
-  }
+  Sample sample(double t, const Vec2& x) const { return sample_state(scenario_, actuator_, t, x); }
 
   const FormationModel& model_;
   const Scenario& scenario_;
@@ -181,6 +166,23 @@ void put_number(std::ostream& out, double value) {
 }
 
 }  // namespace
+
+Sample sample_state(const Scenario& scenario, const Actuator& actuator, double t, const Vec2& x) {
+  Sample s;
+  s.t = t;
+  s.leader = scenario.leader_path.position(t);
+  s.relative = x;
+  // The desired position is the leader's less the leader's relative offset.
+  s.follower = s.leader - scenario.leader + x;
+  const PolarPoint polar = to_polar(x);
+  s.r = polar.r;
+  s.theta = polar.theta;
+  s.region = scenario.partition.locate(x);
+  s.label = actuator.label();
+  s.u = actuator.control(x, t);
+  s.follower_velocity = scenario.leader_path.velocity(t) + s.u;
+  return s;
+}
 
 SimulationOptions simulation_options(const Scenario& scenario) {
   SimulationOptions options;
@@ -257,14 +259,18 @@ std::string_view status_name(SimulationStatus status) {
   throw std::invalid_argument("status_name: not a status");
 }
 
-SimulationResult simulate(const FormationModel& model, Controller& controller, const Vec2& start,
-                          const SimulationOptions& options) {
+void require_valid(const SimulationOptions& options) {
   if (!(options.duration > 0) || !std::isfinite(options.duration))
     throw std::invalid_argument("simulate: the duration must be positive and finite");
   if (!(options.dt > 0) || !std::isfinite(options.dt))
     throw std::invalid_argument("simulate: the time step must be positive and finite");
   if (!(options.crossing_tolerance > 0))
     throw std::invalid_argument("simulate: the crossing tolerance must be positive");
+}
+
+SimulationResult simulate(const FormationModel& model, Controller& controller, const Vec2& start,
+                          const SimulationOptions& options) {
+  require_valid(options);
   return Run(model, controller, options).run(start);
 }
 

@@ -17,6 +17,7 @@ std::vector<des::StateId> region_states(const PolarPartition& partition, const P
   add(layout.decision[region]);
   add(layout.after_ob[region]);
   add(layout.hold[region]);
+  if (!layout.started.empty()) add(layout.started[region]);
   for (des::StateId s : layout.moving[region]) add(s);
   // A neighbour's moving state whose exit edge leads here: the follower is crossing in.
   for (const Edge edge : kEdges) {

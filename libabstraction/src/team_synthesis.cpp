@@ -3,12 +3,17 @@
 
 #include "abstraction/team_synthesis.h"
 
-#include "des/error.h"
+#include <chrono>
+
 #include "des/supcon.h"
 
 namespace abstraction {
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // The modular closed loop needs no guards: the modules restrict the plants themselves.
 des::SymbolicSupervisor unguarded(const std::vector<const des::Automaton*>& components,
@@ -55,14 +60,18 @@ void monolithic(const TeamModel& model, const TeamSynthesisOptions& options, Tea
     std::vector<des::ForbiddenStates> patterns = model.separation(i, j, i, j);
     synthesis.forbidden.insert(synthesis.forbidden.end(), patterns.begin(), patterns.end());
   }
+  auto start = std::chrono::steady_clock::now();
   des::SymbolicSupconResult supcon = des::symbolic_supcon(plants, specs, synthesis);
+  result.seconds.monolithic = seconds_since(start);
   result.route = TeamRoute::monolithic;
   result.modules.clear();
   result.components = plants;
   result.components.insert(result.components.end(), specs.begin(), specs.end());
   result.supervisor = std::move(supcon.supervisor);
   result.bdd_nodes_peak = supcon.stats.bdd_nodes_peak;
+  start = std::chrono::steady_clock::now();
   result.ranks = des::symbolic_attractor(result.components, result.supervisor, options.engine);
+  result.seconds.ranks = seconds_since(start);
   result.states = supcon.stats.states;
 }
 
@@ -79,34 +88,39 @@ std::string team_route_name(TeamRoute route) {
 
 TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options) {
   TeamSupervision result;
-  if (options.route == TeamRoute::monolithic) {
+  if (options.route != TeamRoute::modular) {
     monolithic(model, options, result);
     return result;
   }
   result.route = TeamRoute::modular;
+  auto start = std::chrono::steady_clock::now();
   result.modules = local_supervisors(model);
+  result.seconds.modules = seconds_since(start);
   for (const TeamModule& module : result.modules)
     if (module.supervisor.num_states() == 0) {
       // The conjunction is then empty, and so is the monolithic supervisor it contains.
-      if (options.route == TeamRoute::modular)
-        throw des::ModelError("the local supervisor " + module.name + " is empty");
       return result;
     }
   std::vector<const des::Automaton*> modules;
   for (const TeamModule& module : result.modules) modules.push_back(&module.supervisor);
   des::NonconflictOptions check;
+  // The modules' states are numbered as supcon found them, which BDDs encode poorly,
+  // so the explicit product goes as far as memory comfortably allows.
+  check.explicit_states = options.explicit_states;
   check.symbolic = options.engine;
+  start = std::chrono::steady_clock::now();
   result.nonconflict = des::check_nonconflict(modules, check);
+  result.seconds.nonconflict = seconds_since(start);
   if (result.nonconflict->verdict != des::ConflictVerdict::nonconflicting) {
-    if (options.route == TeamRoute::modular)
-      throw des::ModelError("the local supervisors conflict: " + result.nonconflict->detail.explanation);
     monolithic(model, options, result);
     return result;
   }
   for (std::size_t i = 0; i < model.size(); ++i) result.components.push_back(&model.follower(i).plant);
   result.components.insert(result.components.end(), modules.begin(), modules.end());
   result.supervisor = unguarded(result.components, model.size());
+  start = std::chrono::steady_clock::now();
   result.ranks = des::symbolic_attractor(result.components, options.engine);
+  result.seconds.ranks = seconds_since(start);
   result.states = result.ranks.reachable_states;
   result.bdd_nodes_peak = result.ranks.bdd_nodes_peak;
   return result;

@@ -23,4 +23,12 @@ std::optional<Label> parse_label(std::string_view name);
 /// The edge a label makes the exit edge; nullopt for C0.
 std::optional<Edge> exit_edge(Label label);
 
+/// A label's place in the order that breaks ties between equally short routes: C0,
+/// Cr-, Ctheta+, Ctheta-, Cr+ (holding beats moving inward, which beats turning, and
+/// moving outward comes last).
+constexpr int tie_place(Label label) {
+  constexpr std::array<int, kNumLabels> kPlace = {0, 4, 1, 2, 3};
+  return kPlace[static_cast<int>(label)];
+}
+
 }  // namespace abstraction

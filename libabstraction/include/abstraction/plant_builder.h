@@ -26,6 +26,9 @@ struct PlantLayout {
   /// the exit edge (or d_out). Indexed [region][label]; kNoState for C0 and unavailable
   /// labels.
   std::vector<std::array<des::StateId, kNumLabels>> moving;
+  /// P_i_j of a team plant (abstraction/team_model.h): the start admitted in the
+  /// region, before its detection. Empty in a single follower's plant.
+  std::vector<des::StateId> started;
 };
 
 struct AbstractionOptions {

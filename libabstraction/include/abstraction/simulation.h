@@ -32,6 +32,10 @@ struct SimulationOptions {
   std::optional<std::uint64_t> realisation_seed, noise_seed;
 };
 
+/// Throws std::invalid_argument for a non-positive or non-finite duration or dt, or a
+/// non-positive crossing tolerance.
+void require_valid(const SimulationOptions& options);
+
 /// The scenario's duration, 1 / sample_rate and transition time, smoothing on.
 SimulationOptions simulation_options(const Scenario& scenario);
 
@@ -60,6 +64,10 @@ struct Sample {
   Vec2 u = Vec2::Zero();                  // V_rel = u_c(x, t)
   Vec2 follower_velocity = Vec2::Zero();  // V_leader + V_rel
 };
+
+/// The nominal sample of a follower of `scenario` at relative position x, flying the
+/// actuator's field.
+Sample sample_state(const Scenario& scenario, const Actuator& actuator, double t, const Vec2& x);
 
 struct TimedEvent {
   double t = 0;

@@ -16,8 +16,8 @@
 namespace abstraction {
 
 /// The plant states in which a follower counts as being in `region`: its decision,
-/// after-Ob and hold states, its moving states, and the moving states of the
-/// neighbours whose exit leads into it. Sorted, no repeats.
+/// after-Ob, hold and (in a team plant) started states, its moving states, and the
+/// moving states of the neighbours whose exit leads into it. Sorted, no repeats.
 std::vector<des::StateId> region_states(const PolarPartition& partition, const PlantLayout& layout,
                                         RegionId region);
 

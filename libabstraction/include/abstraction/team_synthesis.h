@@ -28,10 +28,14 @@ enum class TeamRoute { automatic, modular, monolithic };
 std::string team_route_name(TeamRoute route);
 
 struct TeamSynthesisOptions {
-  /// automatic: modular, and monolithic when the modules conflict (or the check cannot
-  /// decide).
+  /// modular: the local supervisors, and the monolithic one when they conflict (or the
+  /// check cannot decide), the check kept in the result. automatic: monolithic for now,
+  /// since the modular closed loop's ranks cost more on BDDs (the modules' states are
+  /// numbered as supcon found them; docs/benchmarks.md, "Teams").
   TeamRoute route = TeamRoute::automatic;
   des::SymbolicOptions engine;
+  /// The nonconflict check's explicit product bound (des::NonconflictOptions).
+  std::size_t explicit_states = 8'000'000;
 };
 
 struct TeamModule {
@@ -64,10 +68,15 @@ struct TeamSupervision {
   std::string states = "0";  // the closed loop's reachable states, exact decimal
   bool empty() const { return states == "0"; }
   std::size_t bdd_nodes_peak = 0;
+  /// Wall-clock seconds of each stage (0 for a stage not run).
+  struct Seconds {
+    double modules = 0, nonconflict = 0, monolithic = 0, ranks = 0;
+  } seconds;
 };
 
-/// Throws des::ModelError when a module is empty on the modular route asked for (no
-/// fallback), and what the engines throw (des::ResourceLimit for a full node table).
+/// An empty local supervisor gives an empty result (the conjunction, which holds the
+/// monolithic supervisor, is empty). Throws what the engines throw (des::ResourceLimit
+/// for a full node table).
 TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options = {});
 
 }  // namespace abstraction
