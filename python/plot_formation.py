@@ -5,7 +5,11 @@ usage: plot_formation.py DIR
 
 Reads DIR/run.csv, DIR/run_unsmoothed.csv, DIR/regions.json and DIR/summary.json and
 writes DIR/paths.png, DIR/follower_states.png, DIR/control.png, DIR/distance.png and
-DIR/label_map.png.
+DIR/label_map.png. For a team's directory (DIR/team.json present) it draws each
+follower's figures in DIR/NAME/, then DIR/team_paths.png (every path in the world frame
+and in the leader's frame over the partitions), DIR/team_separation.png (the distance
+of every pair over time against the separation) and DIR/team_labels.png (each
+follower's label over time).
 """
 import csv
 import json
@@ -153,7 +157,103 @@ def main(directory):
     plt.close(fig)
 
 
+def draw_team_partitions(ax, partitions):
+    """Each follower's partition in the leader's frame: centred on its offset."""
+    for index, partition in enumerate(partitions):
+        offset = [-partition["leader"][0], -partition["leader"][1]]
+        colour = "C%d" % index
+        for region in partition["regions"]:
+            wedge = region_wedge(region, partition, facecolor="none", edgecolor=colour,
+                                 linewidth=0.2, alpha=0.5)
+            wedge.set_center(offset)
+            ax.add_patch(wedge)
+        ring = partition["Rm"] / (partition["nr"] - 1) * partition["target_ring"]
+        ax.add_patch(Circle(offset, ring, fill=False, color=colour, linewidth=1.5))
+    safety = partitions[0]["safety_radius_m"]
+    ax.add_patch(Circle((0, 0), safety, fill=False, color="k", linestyle="--", linewidth=1.0))
+    ax.plot(0, 0, "k^", markersize=8, label="leader")
+
+
+def main_team(directory):
+    with open(os.path.join(directory, "summary.json")) as f:
+        summary = json.load(f)
+    names = [follower["name"] for follower in summary["followers"]]
+    for name in names:
+        main(os.path.join(directory, name))
+    runs = [read_run(os.path.join(directory, name, "run.csv")) for name in names]
+    partitions = []
+    for name in names:
+        with open(os.path.join(directory, name, "regions.json")) as f:
+            partitions.append(json.load(f))
+
+    fig, (world, frame) = plt.subplots(1, 2, figsize=(14, 6.5))
+    world.plot(runs[0]["leader_x"], runs[0]["leader_y"], "k-", label="leader")
+    world.plot(runs[0]["leader_x"][0], runs[0]["leader_y"][0], "k^")
+    draw_team_partitions(frame, partitions)
+    for index, (name, run) in enumerate(zip(names, runs)):
+        colour = "C%d" % index
+        world.plot(run["follower_x"], run["follower_y"], colour, label=name)
+        world.plot(run["follower_x"][0], run["follower_y"][0], "o", color=colour)
+        x = [f - l for f, l in zip(run["follower_x"], run["leader_x"])]
+        y = [f - l for f, l in zip(run["follower_y"], run["leader_y"])]
+        frame.plot(x, y, colour, label=name)
+        frame.plot(x[0], y[0], "o", color=colour)
+    world.set_aspect("equal", adjustable="datalim")
+    world.set_xlabel("x (m)")
+    world.set_ylabel("y (m)")
+    world.set_title("Positions in the x-y plane")
+    world.legend(fontsize=8)
+    world.grid(True, linewidth=0.3)
+    frame.set_aspect("equal", adjustable="datalim")
+    frame.autoscale_view()
+    frame.set_xlabel("x relative to the leader (m)")
+    frame.set_ylabel("y relative to the leader (m)")
+    frame.set_title("In the leader's frame, over each follower's partition")
+    frame.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "team_paths.png"), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(12, 4.5))
+    t = runs[0]["t"]
+    for i in range(len(runs)):
+        for j in range(i + 1, len(runs)):
+            distance = [math.hypot(a - c, b - d) for a, b, c, d in
+                        zip(runs[i]["follower_x"], runs[i]["follower_y"],
+                            runs[j]["follower_x"], runs[j]["follower_y"])]
+            ax.plot(t[:len(distance)], distance, label="%s - %s" % (names[i], names[j]))
+    ax.axhline(summary["separation_m"], color="tab:red", linestyle="--",
+               label="separation (%.2f m)" % summary["separation_m"])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("distance between followers (m)")
+    ax.set_title("Least separation %.2f m" % summary["min_separation_m"])
+    ax.legend(fontsize=8)
+    ax.grid(True, linewidth=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "team_separation.png"), dpi=120)
+    plt.close(fig)
+
+    order = list(LABEL_COLOURS)
+    fig, axes = plt.subplots(len(runs), 1, figsize=(12, 1.6 + 1.2 * len(runs)), sharex=True,
+                             squeeze=False)
+    for ax, name, run in zip(axes[:, 0], names, runs):
+        ax.scatter(run["t"], [order.index(label) for label in run["label"]],
+                   c=[LABEL_COLOURS[label] for label in run["label"]], s=2)
+        ax.set_yticks(range(len(order)))
+        ax.set_yticklabels(order, fontsize=7)
+        ax.set_ylabel(name)
+        ax.grid(True, linewidth=0.3)
+    axes[-1, 0].set_xlabel("t (s)")
+    axes[0, 0].set_title("Labels applied (C0 also while waiting for another follower)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "team_labels.png"), dpi=120)
+    plt.close(fig)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    main(sys.argv[1])
+    if os.path.exists(os.path.join(sys.argv[1], "team.json")):
+        main_team(sys.argv[1])
+    else:
+        main(sys.argv[1])

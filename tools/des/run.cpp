@@ -11,41 +11,18 @@
 #include "abstraction/formation_design.h"
 #include "abstraction/run_summary.h"
 #include "command.h"
+#include "des/json_input.h"
 #include "formation_files.h"
+#include "team_run.h"
 
 namespace des::cli {
 
 namespace {
 struct RunArgs {
-  std::string scenario, out;
+  std::string scenario, out, synthesis = "automatic";
   bool fig3 = false, no_figures = false, assume_certified = false;
   FlightArgs flight;
 };
-
-nlohmann::ordered_json region_map(const abstraction::FormationModel& model,
-                                  const std::vector<std::optional<abstraction::Label>>& labels) {
-  const abstraction::PolarPartition& partition = model.partition();
-  nlohmann::ordered_json regions = nlohmann::ordered_json::array();
-  for (abstraction::RegionId id = 0; id < partition.num_regions(); ++id) {
-    const abstraction::RegionIndex index = partition.index(id);
-    regions.push_back({{"name", partition.region_name(id)},
-                       {"ring", index.ring + 1},
-                       {"sector", index.sector + 1},
-                       {"forbidden", model.forbidden(id)},
-                       {"obstacle", model.obstacle(id)},
-                       {"label", labels[id] ? nlohmann::ordered_json(abstraction::label_name(*labels[id]))
-                                            : nlohmann::ordered_json(nullptr)}});
-  }
-  nlohmann::ordered_json map;
-  map["Rm"] = partition.horizon();
-  map["nr"] = partition.nr();
-  map["ntheta"] = partition.ntheta();
-  map["target_ring"] = model.scenario().target_ring + 1;
-  map["leader"] = {model.scenario().leader.x(), model.scenario().leader.y()};
-  map["safety_radius_m"] = model.scenario().safety_radius;
-  map["regions"] = std::move(regions);
-  return map;
-}
 
 // Everything but the figures; the summary line is printed after them.
 struct RunOutcome {
@@ -53,11 +30,11 @@ struct RunOutcome {
   nlohmann::ordered_json summary;
 };
 
-RunOutcome run_formation(const RunArgs& args) {
+RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& args) {
   namespace fs = std::filesystem;
   abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
-  const abstraction::FormationModel model(abstraction::read_scenario_file(args.scenario), options);
+  const abstraction::FormationModel model(std::move(scenario_read), options);
   abstraction::SimulationOptions simulation = abstraction::simulation_options(model.scenario());
   const abstraction::Vec2 start = flight_start(args.flight, model, simulation);
   const abstraction::FormationSupervisor design = abstraction::design_supervisor(
@@ -115,6 +92,26 @@ RunOutcome run_formation(const RunArgs& args) {
   }
   return outcome;
 }
+int run_team_command(const nlohmann::json& document, const RunArgs& args) {
+  const FlightArgs& flight = args.flight;
+  const char* single = args.fig3                  ? "--fig3"
+                       : flight.realisation_seed  ? "--realisation-seed"
+                       : flight.noise_seed        ? "--noise-seed"
+                       : !flight.relative_start.empty() ? "--relative-start"
+                                                        : nullptr;
+  if (single) throw InputError(single, "", "flies one follower; the scenario is a team");
+  TeamRunArgs team;
+  team.out = args.out;
+  team.synthesis = args.synthesis;
+  team.assume_certified = args.assume_certified;
+  team.duration = flight.duration;
+  const TeamRunOutcome outcome = run_team(abstraction::read_team_scenario(document, args.scenario), team);
+  if (outcome.summary.is_null()) return outcome.code;
+  if (!args.no_figures) plot_formation(args.out);
+  std::cout << outcome.summary.dump() << '\n';
+  return outcome.code;
+}
+
 }  // namespace
 
 Subcommand add_run(CLI::App& parent) {
@@ -127,8 +124,14 @@ Subcommand add_run(CLI::App& parent) {
   app->add_flag("--no-figures", args->no_figures, "Do not run the plotting script (des plot)");
   add_assume_certified_flag(*app, args->assume_certified);
   add_flight_options(*app, args->flight);
+  app->add_option("--synthesis", args->synthesis,
+                  "A team's route: modular (local supervisors proved nonconflicting), "
+                  "monolithic (symbolic), or automatic (modular, else monolithic)")
+      ->check(CLI::IsMember({"automatic", "modular", "monolithic"}));
   return {app, [args] {
-            const RunOutcome outcome = run_formation(*args);
+            const nlohmann::json document = read_json_file(args->scenario);
+            if (abstraction::is_team_scenario(document)) return run_team_command(document, *args);
+            const RunOutcome outcome = run_formation(abstraction::read_scenario(document, args->scenario), *args);
             if (outcome.summary.is_null()) return outcome.code;
             if (!args->no_figures) plot_formation(args->out);
             std::cout << outcome.summary.dump() << '\n';

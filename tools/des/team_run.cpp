@@ -37,6 +37,13 @@ nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
                        {"states", module.supervisor.num_states()},
                        {"transitions", module.supervisor.num_transitions()}});
   record["modules"] = std::move(modules);
+  record["seconds"] = {{"modules", supervision.seconds.modules},
+                       {"nonconflict", supervision.seconds.nonconflict},
+                       {"monolithic", supervision.seconds.monolithic},
+                       {"ranks", supervision.seconds.ranks}};
+  record["ranks"] = {{"layers", supervision.ranks.layers.size()},
+                     {"ranked_states", supervision.ranks.ranked_states},
+                     {"bdd_nodes_peak", supervision.bdd_nodes_peak}};
   if (supervision.nonconflict) {
     const des::NonconflictResult& check = *supervision.nonconflict;
     record["nonconflict"] = {

@@ -1,0 +1,69 @@
+// des run on a team (specs/uav/team_*.json): two followers whose straight paths cross,
+// so that one waits for the other; the team's summary and every follower's artefacts;
+// the files and options a team refuses.
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "run_des.h"
+
+using namespace des::cli_test;
+
+namespace {
+std::string scenario(const std::string& name) { return DES_SOURCE_DIR "/specs/uav/" + name; }
+}  // namespace
+
+TEST_CASE("des run flies two crossing followers apart into formation") {
+  ScratchDir dir("team_two");
+  const Run run = run_ok({"run", scenario("team_two_crossing.json"), "--out", dir / "out", "--no-figures"});
+  const nlohmann::json summary = stdout_json(run);
+  CHECK(summary == nlohmann::json::parse(read_text(dir / "out/summary.json")));
+  CHECK(summary["status"] == "completed");
+  CHECK(summary["synthesis"] == "monolithic");
+  CHECK(summary["formation_kept"] == true);
+  CHECK(summary["entered_forbidden"] == false);
+  CHECK(summary["separation_m"] == 4.0);
+  CHECK(summary["min_separation_m"].get<double>() >= 4.0);
+  // Their straight paths cross: the supervisor holds one back at least once.
+  CHECK(summary["waits"].get<int>() >= 1);
+  REQUIRE(summary["progress_bound"].is_number());
+  CHECK(summary["abstract_steps"].get<int>() <= summary["progress_bound"].get<int>());
+  CHECK(summary["supervisor_states"].get<double>() > 1e5);
+  REQUIRE(summary["followers"].size() == 2);
+  for (const nlohmann::json& follower : summary["followers"]) {
+    const std::string name = follower["name"];
+    INFO(name);
+    CHECK(follower["reach_time_s"].is_number());
+    CHECK(follower["min_leader_distance_m"].get<double>() > 3);
+    CHECK(follower["labels"].back() == "C0");
+    for (const char* file : {"plant.json", "spec.json", "certification.json", "regions.json", "run.csv",
+                             "run.json", "run_unsmoothed.csv", "summary.json"})
+      CHECK(fs::exists(fs::path(dir / "out") / name / file));
+  }
+  CHECK(fs::exists(dir / "out/guards.json"));
+  const nlohmann::json team = nlohmann::json::parse(read_text(dir / "out/team.json"));
+  CHECK(team["waits"].size() == summary["waits"]);
+  CHECK(team["trace"].front()["event"] == "left.start_6_19");
+  CHECK(team["interacting_pairs"].size() == 1);
+}
+
+TEST_CASE("des run refuses a team that cannot form and single-follower options") {
+  ScratchDir dir("team_refused");
+  const std::string broken = scenario("broken_team_impossible.json");
+  require_input_error(run_des({"run", broken, "--out", dir / "out", "--no-figures"}), broken,
+                      "/followers/1/offset", "");
+  CHECK_FALSE(fs::exists(dir / "out"));
+  const std::string two = scenario("team_two_crossing.json");
+  for (const std::vector<std::string>& option :
+       {std::vector<std::string>{"--fig3"}, {"--relative-start", "1,2"}, {"--noise-seed", "3"}}) {
+    std::vector<std::string> args{"run", two, "--out", dir / "out", "--no-figures"};
+    args.insert(args.end(), option.begin(), option.end());
+    const Run run = run_des(args);
+    INFO(describe(run));
+    CHECK(run.code == 2);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  // A command that flies one follower names the team.
+  require_input_error(run_des({"abstract", two, "-o", dir / "x.json"}), two, "/followers", "a team");
+}
