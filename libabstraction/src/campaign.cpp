@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -90,25 +89,6 @@ std::uint64_t flight_key(std::uint64_t seed, std::size_t k, std::uint64_t stream
   return splitmix64(sample_key(seed, kCampaignKey, Label::C0, k) ^ stream);
 }
 
-// Why a flight failed, in des verify's words; empty when it did not.
-std::string failure_of(const FormationModel& model, const SimulationResult& run,
-                       const FormationReach& reach) {
-  std::ostringstream reason;
-  if (run.status != SimulationStatus::completed) {
-    reason << status_name(run.status) << " at " << run.stop_time << " s: " << run.stop_reason;
-    return reason.str();
-  }
-  for (const Sample& s : run.samples)
-    if (s.region && model.forbidden(*s.region)) {
-      reason << "entered the forbidden region " << model.partition().region_name(*s.region)
-             << " at " << s.t << " s";
-      return reason.str();
-    }
-  if (!reach.time) return "never settled in the target ring";
-  if (reach.left_at) reason << "left the target ring at " << *reach.left_at << " s";
-  return reason.str();
-}
-
 FlightRecord fly(const FormationModel& model, Controller& controller,
                  const std::vector<double>& bounds, const CampaignOptions& options,
                  std::size_t k) {
@@ -146,7 +126,7 @@ FlightRecord fly(const FormationModel& model, Controller& controller,
   record.min_leader_distance = summary.min_leader_distance;
   record.max_control_step = summary.max_control_step;
   record.entered_forbidden = summary.entered_forbidden;
-  record.failure = failure_of(model, run, reach);
+  record.failure = formation_failure(model, run, reach);
   return record;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,24 @@ FormationReach formation_reach(const FormationModel& model, const SimulationResu
       break;
     }
   return reach;
+}
+
+std::string formation_failure(const FormationModel& model, const SimulationResult& run,
+                              const FormationReach& reach) {
+  std::ostringstream reason;
+  if (run.status != SimulationStatus::completed) {
+    reason << status_name(run.status) << " at " << run.stop_time << " s: " << run.stop_reason;
+    return reason.str();
+  }
+  for (const Sample& s : run.samples)
+    if (s.region && model.forbidden(*s.region)) {
+      reason << "entered the forbidden region " << model.partition().region_name(*s.region)
+             << " at " << s.t << " s";
+      return reason.str();
+    }
+  if (!reach.time) return "never settled in the target ring";
+  if (reach.left_at) reason << "left the target ring at " << *reach.left_at << " s";
+  return reason.str();
 }
 
 RunSummary summarize_run(const FormationModel& model, const SimulationResult& smoothed,

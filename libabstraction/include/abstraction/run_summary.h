@@ -26,6 +26,11 @@ struct FormationReach {
 };
 FormationReach formation_reach(const FormationModel& model, const SimulationResult& run);
 
+/// Why a run failed to form, in des verify's words (stopped, entered a forbidden region,
+/// never settled in the target ring, left it); empty when it formed and kept it.
+std::string formation_failure(const FormationModel& model, const SimulationResult& run,
+                              const FormationReach& reach);
+
 struct RunSummary {
   std::string status;                      // status_name() of the smoothed run
   std::optional<double> reach_time;        // s: FormationReach::time
