@@ -20,6 +20,7 @@
 #include "abstraction/team_separation.h"
 #include "abstraction/team_summary.h"
 #include "abstraction/team_synthesis.h"
+#include "abstraction/team_verifier.h"
 #include "des/json_input.h"
 #include "des/language.h"
 #include "des/splitmix64.h"
@@ -42,10 +43,12 @@ const char* const kTwo = R"({
   ]
 })";
 
-TeamModel two_followers() {
+TeamModel two_followers(double separation = 2) {
   ModelOptions options;
   options.assume_certified = true;  // the paper's tables certify little on this coarse grid
-  return TeamModel(read_team_scenario(des::parse_json(kTwo, "two.json"), "two.json"), options);
+  TeamScenario team = read_team_scenario(des::parse_json(kTwo, "two.json"), "two.json");
+  team.separation = separation;
+  return TeamModel(std::move(team), options);
 }
 
 // The regions follower i may occupy in team-plant state s: the inverse of region_states.
@@ -188,4 +191,33 @@ TEST_CASE("team flight: both form, apart, from the file's starts") {
   CHECK(summary.succeeded());
   // Both start 7 m and more from their desired positions, in the other's way.
   CHECK(smoothed.followers[0].samples.front().relative.norm() > 3);
+}
+
+TEST_CASE("team verifier: clean flights whatever the threads, and a wider separation fails") {
+  const TeamModel model = two_followers();
+  const TeamSupervision supervision = synthesise_team(model);
+  TeamVerifyOptions options;
+  options.runs = 30;
+  options.seed = 5;
+  const TeamVerifyResult one = verify_team(model, supervision, options);
+  options.threads = 2;
+  const TeamVerifyResult two = verify_team(model, supervision, options);
+  CHECK(one.clean());
+  CHECK(one.runs == 30);
+  CHECK(one.draws >= 30);
+  CHECK(one.min_separation >= 2);
+  CHECK(one.max_abstract_steps <= one.max_progress_bound);
+  CHECK(team_verify_report(model, one).dump() == team_verify_report(model, two).dump());
+
+  // The same supervisor judged against 20 m, which it was not made to keep: the rings'
+  // centres are 8 m apart and their radius 3.3 m, so every flight comes closer, and
+  // the counterexample says who and when.
+  const TeamModel wider = two_followers(20);
+  const TeamVerifyResult judged = verify_team(wider, supervision, options);
+  CHECK(judged.failures == judged.runs);
+  REQUIRE_FALSE(judged.counterexamples.empty());
+  const TeamCounterexample& first = judged.counterexamples.front();
+  CHECK_THAT(first.reason, Catch::Contains("a and b came"));
+  CHECK(first.starts.size() == 2);
+  CHECK_FALSE(first.trace.empty());
 }
