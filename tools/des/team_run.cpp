@@ -19,13 +19,6 @@ namespace des::cli {
 
 namespace {
 
-abstraction::TeamRoute parse_route(const std::string& name) {
-  for (const abstraction::TeamRoute route :
-       {abstraction::TeamRoute::automatic, abstraction::TeamRoute::modular, abstraction::TeamRoute::monolithic})
-    if (abstraction::team_route_name(route) == name) return route;
-  throw InputError("--synthesis", "", "expected automatic, modular or monolithic, not \"" + name + "\"");
-}
-
 nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
                                    const abstraction::TeamSupervision& supervision,
                                    const abstraction::TeamSimulationResult& run) {
@@ -76,9 +69,16 @@ nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
 
 }  // namespace
 
+abstraction::TeamRoute parse_team_route(const std::string& name) {
+  for (const abstraction::TeamRoute route :
+       {abstraction::TeamRoute::automatic, abstraction::TeamRoute::modular, abstraction::TeamRoute::monolithic})
+    if (abstraction::team_route_name(route) == name) return route;
+  throw InputError("--synthesis", "", "expected automatic, modular or monolithic, not \"" + name + "\"");
+}
+
 TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args) {
   namespace fs = std::filesystem;
-  const abstraction::TeamRoute route = parse_route(args.synthesis);
+  const abstraction::TeamRoute route = parse_team_route(args.synthesis);
   abstraction::ModelOptions model_options;
   model_options.assume_certified = args.assume_certified;
   std::vector<abstraction::Vec2> starts;

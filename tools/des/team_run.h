@@ -8,8 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "abstraction/scenario.h"
+#include "abstraction/team_synthesis.h"
 
 namespace des::cli {
+
+/// --synthesis: automatic, modular or monolithic; InputError naming the option otherwise.
+abstraction::TeamRoute parse_team_route(const std::string& name);
 
 struct TeamRunArgs {
   std::string out;

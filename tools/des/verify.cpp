@@ -11,13 +11,15 @@
 #include "command.h"
 #include "des/error.h"
 #include "des/process_group.h"
+#include "des/json_input.h"
 #include "formation_files.h"
+#include "team_verify.h"
 
 namespace des::cli {
 
 namespace {
 struct VerifyArgs {
-  std::string scenario, supervisor, plant, report;
+  std::string scenario, supervisor, plant, report, synthesis = "automatic";
   std::int64_t samples = 1000, threads = 1, wind_directions = 8, air_samples = 16;
   std::uint64_t seed = 1;
   bool assume_certified = false;
@@ -69,7 +71,24 @@ int write_outputs(const VerifyArgs& args, const abstraction::FormationModel& mod
   return result.clean() ? kSuccess : kPropertyFails;
 }
 
+int run_team_verify(const nlohmann::json& document, const VerifyArgs& args) {
+  if (!args.supervisor.empty()) throw InputError("--supervisor", "", "verifies one follower; the scenario is a team");
+  if (!args.plant.empty()) throw InputError("--plant", "", "verifies one follower; the scenario is a team");
+  TeamVerifyArgs team;
+  team.report = args.report;
+  team.synthesis = args.synthesis;
+  team.samples = static_cast<std::size_t>(args.samples);
+  team.wind_directions = static_cast<std::size_t>(args.wind_directions);
+  team.air_samples = static_cast<std::size_t>(args.air_samples);
+  team.threads = static_cast<unsigned>(args.threads);
+  team.seed = args.seed;
+  team.assume_certified = args.assume_certified;
+  return verify_team_command(abstraction::read_team_scenario(document, args.scenario), team);
+}
+
 int run_verify(const VerifyArgs& args) {
+  const nlohmann::json document = read_json_file(args.scenario);
+  if (abstraction::is_team_scenario(document)) return run_team_verify(document, args);
   if (!args.plant.empty() && args.supervisor.empty())
     throw InputError("--plant", "", "a given plant needs the supervisor made for it (--supervisor)");
   abstraction::ModelOptions model_options;
@@ -134,6 +153,9 @@ Subcommand add_verify(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   app->add_option("--report", args->report, "Report (.json)");
   add_assume_certified_flag(*app, args->assume_certified);
+  app->add_option("--synthesis", args->synthesis,
+                  "A team's route: modular, monolithic or automatic (as for des run)")
+      ->check(CLI::IsMember({"automatic", "modular", "monolithic"}));
   return {app, [args] { return run_verify(*args); }};
 }
 

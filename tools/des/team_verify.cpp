@@ -1,0 +1,85 @@
+// des verify on a team: the library's per-follower verifier and team verifier, printed.
+
+#include "team_verify.h"
+
+#include <iostream>
+
+#include "abstraction/team_model.h"
+#include "abstraction/team_synthesis.h"
+#include "abstraction/team_verifier.h"
+#include "abstraction/verifier.h"
+#include "command.h"
+#include "formation_files.h"
+#include "team_run.h"
+
+namespace des::cli {
+
+int verify_team_command(abstraction::TeamScenario team, const TeamVerifyArgs& args) {
+  abstraction::ModelOptions model_options;
+  model_options.assume_certified = args.assume_certified;
+  for (const abstraction::TeamMember& member : team.followers)
+    if (member.scenario.real_air.declared)
+      throw InputError("", "", "a team is verified on the nominal path only: its scenario names real-air keys");
+  const abstraction::TeamModel model(std::move(team), model_options);
+  abstraction::TeamSynthesisOptions synthesis;
+  synthesis.route = parse_team_route(args.synthesis);
+  const Stopwatch clock;
+  const abstraction::TeamSupervision supervision = abstraction::synthesise_team(model, synthesis);
+  if (supervision.empty()) {
+    std::cerr << "des: error: the team's supervisor is empty: the followers cannot be forced "
+                 "into formation apart from each other and from the leader\n";
+    return kPropertyFails;
+  }
+
+  abstraction::VerifyOptions regions;
+  regions.samples = args.samples;
+  regions.seed = args.seed;
+  regions.threads = args.threads;
+  regions.closed_loop = false;  // the team's flights below are the closed loop
+  regions.wind_directions = args.wind_directions;
+  regions.air_samples = args.air_samples;
+  nlohmann::ordered_json report;
+  nlohmann::ordered_json followers = nlohmann::ordered_json::array();
+  bool clean = true;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const abstraction::TeamFollower& f = model.follower(i);
+    const abstraction::VerifyResult result = abstraction::verify(f.model, nullptr, regions);
+    clean = clean && result.clean();
+    nlohmann::ordered_json one = abstraction::verify_report(f.model, regions, result);
+    one["name"] = f.name;
+    followers.push_back(std::move(one));
+    std::cout << f.name << ": " << abstraction::verdict(result) << '\n';
+    for (const abstraction::Counterexample& c : result.counterexamples)
+      std::cout << "  " << abstraction::check_name(c.check) << ' ' << f.model.partition().region_name(c.region)
+                << ' ' << abstraction::label_name(c.label) << " #" << c.index << " from (" << c.initial.x()
+                << ", " << c.initial.y() << "): " << c.reason << '\n';
+  }
+
+  abstraction::TeamVerifyOptions flights;
+  flights.runs = args.samples;
+  flights.seed = args.seed;
+  flights.threads = args.threads;
+  const abstraction::TeamVerifyResult result = abstraction::verify_team(model, supervision, flights);
+  clean = clean && result.clean();
+  std::cout << "team: " << abstraction::team_verdict(result) << '\n';
+  for (const abstraction::TeamCounterexample& c : result.counterexamples) {
+    std::cout << "  run #" << c.index << " from";
+    for (std::size_t i = 0; i < c.starts.size(); ++i)
+      std::cout << (i ? ", " : " ") << model.follower(i).name << " (" << c.starts[i].x() << ", "
+                << c.starts[i].y() << ")";
+    std::cout << ": " << c.reason << '\n';
+  }
+  std::cout.flush();
+
+  report["followers"] = std::move(followers);
+  report["team"] = abstraction::team_verify_report(model, result);
+  report["synthesis"] = abstraction::team_route_name(supervision.route);
+  report["supervisor_states"] = supervision.states;
+  report["assume_certified"] = args.assume_certified;
+  report["threads"] = args.threads;
+  report["seconds"] = clock.elapsed_ms() / 1000;
+  if (!args.report.empty()) write_json(args.report, report);
+  return clean ? kSuccess : kPropertyFails;
+}
+
+}  // namespace des::cli
