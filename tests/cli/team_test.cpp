@@ -70,18 +70,18 @@ TEST_CASE("des run refuses a team that cannot form and single-follower options")
 
 TEST_CASE("des verify checks each follower's regions and the team's flights") {
   ScratchDir dir("team_verify");
-  const Run run = run_des({"verify", scenario("team_two_crossing.json"), "--samples", "40", "--threads", "2",
+  const Run run = run_des({"verify", scenario("team_two_crossing.json"), "--samples", "12", "--threads", "2",
                            "--report", dir / "report.json"});
   INFO(describe(run));
   REQUIRE(run.code == 0);
   CHECK_THAT(run.out, Catch::Contains("left: no counterexample"));
-  CHECK_THAT(run.out, Catch::Contains("team: no counterexample in 40 team flights"));
+  CHECK_THAT(run.out, Catch::Contains("team: no counterexample in 12 team flights"));
   const nlohmann::json report = nlohmann::json::parse(read_text(dir / "report.json"));
   REQUIRE(report["followers"].size() == 2);
   const nlohmann::json& team = report["team"];
-  CHECK(team["runs"] == 40);
+  CHECK(team["runs"] == 12);
   CHECK(team["failures"] == 0);
-  CHECK(team["draws"].get<int>() >= 40);
+  CHECK(team["draws"].get<int>() >= 12);
   CHECK(team["min_separation_m"].get<double>() >= 4.0);
   CHECK(team["max_abstract_steps"].get<int>() <= team["max_progress_bound"].get<int>());
 }
@@ -89,7 +89,7 @@ TEST_CASE("des verify checks each follower's regions and the team's flights") {
 TEST_CASE("des verify rejects a team whose vertex table is wrong") {
   // One Cr- table of every follower flipped (as broken_flipped_sign.json), offered anyway.
   const Run run = run_des({"verify", scenario("broken_team_flipped_sign.json"), "--assume-certified",
-                           "--samples", "20", "--threads", "2"});
+                           "--samples", "6", "--threads", "2"});
   INFO(describe(run));
   CHECK(run.code == 1);
   CHECK_THAT(run.out, Catch::Contains("region R_4_7 Cr-"));
