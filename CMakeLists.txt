@@ -18,6 +18,17 @@ option(DES_FUZZ "Build the fuzz harnesses for libFuzzer (clang; docs/fuzzing.md)
 add_library(des_warnings INTERFACE)
 target_compile_options(des_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${DES_WERROR}>:-Werror>)
+# The command's and the tests' own code parses arguments, prints and checks; their time
+# is spent in the libraries. Release builds compile those thin layers at -O1, which
+# halves their compile time and leaves the test time as it was (docs/benchmarks.md, "The
+# test command"); the libraries keep -O3. Sanitizer builds keep their flags: there, -O1
+# test code runs markedly slower.
+function(des_thin_optimisation target)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+
 if(DES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
