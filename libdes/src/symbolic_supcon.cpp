@@ -88,8 +88,7 @@ SymbolicSupconResult symbolic_supcon(const std::vector<const Automaton*>& plants
   stats.order = model.encoding().order();
   stats.order_span = model.encoding().span();
 
-  bdd bad = model.blocking_uncontrollable();
-  for (const ForbiddenStates& pattern : options.forbidden) bad |= model.pattern(pattern);
+  bdd bad = model.blocking_uncontrollable() | model.patterns(options.forbidden);
   // The reachable product as the explicit engine explores it: bad states are found but
   // not expanded.
   const bdd reachable = model.forward(model.initial(), !bad);

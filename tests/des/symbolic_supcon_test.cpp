@@ -17,6 +17,7 @@
 #include "des/symbolic_supcon.h"
 #include "des/synthesis_problem.h"
 #include "families.h"
+#include "random_automata.h"
 #include "symbolic/exact_count.h"
 
 using namespace des;
@@ -166,6 +167,45 @@ TEST_CASE("symbolic supcon gives the explicit supervisor with forbidden states")
   REQUIRE(got.explicit_supervisor.has_value());
   CHECK(test::first_difference_up_to_numbering(expected.supervisor, *got.explicit_supervisor) == "");
   CHECK(got.stats.bad_states == std::to_string(expected.stats.bad_states));
+}
+
+TEST_CASE("many forbidden patterns sharing prefixes give the explicit supervisor") {
+  // The symbolic engine joins patterns grouped by prefix; the explicit one matches each.
+  std::mt19937_64 rng(20261221);
+  for (int trial = 0; trial < 150; ++trial) {
+    CAPTURE(trial);
+    std::vector<Automaton> plants;
+    const std::size_t num_plants = 1 + test::random_below(rng, 3);
+    for (std::size_t k = 0; k < num_plants; ++k) {
+      test::RandomAutomatonOptions o;
+      o.states = static_cast<StateId>(3 + test::random_below(rng, 5));
+      o.events = 3;
+      o.event_prefix = "p" + std::to_string(k) + "e";
+      plants.push_back(test::random_automaton(rng, o));
+    }
+    std::vector<ForbiddenStates> forbidden;
+    const std::size_t num_patterns = test::random_below(rng, 40);
+    for (std::size_t p = 0; p < num_patterns; ++p) {
+      ForbiddenStates pattern;
+      // Few components and states, so that patterns repeat, nest and share prefixes.
+      const std::size_t length = 1 + test::random_below(rng, std::min<std::size_t>(num_plants, 3));
+      for (std::size_t i = 0; i < length; ++i) {
+        const std::size_t c = test::random_below(rng, num_plants);
+        pattern.push_back({c, static_cast<StateId>(test::random_below(rng, plants[c].num_states()))});
+      }
+      forbidden.push_back(pattern);
+    }
+    SupconOptions explicit_options;
+    explicit_options.naming = StateNaming::always;
+    explicit_options.forbidden = forbidden;
+    const SupconResult expected = supcon(pointers(plants), {}, explicit_options);
+    SymbolicSupconOptions options = engine(VariableOrder::given, ImageSchedule::chaining);
+    options.forbidden = forbidden;
+    const SymbolicSupconResult got = symbolic_supcon(pointers(plants), {}, options);
+    REQUIRE(got.explicit_supervisor.has_value());
+    CHECK(test::first_difference_up_to_numbering(expected.supervisor, *got.explicit_supervisor) == "");
+    CHECK(got.stats.bad_states == std::to_string(expected.stats.bad_states));
+  }
 }
 
 TEST_CASE("symbolic supcon gives the explicit supervisor of the benchmark families") {

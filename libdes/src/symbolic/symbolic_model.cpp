@@ -4,6 +4,7 @@
 #include "symbolic/symbolic_model.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -76,10 +77,54 @@ bdd SymbolicModel::state(const std::vector<StateId>& local_states) const {
   return r;
 }
 
-bdd SymbolicModel::pattern(const ForbiddenStates& pattern) const {
-  bdd r = bddtrue;
-  for (const auto& [component, local] : pattern) r &= local_state(component, local, false);
-  return r;
+namespace {
+
+// The union of `terms` in a balanced tree of pairwise unions.
+bdd balanced_union(std::vector<bdd> terms) {
+  if (terms.empty()) return bddfalse;
+  for (std::size_t width = 1; width < terms.size(); width *= 2)
+    for (std::size_t i = 0; i + width < terms.size(); i += 2 * width) terms[i] |= terms[i + width];
+  return terms[0];
+}
+
+}  // namespace
+
+bdd SymbolicModel::patterns(std::vector<ForbiddenStates> patterns) const {
+  for (ForbiddenStates& p : patterns) std::sort(p.begin(), p.end());
+  // Sorting by components first, then states, makes each group of one component list,
+  // and each run of one prefix within it, contiguous.
+  const auto components_less = [](const ForbiddenStates& a, const ForbiddenStates& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                        [](const auto& x, const auto& y) { return x.first < y.first; });
+  };
+  std::sort(patterns.begin(), patterns.end(), [&](const ForbiddenStates& a, const ForbiddenStates& b) {
+    if (components_less(a, b)) return true;
+    if (components_less(b, a)) return false;
+    return a < b;
+  });
+  // The union of patterns [lo, hi), which agree on their first `depth` pairs.
+  const std::function<bdd(std::size_t, std::size_t, std::size_t)> group =
+      [&](std::size_t lo, std::size_t hi, std::size_t depth) -> bdd {
+    if (depth == patterns[lo].size()) return bddtrue;  // the group's patterns have one length
+    std::vector<bdd> terms;
+    std::size_t run = lo;
+    while (run < hi) {
+      std::size_t end = run + 1;
+      while (end < hi && patterns[end][depth] == patterns[run][depth]) ++end;
+      const auto& [component, local] = patterns[run][depth];
+      terms.push_back(local_state(component, local, false) & group(run, end, depth + 1));
+      run = end;
+    }
+    return balanced_union(std::move(terms));
+  };
+  std::vector<bdd> groups;
+  for (std::size_t lo = 0; lo < patterns.size();) {
+    std::size_t hi = lo + 1;
+    while (hi < patterns.size() && !components_less(patterns[lo], patterns[hi])) ++hi;
+    groups.push_back(group(lo, hi, 0));
+    lo = hi;
+  }
+  return balanced_union(std::move(groups));
 }
 
 void SymbolicModel::build_relations(const std::vector<std::vector<std::size_t>>& participants) {

@@ -40,8 +40,12 @@ class SymbolicModel {
   const bdd& blocking_uncontrollable() const { return blocking_uncontrollable_; }
   /// Of those, the states where event `g` is the one blocked (false for other events).
   bdd blocks(EventId g) const;
-  /// The composed states matching a pattern of (component, local state) pairs.
-  bdd pattern(const ForbiddenStates& pattern) const;
+  /// The composed states matching some pattern of (component, local state) pairs.
+  /// Patterns with the same components are grouped by their first pair, recursively, and
+  /// the groups joined in a balanced tree: a team's separation (10^5 patterns and more)
+  /// costs about one operation per distinct prefix, where one union per pattern would
+  /// each cost the size of the whole set.
+  bdd patterns(std::vector<ForbiddenStates> patterns) const;
   /// The composed state with these local states.
   bdd state(const std::vector<StateId>& local_states) const;
   /// Whether some component has event `g`.
