@@ -56,6 +56,9 @@ if(TARGET des_cli)
   # none is found the test fails, rather than passing with nothing checked.
   find_program(DES_C_COMPILER NAMES cc gcc clang)
   target_compile_definitions(cli_tests PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
+  # The command's tests are the slowest to compile (each instantiates the JSON library's
+  # and the framework's templates anew): two unity batches, one per core.
+  set_target_properties(cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
   # des verify under mpirun against one process, where the build has MPI and a launcher.
   # Open MPI's mpirun must be told that two processes may share fewer cores, and that
   # root (a CI container) may run them.
@@ -71,6 +74,7 @@ if(TARGET des_cli)
       DES_MPIEXEC="${MPIEXEC_EXECUTABLE}" DES_MPIEXEC_NUMPROC_FLAG="${MPIEXEC_NUMPROC_FLAG}"
       DES_MPIEXEC_FLAGS="${des_mpiexec_flags} ${MPIEXEC_PREFLAGS}")
     add_dependencies(cli_mpi_tests des_cli)
+    des_long_tests(cli_verify_mpi_test)
     if(TARGET des_bench_campaign)
       target_compile_definitions(cli_mpi_tests PRIVATE
         DES_BENCH_CAMPAIGN="$<TARGET_FILE:des_bench_campaign>")

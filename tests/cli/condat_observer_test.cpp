@@ -11,11 +11,11 @@ namespace {
 // L(G) = closure{ub, bu}, b controllable; K = closure{ub}. With u unobservable the
 // initial estimate {e, u} has b cut after e and enabled after u: b is not disabled
 // there and the estimate is ambiguous (K is not observable).
-const char* const kPlant = R"({"name": "G",
+const char* const kCondatPlant = R"({"name": "G",
   "events": [{"name": "u"}, {"name": "b", "controllable": true}],
   "states": ["0", "1", "2", "3", "4"], "initial": "0", "marked": ["3", "4"],
   "transitions": [["0", "u", "1"], ["1", "b", "3"], ["0", "b", "2"], ["2", "u", "4"]]})";
-const char* const kSpec = R"({"name": "K",
+const char* const kCondatSpec = R"({"name": "K",
   "events": [{"name": "u"}, {"name": "b", "controllable": true}],
   "states": ["0", "1", "2"], "initial": "0", "marked": ["2"],
   "transitions": [["0", "u", "1"], ["1", "b", "2"]]})";
@@ -33,7 +33,7 @@ TEST_CASE("condat --observer: --help") {
 
 TEST_CASE("condat --observer: the observer, its disabled and ambiguous events") {
   ScratchDir dir("condat_observer");
-  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  const std::string g = dir.put("g.json", kCondatPlant), k = dir.put("k.json", kCondatSpec);
   // Without --observer the result is as before.
   json result = stdout_json(run_ok({"condat", "--plant", g, "--supervisor", k}));
   CHECK_FALSE(result.contains("observer"));
@@ -69,7 +69,7 @@ TEST_CASE("condat --observer: the observer, its disabled and ambiguous events") 
 
 TEST_CASE("condat --observer: input errors exit 2") {
   ScratchDir dir("condat_observer_errors");
-  const std::string g = dir.put("g.json", kPlant), k = dir.put("k.json", kSpec);
+  const std::string g = dir.put("g.json", kCondatPlant), k = dir.put("k.json", kCondatSpec);
   Run run = run_des({"condat", "--plant", g, "--supervisor", k, "--observer", "--observable", "b,zz"});
   INFO(describe(run));
   CHECK(run.code == 2);

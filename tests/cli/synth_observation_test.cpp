@@ -11,7 +11,7 @@ namespace {
 
 // G: 0 -b-> 1 -a-> 2, 1 -u-> 3 -a-> 4, 0 -d-> 5, all marked; u unobservable, all
 // controllable. E allows b a or d and refuses u. Normal: {ε, d}; relative: {ε, b, ba, d}.
-const char* const kPlant = R"({"name": "G",
+const char* const kRelativePlant = R"({"name": "G",
   "events": [{"name": "a", "controllable": true}, {"name": "b", "controllable": true},
              {"name": "d", "controllable": true},
              {"name": "u", "controllable": true, "observable": false}],
@@ -19,7 +19,7 @@ const char* const kPlant = R"({"name": "G",
   "marked": ["0", "1", "2", "3", "4", "5"],
   "transitions": [["0", "b", "1"], ["1", "a", "2"], ["1", "u", "3"], ["3", "a", "4"],
                   ["0", "d", "5"]]})";
-const char* const kSpec = R"({"name": "E",
+const char* const kRelativeSpec = R"({"name": "E",
   "events": [{"name": "a"}, {"name": "b"}, {"name": "d"}, {"name": "u"}],
   "states": ["0", "1", "2", "3"], "initial": "0", "marked": ["0", "1", "2", "3"],
   "transitions": [["0", "b", "1"], ["1", "a", "2"], ["2", "u", "2"], ["0", "d", "3"]]})";
@@ -34,7 +34,7 @@ TEST_CASE("synth --observation: --help names the options") {
 
 TEST_CASE("synth --observation: the normal and the relative supervisor, checked") {
   ScratchDir dir("synth-observation");
-  const std::string g = dir.put("g.json", kPlant), e = dir.put("e.json", kSpec);
+  const std::string g = dir.put("g.json", kRelativePlant), e = dir.put("e.json", kRelativeSpec);
   const std::string normal = (dir.path / "normal.json").string(),
                     relative = (dir.path / "relative.json").string();
   run_ok({"synth", "--plant", g, "--spec", e, "--observation", "normal", "-o", normal});
@@ -58,7 +58,7 @@ TEST_CASE("synth --observation: the normal and the relative supervisor, checked"
 
 TEST_CASE("synth --observation: --stats") {
   ScratchDir dir("synth-observation-stats");
-  const std::string g = dir.put("g.json", kPlant), e = dir.put("e.json", kSpec);
+  const std::string g = dir.put("g.json", kRelativePlant), e = dir.put("e.json", kRelativeSpec);
   const json stats =
       stdout_json(run_ok({"synth", "--plant", g, "--spec", e, "--observation", "relative", "--stats"}));
   for (const char* key : {"plant_states", "product_states", "observer_states", "estimate_states", "states",
@@ -72,7 +72,7 @@ TEST_CASE("synth --observation: --stats") {
 
 TEST_CASE("synth --observation: refusals") {
   ScratchDir dir("synth-observation-bad");
-  const std::string g = dir.put("g.json", kPlant), e = dir.put("e.json", kSpec);
+  const std::string g = dir.put("g.json", kRelativePlant), e = dir.put("e.json", kRelativeSpec);
   const std::string out = (dir.path / "out.json").string();
   Run run = run_des({"synth", "--plant", g, "--spec", e, "--observation", "normal", "--observable", "a,zz",
                      "-o", out});
