@@ -43,3 +43,7 @@ if(DES_C_COMPILER)
   des_add_bench(des_bench_formation_codegen bench_formation_codegen.cpp des::abstraction)
   target_compile_definitions(des_bench_formation_codegen PRIVATE DES_C_COMPILER="${DES_C_COMPILER}")
 endif()
+
+# A team of followers on the prioritised route: plans for N = 2..6, a flight and the
+# team's sampled flights of team_four_diamond.
+des_add_bench(des_bench_team bench_team.cpp des::abstraction)

@@ -17,7 +17,7 @@ namespace {
 class TeamRun {
  public:
   TeamRun(const TeamModel& model, const TeamSupervision& supervision, const SimulationOptions& options)
-      : model_(model), options_(options), controller_(model, supervision) {
+      : model_(model), options_(options), controller_(make_team_controller(model, supervision)) {
     for (std::size_t i = 0; i < model.size(); ++i) {
       const FormationModel& m = model.follower(i).model;
       detectors_.emplace_back(m);
@@ -36,22 +36,23 @@ class TeamRun {
     x_ = starts;
     for (std::size_t i = 0; i < n; ++i) {
       region_[i] = detectors_[i].locate(x_[i]);
-      if (!region_[i] || !controller_.admit(i, *region_[i])) {
+      if (!region_[i] || !controller_->admit(i, *region_[i])) {
+        const std::string why = controller_->refusal();
         stop(SimulationStatus::no_rank_at_start, 0,
              "the supervisor does not admit " + model_.follower(i).name + "'s start in " +
                  (region_[i] ? model_.follower(i).model.partition().region_name(*region_[i]) : "no region") +
-                 " with the followers before it");
+                 " with the followers before it" + (why.empty() ? "" : ": " + why));
         return finish();
       }
       log(0, i, model_.start_event(i, *region_[i]));
     }
     for (std::size_t i = 0; i < n; ++i)
       if (!enter(i, 0)) return finish();
-    result_.initial_rank = controller_.rank();
+    result_.initial_rank = controller_->rank();
     result_.abstract_steps = 0;
     if (!result_.initial_rank) {
       stop(SimulationStatus::no_rank_at_start, 0,
-           "the joint start " + controller_.state_text() + " has no rank: the supervisor cannot force the formation from it");
+           "the joint start " + controller_->state_text() + " has no rank: the supervisor cannot force the formation from it");
       return finish();
     }
     if (!settle(0)) return finish();
@@ -107,7 +108,7 @@ class TeamRun {
       mine.events.push_back({t, event});
       log(t, i, event);
       try {
-        controller_.observe(i, event);
+        controller_->observe(i, event);
       } catch (const des::ModelError& error) {
         stop(SimulationStatus::event_rejected, t, error.what());
         return false;
@@ -120,7 +121,7 @@ class TeamRun {
   // Takes every decision due at t, then makes the followers still without a label hold
   // under C0 where they are.
   bool settle(double t) {
-    while (const std::optional<TeamController::Decision> decision = controller_.decide()) {
+    while (const std::optional<TeamController::Decision> decision = controller_->decide()) {
       apply(decision->follower, decision->label, t);
       log(t, decision->follower, FormationEvents::label(decision->label));
     }
@@ -132,7 +133,7 @@ class TeamRun {
       if (!region_[i] || f.layout.hold[*region_[i]] == des::kNoState) {
         stop(SimulationStatus::no_label, t,
              f.name + " must wait in " + (region_[i] ? f.model.partition().region_name(*region_[i]) : "no region") +
-                 ", where C0 is not offered, in joint state " + controller_.state_text());
+                 ", where C0 is not offered, in joint state " + controller_->state_text());
         return false;
       }
       hold(i, t);
@@ -201,7 +202,7 @@ class TeamRun {
 
   const TeamModel& model_;
   const SimulationOptions& options_;
-  TeamController controller_;
+  std::unique_ptr<TeamController> controller_;
   std::vector<Detector> detectors_;
   std::vector<Actuator> actuators_;
   std::vector<Vec2> x_;

@@ -28,6 +28,13 @@ TeamSummary summarize_team(const TeamModel& model, const TeamSupervision& superv
   summary.min_separation = smoothed.min_separation;
   summary.synthesis = team_route_name(supervision.route);
   summary.supervisor_states = supervision.states;
+  if (supervision.route == TeamRoute::prioritised) {
+    // The plan is the closed loop from the run's joint start: one path, whose states are
+    // the initial one, one per start and detection, then one per step of the plan.
+    const std::size_t before_plan = smoothed.trace.size() - smoothed.abstract_steps;
+    summary.supervisor_states =
+        std::to_string(smoothed.initial_rank ? 1 + before_plan + *smoothed.initial_rank : 0);
+  }
   summary.progress_bound = smoothed.initial_rank;
   summary.abstract_steps = smoothed.abstract_steps;
   summary.waits = smoothed.waits.size();

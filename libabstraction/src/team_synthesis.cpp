@@ -82,13 +82,26 @@ std::string team_route_name(TeamRoute route) {
     case TeamRoute::automatic: return "automatic";
     case TeamRoute::modular: return "modular";
     case TeamRoute::monolithic: return "monolithic";
+    case TeamRoute::prioritised: return "prioritised";
   }
   throw std::invalid_argument("team_route_name: not a route");
 }
 
 TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options) {
   TeamSupervision result;
-  if (options.route != TeamRoute::modular) {
+  const TeamRoute route = options.route != TeamRoute::automatic ? options.route
+                          : model.size() <= 2                   ? TeamRoute::monolithic
+                                                                : TeamRoute::prioritised;
+  if (route == TeamRoute::prioritised) {
+    result.route = route;
+    for (std::size_t i = 0; i < model.size(); ++i) result.components.push_back(&model.follower(i).plant);
+    const auto start = std::chrono::steady_clock::now();
+    result.planner = std::make_unique<TeamPlanner>(model);
+    result.seconds.planner = seconds_since(start);
+    result.states.clear();
+    return result;
+  }
+  if (route == TeamRoute::monolithic) {
     monolithic(model, options, result);
     return result;
   }

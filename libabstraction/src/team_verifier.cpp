@@ -3,6 +3,7 @@
 #include "abstraction/team_verifier.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -45,7 +46,17 @@ Flight fly(const TeamModel& model, const TeamSupervision& supervision, const Tea
     for (std::size_t i = 0; i < n; ++i)
       flight.starts.push_back(disc_start(model.follower(i).model.partition(), des::splitmix64(run_key ^ (draw * n + i))));
     ++flight.draws;
-    run = simulate_team(model, supervision, flight.starts, simulation);
+    SimulationOptions flown = simulation;
+    if (supervision.planner) {
+      // A plan fixes its flight's time bound before the run: fly at least that long.
+      std::vector<RegionId> regions;
+      for (std::size_t i = 0; i < n; ++i)
+        regions.push_back(model.follower(i).model.partition().locate(flight.starts[i]).value_or(0));
+      const std::optional<TeamPlan> plan = supervision.planner->plan(regions);
+      const double bound = plan ? supervision.planner->time_bound(*plan) : 0;
+      if (std::isfinite(bound)) flown.duration = run_duration(simulation.duration, simulation.transition_time, bound);
+    }
+    run = simulate_team(model, supervision, flight.starts, flown);
     flight.admitted = run.status != SimulationStatus::no_rank_at_start;
   }
   if (!flight.admitted) return flight;

@@ -21,6 +21,7 @@
 #include "abstraction/team_summary.h"
 #include "abstraction/team_synthesis.h"
 #include "abstraction/team_verifier.h"
+#include "team_fixtures.h"
 #include "des/json_input.h"
 #include "des/language.h"
 #include "des/splitmix64.h"
@@ -29,39 +30,6 @@
 
 using namespace abstraction;
 
-namespace {
-
-// Two followers 8 m apart whose partitions (radius 10 m) overlap around the leader.
-const char* const kTwo = R"({
-  "name": "two",
-  "Rm": 10, "nr": 4, "ntheta": 7, "vertex_speed": 1, "safety_radius_m": 1,
-  "separation_m": 2, "duration_s": 80, "sample_rate_hz": 100,
-  "leader_path": {"type": "line", "start": [0, 0], "velocity": [0.2, 0]},
-  "followers": [
-    {"name": "a", "offset": [-4, 0], "start": [3, 1]},
-    {"name": "b", "offset": [4, 0], "start": [-3, -1]}
-  ]
-})";
-
-TeamModel two_followers(double separation = 2) {
-  ModelOptions options;
-  options.assume_certified = true;  // the paper's tables certify little on this coarse grid
-  TeamScenario team = read_team_scenario(des::parse_json(kTwo, "two.json"), "two.json");
-  team.separation = separation;
-  return TeamModel(std::move(team), options);
-}
-
-// The regions follower i may occupy in team-plant state s: the inverse of region_states.
-std::vector<RegionId> occupied(const TeamFollower& f, des::StateId s) {
-  std::vector<RegionId> where;
-  for (RegionId r = 0; r < f.model.partition().num_regions(); ++r) {
-    const std::vector<des::StateId> states = region_states(f.model.partition(), f.layout, r);
-    if (std::binary_search(states.begin(), states.end(), s)) where.push_back(r);
-  }
-  return where;
-}
-
-}  // namespace
 
 TEST_CASE("team plant: the supervisor admits the start, then the detection follows") {
   const TeamModel model = two_followers();
@@ -125,11 +93,11 @@ TEST_CASE("team controller: the rank falls by one per step and the two stay apar
   for (RegionId ra = 0; ra < a.model.partition().num_regions(); ++ra)
     for (RegionId rb = 0; rb < b.model.partition().num_regions(); ++rb) {
       if (a.model.forbidden(ra) || b.model.forbidden(rb)) continue;
-      TeamController controller(model, supervision);
-      if (!controller.admit(0, ra) || !controller.admit(1, rb)) continue;
-      controller.observe(0, a.model.events().detection(ra));
-      controller.observe(1, b.model.events().detection(rb));
-      std::optional<std::size_t> rank = controller.rank();
+      const std::unique_ptr<TeamController> controller = make_team_controller(model, supervision);
+      if (!controller->admit(0, ra) || !controller->admit(1, rb)) continue;
+      controller->observe(0, a.model.events().detection(ra));
+      controller->observe(1, b.model.events().detection(rb));
+      std::optional<std::size_t> rank = controller->rank();
       if (!rank) continue;
       ++admitted;
       INFO(a.model.partition().region_name(ra) << " and " << b.model.partition().region_name(rb));
@@ -142,14 +110,14 @@ TEST_CASE("team controller: the rank falls by one per step and the two stay apar
                                                                             model.start_event(1, rb)),
                                                        b.model.events().detection(rb))};
       const std::size_t bound = *rank;
-      for (std::size_t step = 0; !controller.formed(); ++step) {
+      for (std::size_t step = 0; !controller->formed(); ++step) {
         REQUIRE(step < bound);
         for (RegionId x : occupied(a, state[0]))
           for (RegionId y : occupied(b, state[1]))
             REQUIRE(sector_distance(region_sector(a.model.partition(), x, a.offset),
                                     region_sector(b.model.partition(), y, b.offset)) >= separation);
-        const std::size_t before = *controller.rank();
-        if (const auto decision = controller.decide()) {
+        const std::size_t before = *controller->rank();
+        if (const auto decision = controller->decide()) {
           const TeamFollower& f = model.follower(decision->follower);
           state[decision->follower] = f.plant.successor(state[decision->follower], FormationEvents::label(decision->label));
         } else {
@@ -160,11 +128,11 @@ TEST_CASE("team controller: the rank falls by one per step and the two stay apar
               if (!model.follower(i).plant.alphabet()[t.event].controllable()) pending.emplace_back(i, t.event);
           REQUIRE_FALSE(pending.empty());
           const auto [i, event] = pending[random.next() % pending.size()];
-          controller.observe(i, event);
+          controller->observe(i, event);
           state[i] = model.follower(i).plant.successor(state[i], event);
         }
-        REQUIRE(controller.rank());
-        CHECK(*controller.rank() < before);
+        REQUIRE(controller->rank());
+        CHECK(*controller->rank() < before);
       }
     }
   CHECK(admitted > 50);

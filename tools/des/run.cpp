@@ -126,8 +126,9 @@ Subcommand add_run(CLI::App& parent) {
   add_flight_options(*app, args->flight);
   app->add_option("--synthesis", args->synthesis,
                   "A team's route: modular (local supervisors proved nonconflicting), "
-                  "monolithic (symbolic), or automatic (modular, else monolithic)")
-      ->check(CLI::IsMember({"automatic", "modular", "monolithic"}));
+                  "monolithic (symbolic), prioritised (one follower flies at a time), or "
+                  "automatic (monolithic for two followers, prioritised for more)")
+      ->check(CLI::IsMember({"automatic", "modular", "monolithic", "prioritised"}));
   return {app, [args] {
             const nlohmann::json document = read_json_file(args->scenario);
             if (abstraction::is_team_scenario(document)) return run_team_command(document, *args);

@@ -33,7 +33,8 @@ nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
   record["seconds"] = {{"modules", supervision.seconds.modules},
                        {"nonconflict", supervision.seconds.nonconflict},
                        {"monolithic", supervision.seconds.monolithic},
-                       {"ranks", supervision.seconds.ranks}};
+                       {"ranks", supervision.seconds.ranks},
+                       {"planner", supervision.seconds.planner}};
   record["ranks"] = {{"layers", supervision.ranks.layers.size()},
                      {"ranked_states", supervision.ranks.ranked_states},
                      {"bdd_nodes_peak", supervision.bdd_nodes_peak}};
@@ -71,9 +72,10 @@ nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
 
 abstraction::TeamRoute parse_team_route(const std::string& name) {
   for (const abstraction::TeamRoute route :
-       {abstraction::TeamRoute::automatic, abstraction::TeamRoute::modular, abstraction::TeamRoute::monolithic})
+       {abstraction::TeamRoute::automatic, abstraction::TeamRoute::modular, abstraction::TeamRoute::monolithic,
+        abstraction::TeamRoute::prioritised})
     if (abstraction::team_route_name(route) == name) return route;
-  throw InputError("--synthesis", "", "expected automatic, modular or monolithic, not \"" + name + "\"");
+  throw InputError("--synthesis", "", "expected automatic, modular, monolithic or prioritised, not \"" + name + "\"");
 }
 
 TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args) {
@@ -131,7 +133,7 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
     create_output_dir((out / "supervisors").string());
     for (const abstraction::TeamModule& module : supervision.modules)
       write_result((out / "supervisors" / (module.name + ".json")).string(), module.supervisor);
-  } else {
+  } else if (supervision.route == abstraction::TeamRoute::monolithic) {
     write_file_atomically((out / "guards.json").string(), [&](std::ostream& stream) {
       write_guards_json(stream, supervision.supervisor, supervision.components);
     });

@@ -74,7 +74,9 @@ int verify_team_command(abstraction::TeamScenario team, const TeamVerifyArgs& ar
   report["followers"] = std::move(followers);
   report["team"] = abstraction::team_verify_report(model, result);
   report["synthesis"] = abstraction::team_route_name(supervision.route);
-  report["supervisor_states"] = supervision.states;
+  // Not counted when prioritised: each joint start has its own plan.
+  report["supervisor_states"] = supervision.states.empty() ? nlohmann::ordered_json(nullptr)
+                                                           : nlohmann::ordered_json(supervision.states);
   report["assume_certified"] = args.assume_certified;
   report["threads"] = args.threads;
   report["seconds"] = clock.elapsed_ms() / 1000;

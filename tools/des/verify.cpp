@@ -154,8 +154,8 @@ Subcommand add_verify(CLI::App& parent) {
   app->add_option("--report", args->report, "Report (.json)");
   add_assume_certified_flag(*app, args->assume_certified);
   app->add_option("--synthesis", args->synthesis,
-                  "A team's route: modular, monolithic or automatic (as for des run)")
-      ->check(CLI::IsMember({"automatic", "modular", "monolithic"}));
+                  "A team's route: modular, monolithic, prioritised or automatic (as for des run)")
+      ->check(CLI::IsMember({"automatic", "modular", "monolithic", "prioritised"}));
   return {app, [args] { return run_verify(*args); }};
 }
 

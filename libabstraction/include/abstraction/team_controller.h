@@ -1,12 +1,13 @@
 #pragma once
-// The team's controller: it runs the closed loop of a TeamSupervision (the components'
-// local states, des::GuardedSupervisor) and, from the joint state, decides one label at
-// a time: the enabled label whose successor has the least attractor rank, taken when it
-// achieves the state's rank, and none (every follower waits for a detection) when the
-// rank is achieved by waiting. Ties go to the follower listed first, then to tie_place.
-// Each decision is O(followers x labels) steps and rank queries (bits x log layers).
+// The team's controller, one label at a time from the joint state. Over a supervisor's
+// closed loop (des::GuardedSupervisor over the components' local states): the enabled
+// label whose successor has the least attractor rank, taken when it achieves the state's
+// rank, none (every follower waits for a detection) when waiting achieves it; ties go to
+// the follower listed first, then to tie_place; O(followers x labels) steps and rank
+// queries (bits x log layers) per decision. Prioritised: the next step of the team plan.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,24 +15,22 @@
 #include "abstraction/control_label.h"
 #include "abstraction/team_model.h"
 #include "abstraction/team_synthesis.h"
-#include "des/supervisor.h"
 
 namespace abstraction {
 
 class TeamController {
  public:
-  /// Both are kept by reference.
-  TeamController(const TeamModel& model, const TeamSupervision& supervision);
+  virtual ~TeamController() = default;
 
   /// Back to the initial joint state, every follower before its start.
-  void reset();
-  /// Whether the supervisor admits follower i's start in `region` now (start_i_j is
-  /// enabled); takes it when it does.
-  bool admit(std::size_t follower, RegionId region);
+  virtual void reset() = 0;
+  /// Whether the supervisor admits follower i's start in `region` now, the followers
+  /// before it admitted already; takes it when it does.
+  virtual bool admit(std::size_t follower, RegionId region) = 0;
   /// Takes follower i's uncontrollable event (its plant's id: a detection or Ob).
   /// Throws des::ModelError naming the follower, the event and the joint state when the
   /// closed loop does not allow it here.
-  void observe(std::size_t follower, des::EventId plant_event);
+  virtual void observe(std::size_t follower, des::EventId plant_event) = 0;
 
   struct Decision {
     std::size_t follower = 0;
@@ -39,24 +38,21 @@ class TeamController {
   };
   /// The next decision, already taken; nullopt when the state's rank is achieved by
   /// waiting for detections (or it has none).
-  std::optional<Decision> decide();
-  /// The joint state's attractor rank; nullopt when unranked.
-  std::optional<std::size_t> rank() const;
-  /// Whether every follower holds in its target ring (the joint state is marked).
-  bool formed() const { return loop_.is_marked(); }
+  virtual std::optional<Decision> decide() = 0;
+  /// The joint state's rank (the abstract steps still to come at most); nullopt when
+  /// unranked.
+  virtual std::optional<std::size_t> rank() const = 0;
+  /// Whether every follower holds in its target ring.
+  virtual bool formed() const = 0;
   /// The joint state as its components' state names, for diagnostics.
-  std::string state_text() const;
-
- private:
-  des::EventId global(std::size_t follower, des::EventId plant_event) const {
-    return global_[follower][plant_event];
-  }
-  std::size_t rank_of(const std::vector<des::StateId>& local_states) const;
-
-  const TeamModel& model_;
-  const TeamSupervision& supervision_;
-  des::GuardedSupervisor loop_;
-  std::vector<std::vector<des::EventId>> global_;  // [follower][team plant event]
+  virtual std::string state_text() const = 0;
+  /// Why the last admit() refused, when the controller can tell; else empty.
+  virtual std::string refusal() const { return {}; }
 };
+
+/// The controller of the supervision's route: least attractor rank over its closed loop
+/// (modular, monolithic), or the plan of abstraction/team_plan.h computed once every
+/// start is admitted (prioritised), followed step by step. Both are kept by reference.
+std::unique_ptr<TeamController> make_team_controller(const TeamModel& model, const TeamSupervision& supervision);
 
 }  // namespace abstraction

@@ -25,8 +25,10 @@ struct TeamSummary {
   double min_separation = 0;  // m, over the smoothed run's samples
   bool formation_kept = false;     // every follower reached and kept its target ring
   bool entered_forbidden = false;  // some follower entered a forbidden region
-  std::string synthesis;           // "modular" or "monolithic"
-  std::string supervisor_states;   // exact decimal
+  std::string synthesis;           // "modular", "monolithic" or "prioritised"
+  /// Exact decimal: the closed loop's reachable states; prioritised, those of the plan
+  /// from the run's joint start (0 when not admitted).
+  std::string supervisor_states;
   std::optional<std::size_t> progress_bound;  // the joint start's rank
   std::size_t abstract_steps = 0;
   std::size_t waits = 0;

@@ -7,14 +7,17 @@
 // every pair's separation forbidden, the fallback when the modules conflict. Then the
 // closed loop's attractor ranks (des/symbolic_attractor.h), the team controller's
 // progress bound. Cost: the local products (each pair about 1.4 * 10^6 states on the
-// paper's partition) or the BDD sizes, plus the nonconflict check.
+// paper's partition) or the BDD sizes, plus the nonconflict check. Prioritised: no joint
+// supervisor, the team plan of abstraction/team_plan.h from each joint start instead.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "abstraction/team_model.h"
+#include "abstraction/team_plan.h"
 #include "des/automaton.h"
 #include "des/nonconflict.h"
 #include "des/symbolic_attractor.h"
@@ -22,16 +25,18 @@
 
 namespace abstraction {
 
-enum class TeamRoute { automatic, modular, monolithic };
+enum class TeamRoute { automatic, modular, monolithic, prioritised };
 
-/// "automatic", "modular", "monolithic".
+/// "automatic", "modular", "monolithic", "prioritised".
 std::string team_route_name(TeamRoute route);
 
 struct TeamSynthesisOptions {
   /// modular: the local supervisors, and the monolithic one when they conflict (or the
-  /// check cannot decide), the check kept in the result. automatic: monolithic for now,
-  /// since the modular closed loop's ranks cost more on BDDs (the modules' states are
-  /// numbered as supcon found them; docs/benchmarks.md, "Teams").
+  /// check cannot decide), the check kept in the result. prioritised: one follower flies
+  /// at a time (abstraction/team_plan.h). automatic: monolithic for two followers, since
+  /// the modular closed loop's ranks cost more on BDDs (the modules' states are numbered
+  /// as supcon found them), and prioritised for three or more, whose joint sets do not
+  /// fit (docs/benchmarks.md, "Teams").
   TeamRoute route = TeamRoute::automatic;
   des::SymbolicOptions engine;
   /// The nonconflict check's explicit product bound (des::NonconflictOptions).
@@ -53,7 +58,7 @@ struct TeamSupervision {
   TeamSupervision(const TeamSupervision&) = delete;
   TeamSupervision& operator=(const TeamSupervision&) = delete;
 
-  TeamRoute route = TeamRoute::modular;  // the one used: modular or monolithic
+  TeamRoute route = TeamRoute::modular;  // the one used: modular, monolithic or prioritised
   std::vector<TeamModule> modules;       // modular: the local supervisors
   /// The closed loop as components: the followers' team plants (component i is
   /// follower i), then the modules (modular) or the specifications (monolithic).
@@ -65,12 +70,18 @@ struct TeamSupervision {
   /// The modular route's nonconflict check, also when it failed and the monolithic
   /// supervisor replaced the modules.
   std::optional<des::NonconflictResult> nonconflict;
-  std::string states = "0";  // the closed loop's reachable states, exact decimal
+  /// Prioritised: the plans' planner (the components are the plants, no guards, no
+  /// ranks).
+  std::unique_ptr<TeamPlanner> planner;
+  /// The closed loop's reachable states, exact decimal; not counted (empty) when
+  /// prioritised, where each joint start has its own plan.
+  std::string states = "0";
+  /// No joint start is admitted (never known in advance when prioritised).
   bool empty() const { return states == "0"; }
   std::size_t bdd_nodes_peak = 0;
   /// Wall-clock seconds of each stage (0 for a stage not run).
   struct Seconds {
-    double modules = 0, nonconflict = 0, monolithic = 0, ranks = 0;
+    double modules = 0, nonconflict = 0, monolithic = 0, ranks = 0, planner = 0;
   } seconds;
 };
 
