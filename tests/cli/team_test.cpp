@@ -94,3 +94,53 @@ TEST_CASE("des verify rejects a team whose vertex table is wrong") {
   CHECK(run.code == 1);
   CHECK_THAT(run.out, Catch::Contains("region R_4_7 Cr-"));
 }
+
+TEST_CASE("des run flies three and four followers on the prioritised route") {
+  ScratchDir dir("team_more");
+  for (const char* name : {"team_three_line.json", "team_four_diamond.json"}) {
+    INFO(name);
+    const fs::path out = fs::path(dir / "out") / name;
+    const Run run = run_ok({"run", scenario(name), "--out", out.string(), "--no-figures"});
+    const nlohmann::json summary = stdout_json(run);
+    CHECK(summary["status"] == "completed");
+    CHECK(summary["synthesis"] == "prioritised");  // automatic, beyond two followers
+    CHECK(summary["formation_kept"] == true);
+    CHECK(summary["entered_forbidden"] == false);
+    CHECK(summary["min_separation_m"].get<double>() >= 4.0);
+    REQUIRE(summary["progress_bound"].is_number());
+    CHECK(summary["abstract_steps"] == summary["progress_bound"]);
+    // The plan's path: the initial state, one per start and detection, one per step.
+    CHECK(summary["supervisor_states"].get<int>() ==
+          1 + 2 * static_cast<int>(summary["followers"].size()) + summary["abstract_steps"].get<int>());
+    for (const nlohmann::json& follower : summary["followers"]) CHECK(follower["labels"].back() == "C0");
+    CHECK_FALSE(fs::exists(out / "guards.json"));
+    const nlohmann::json team = nlohmann::json::parse(read_text((out / "team.json").string()));
+    CHECK(team["seconds"]["planner"].is_number());
+    CHECK(team["interacting_pairs"].size() >= 2);
+  }
+  // The line's outer followers cross the middle one's path: someone waits.
+  const nlohmann::json line = nlohmann::json::parse(read_text(dir / "out/team_three_line.json/summary.json"));
+  CHECK(line["waits"].get<int>() >= 1);
+  // The route by name on two followers, and a name that is none.
+  const Run two = run_ok({"run", scenario("team_two_crossing.json"), "--out", dir / "two", "--no-figures",
+                          "--synthesis", "prioritised"});
+  CHECK(stdout_json(two)["synthesis"] == "prioritised");
+  const Run wrong = run_des({"run", scenario("team_two_crossing.json"), "--out", dir / "x", "--synthesis", "greedy"});
+  CHECK(wrong.code == 2);
+  CHECK_FALSE(fs::exists(dir / "x"));
+}
+
+TEST_CASE("des verify flies four followers from sampled joint starts") {
+  ScratchDir dir("team_verify_four");
+  const Run run = run_des({"verify", scenario("team_four_diamond.json"), "--samples", "16", "--threads", "2",
+                           "--report", dir / "report.json"});
+  INFO(describe(run));
+  REQUIRE(run.code == 0);
+  CHECK_THAT(run.out, Catch::Contains("team: no counterexample in 16 team flights"));
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir / "report.json"));
+  CHECK(report["synthesis"] == "prioritised");
+  CHECK(report["supervisor_states"].is_null());  // one plan per joint start
+  REQUIRE(report["followers"].size() == 4);
+  CHECK(report["team"]["failures"] == 0);
+  CHECK(report["team"]["min_separation_m"].get<double>() >= 4.0);
+}
