@@ -1,6 +1,7 @@
 // des_bench_team: times a team of followers on the prioritised route. For N = 2..6
 // followers on a ring of 12 m around the leader (the team_two_crossing parameters): the
-// models, the planner and the plans from 1000 keyed joint starts. Then, on
+// models, the planner and the plans from 1000 keyed joint starts (for two, against the
+// starts the monolithic supervisor admits). Then, on
 // specs/uav/team_four_diamond.json: a 60 s flight at 100 Hz and verify_team's 1000
 // flights. Prints one JSON line each.
 
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "abstraction/closed_loop_starts.h"
+#include "abstraction/team_controller.h"
 #include "abstraction/team_model.h"
 #include "abstraction/team_plan.h"
 #include "abstraction/team_simulation.h"
@@ -63,29 +66,46 @@ int main(int argc, char** argv) try {
     start = std::chrono::steady_clock::now();
     const abstraction::TeamSupervision supervision = abstraction::synthesise_team(model, options);
     const double planner_ms = ms_since(start);
-    std::size_t admitted = 0, longest = 0;
-    double slowest_ms = 0;
-    start = std::chrono::steady_clock::now();
+    // Two followers: the joint starts the monolithic supervisor admits, for comparison.
+    abstraction::TeamSupervision monolithic;
+    if (n == 2) {
+      abstraction::TeamSynthesisOptions exact;
+      exact.route = abstraction::TeamRoute::monolithic;
+      monolithic = abstraction::synthesise_team(model, exact);
+    }
+    std::size_t admitted = 0, longest = 0, separable = 0, supervisor_admits = 0;
+    double slowest_ms = 0, plans_ms = 0;
     for (std::size_t k = 0; k < kStarts; ++k) {
       std::vector<abstraction::RegionId> regions;
       for (std::size_t i = 0; i < n; ++i) {
         const abstraction::PolarPartition& partition = model.follower(i).model.partition();
         regions.push_back(partition.locate(abstraction::disc_start(partition, des::splitmix64(k * n + i))).value_or(0));
       }
+      bool apart = true;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) apart = apart && !supervision.planner->conflict(i, regions[i], j, regions[j]);
+      separable += apart;
+      if (n == 2) {
+        const std::unique_ptr<abstraction::TeamController> c = abstraction::make_team_controller(model, monolithic);
+        supervisor_admits += c->admit(0, regions[0]) && c->admit(1, regions[1]);
+      }
       const auto one = std::chrono::steady_clock::now();
       const std::optional<abstraction::TeamPlan> plan = supervision.planner->plan(regions);
-      slowest_ms = std::max(slowest_ms, ms_since(one));
+      const double took = ms_since(one);
+      plans_ms += took;
+      slowest_ms = std::max(slowest_ms, took);
       if (!plan) continue;
       ++admitted;
       longest = std::max(longest, plan->steps.size());
     }
-    const double plans_ms = ms_since(start);
     std::cout << nlohmann::ordered_json{{"bench", "team_plan"},
                                         {"followers", n},
                                         {"model_ms", model_ms},
                                         {"planner_ms", planner_ms},
                                         {"starts", kStarts},
+                                        {"separable", separable},
                                         {"admitted", admitted},
+                                        {"monolithic_admits", n == 2 ? nlohmann::json(supervisor_admits) : nlohmann::json(nullptr)},
                                         {"plan_ms_mean", plans_ms / kStarts},
                                         {"plan_ms_max", slowest_ms},
                                         {"longest_plan", longest}}
