@@ -116,11 +116,23 @@ TEST_CASE("des run flies three and four followers on the prioritised route") {
     CHECK_FALSE(fs::exists(out / "guards.json"));
     const nlohmann::json team = nlohmann::json::parse(read_text((out / "team.json").string()));
     CHECK(team["seconds"]["planner"].is_number());
+    REQUIRE(team["plan"]["waves"].is_array());
+    CHECK(team["plan"]["steps"] == summary["progress_bound"]);
+    CHECK(team["plan"]["time_bound_s"].get<double>() > summary["followers"][0]["reach_time_s"].get<double>());
     CHECK(team["interacting_pairs"].size() >= 2);
   }
   // The line's outer followers cross the middle one's path: someone waits.
   const nlohmann::json line = nlohmann::json::parse(read_text(dir / "out/team_three_line.json/summary.json"));
   CHECK(line["waits"].get<int>() >= 1);
+  const nlohmann::json diamond = nlohmann::json::parse(read_text(dir / "out/team_four_diamond.json/team.json"));
+  CHECK(diamond["plan"]["waves"].size() == 1);  // their turns are apart: all four fly at once
+  // Too short a flight for the plan: said before the run, and why the run fails after.
+  const Run short_run = run_des({"run", scenario("team_three_line.json"), "--out", dir / "short", "--no-figures",
+                                 "--duration", "60"});
+  CHECK(short_run.code == 1);
+  CHECK_THAT(short_run.err, Catch::Contains("the plan may need up to"));
+  CHECK_THAT(short_run.err, Catch::Contains("did not reach and keep its formation within the run's 60 s"));
+  CHECK(stdout_json(short_run)["formation_kept"] == false);
   // The route by name on two followers, and a name that is none.
   const Run two = run_ok({"run", scenario("team_two_crossing.json"), "--out", dir / "two", "--no-figures",
                           "--synthesis", "prioritised"});

@@ -126,7 +126,7 @@ Subcommand add_run(CLI::App& parent) {
   add_flight_options(*app, args->flight);
   app->add_option("--synthesis", args->synthesis,
                   "A team's route: modular (local supervisors proved nonconflicting), "
-                  "monolithic (symbolic), prioritised (one follower flies at a time), or "
+                  "monolithic (symbolic), prioritised (followers fly in waves, no joint set), or "
                   "automatic (monolithic for two followers, prioritised for more)")
       ->check(CLI::IsMember({"automatic", "modular", "monolithic", "prioritised"}));
   return {app, [args] {

@@ -3,11 +3,13 @@
 
 #include "team_run.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "abstraction/certification_report.h"
 #include "abstraction/team_model.h"
+#include "abstraction/team_plan.h"
 #include "abstraction/team_simulation.h"
 #include "abstraction/team_summary.h"
 #include "abstraction/team_synthesis.h"
@@ -21,9 +23,10 @@ namespace {
 
 nlohmann::ordered_json team_record(const abstraction::TeamModel& model,
                                    const abstraction::TeamSupervision& supervision,
-                                   const abstraction::TeamSimulationResult& run) {
+                                   const abstraction::TeamSimulationResult& run, nlohmann::ordered_json plan) {
   using json = nlohmann::ordered_json;
   json record;
+  record["plan"] = std::move(plan);
   json modules = json::array();
   for (const abstraction::TeamModule& module : supervision.modules)
     modules.push_back({{"name", module.name},
@@ -101,6 +104,31 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
   abstraction::SimulationOptions simulation =
       abstraction::simulation_options(model.follower(0).model.scenario());
   if (args.duration) simulation.duration = *args.duration;
+  // Prioritised: the plan from the file's joint start, which the controller follows.
+  nlohmann::ordered_json plan_record;
+  if (supervision.planner) {
+    std::vector<abstraction::RegionId> regions;
+    for (std::size_t i = 0; i < model.size(); ++i)
+      regions.push_back(model.follower(i).model.partition().locate(starts[i]).value_or(0));
+    std::string why;
+    if (const std::optional<abstraction::TeamPlan> plan = supervision.planner->plan(regions, &why)) {
+      nlohmann::ordered_json waves = nlohmann::ordered_json::array();
+      for (const std::vector<abstraction::TeamPlanTurn>& wave : plan->waves) {
+        nlohmann::ordered_json names = nlohmann::ordered_json::array();
+        for (const abstraction::TeamPlanTurn& turn : wave) names.push_back(model.follower(turn.follower).name);
+        waves.push_back(std::move(names));
+      }
+      const double bound = supervision.planner->time_bound(*plan);
+      plan_record = {{"waves", std::move(waves)},
+                     {"steps", plan->steps.size()},
+                     {"time_bound_s", std::isfinite(bound) ? nlohmann::ordered_json(bound) : nlohmann::ordered_json(nullptr)}};
+      if (bound > simulation.duration)
+        std::cerr << "des: note: the plan may need up to " << bound << " s of flight, and the run lasts "
+                  << simulation.duration << " s (duration_s, --duration)\n";
+    } else {
+      plan_record = {{"refused", why}};
+    }
+  }
   const abstraction::TeamSimulationResult smoothed =
       abstraction::simulate_team(model, supervision, starts, simulation);
   simulation.smoothing = false;
@@ -138,7 +166,7 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
       write_guards_json(stream, supervision.supervisor, supervision.components);
     });
   }
-  write_json((out / "team.json").string(), team_record(model, supervision, smoothed));
+  write_json((out / "team.json").string(), team_record(model, supervision, smoothed, std::move(plan_record)));
 
   TeamRunOutcome outcome;
   outcome.summary = abstraction::to_json(summary);
@@ -148,9 +176,14 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
     if (smoothed.status != abstraction::SimulationStatus::completed)
       std::cerr << "des: the team's closed loop stopped at t = " << smoothed.stop_time
                 << " s: " << smoothed.stop_reason << '\n';
+    else if (summary.min_separation < summary.separation)
+      std::cerr << "des: two followers came " << summary.min_separation << " m apart, closer than the separation "
+                << summary.separation << " m\n";
+    else if (summary.entered_forbidden)
+      std::cerr << "des: a follower entered a region the leader forbids\n";
     else
-      std::cerr << "des: the team did not reach and keep the formation apart (least separation "
-                << summary.min_separation << " m of " << summary.separation << " m)\n";
+      std::cerr << "des: the team did not reach and keep its formation within the run's " << simulation.duration
+                << " s\n";
     outcome.code = kPropertyFails;
   }
   return outcome;

@@ -32,8 +32,8 @@ std::string team_route_name(TeamRoute route);
 
 struct TeamSynthesisOptions {
   /// modular: the local supervisors, and the monolithic one when they conflict (or the
-  /// check cannot decide), the check kept in the result. prioritised: one follower flies
-  /// at a time (abstraction/team_plan.h). automatic: monolithic for two followers, since
+  /// check cannot decide), the check kept in the result. prioritised: the followers fly
+  /// in waves (abstraction/team_plan.h). automatic: monolithic for two followers, since
   /// the modular closed loop's ranks cost more on BDDs (the modules' states are numbered
   /// as supcon found them), and prioritised for three or more, whose joint sets do not
   /// fit (docs/benchmarks.md, "Teams").
