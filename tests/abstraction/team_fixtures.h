@@ -9,6 +9,7 @@
 #include "abstraction/team_model.h"
 #include "abstraction/team_separation.h"
 #include "des/json_input.h"
+#include "des/supcon.h"
 
 namespace abstraction {
 
@@ -46,6 +47,16 @@ inline TeamModel small_team(const char* text, double separation = 2) {
 }
 
 inline TeamModel two_followers(double separation = 2) { return small_team(kTwo, separation); }
+
+// The explicit engine's monolithic supervisor of a team of two: both plants under both
+// formation specifications, the pair's separation patterns forbidden.
+inline des::Automaton explicit_monolithic(const TeamModel& model) {
+  des::SupconOptions options;
+  options.forbidden = model.separation(0, 1, 0, 1);
+  const TeamFollower& a = model.follower(0);
+  const TeamFollower& b = model.follower(1);
+  return des::supcon({&a.plant, &b.plant}, {&a.spec, &b.spec}, options).supervisor;
+}
 
 // The regions follower f may occupy in team-plant state s: the inverse of region_states.
 inline std::vector<RegionId> occupied(const TeamFollower& f, des::StateId s) {

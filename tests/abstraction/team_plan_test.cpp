@@ -25,7 +25,6 @@
 #include "abstraction/team_verifier.h"
 #include "des/error.h"
 #include "des/splitmix64.h"
-#include "des/supcon.h"
 #include "team_fixtures.h"
 
 using namespace abstraction;
@@ -152,9 +151,7 @@ TEST_CASE("team plan: every plan of two is a word of the monolithic supervisor")
   const TeamModel model = two_followers();
   const TeamFollower& a = model.follower(0);
   const TeamFollower& b = model.follower(1);
-  des::SupconOptions options;
-  options.forbidden = model.separation(0, 1, 0, 1);
-  const des::Automaton supervisor = des::supcon({&a.plant, &b.plant}, {&a.spec, &b.spec}, options).supervisor;
+  const des::Automaton supervisor = explicit_monolithic(model);
   REQUIRE(supervisor.num_states() > 0);
   const TeamPlanner planner(model);
   des::SplitMix64 random(3);

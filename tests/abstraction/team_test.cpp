@@ -25,7 +25,6 @@
 #include "des/json_input.h"
 #include "des/language.h"
 #include "des/splitmix64.h"
-#include "des/supcon.h"
 #include "des/symbolic_supcon.h"
 
 using namespace abstraction;
@@ -62,11 +61,7 @@ TEST_CASE("team: the modules' conjunction is the monolithic supervisor") {
 
   // The explicit engine's monolithic supervisor, from the same plants, specifications
   // and separation patterns.
-  const TeamFollower& a = model.follower(0);
-  const TeamFollower& b = model.follower(1);
-  des::SupconOptions explicit_options;
-  explicit_options.forbidden = model.separation(0, 1, 0, 1);
-  const des::Automaton monolithic = des::supcon({&a.plant, &b.plant}, {&a.spec, &b.spec}, explicit_options).supervisor;
+  const des::Automaton monolithic = explicit_monolithic(model);
   REQUIRE(monolithic.num_states() > 0);
   std::vector<const des::Automaton*> modules;
   for (const TeamModule& m : modular.modules) modules.push_back(&m.supervisor);
