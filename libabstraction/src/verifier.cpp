@@ -876,6 +876,26 @@ VerifyResult verify(const FormationModel& model, const des::Automaton* superviso
   return Verifier(model, options).run(supervisor);
 }
 
+bool same_region_checks(const FormationModel& a, const FormationModel& b) {
+  const Scenario& x = a.scenario();
+  const Scenario& y = b.scenario();
+  if (x.real_air.declared || y.real_air.declared || !a.certified() || !b.certified()) return false;
+  if (x.partition.horizon() != y.partition.horizon() || x.partition.nr() != y.partition.nr() ||
+      x.partition.ntheta() != y.partition.ntheta() || x.vertex_speed != y.vertex_speed ||
+      x.transition_time != y.transition_time)
+    return false;
+  const Certification& p = a.certification();
+  const Certification& q = b.certification();
+  // A label structurally excluded has a NaN margin in both.
+  const auto same = [](double u, double v) { return u == v || (std::isnan(u) && std::isnan(v)); };
+  for (RegionId id = 0; id < x.partition.num_regions(); ++id)
+    for (const Label label : kLabels)
+      if (x.tables.table(id, label) != y.tables.table(id, label) || p.available(id, label) != q.available(id, label) ||
+          !same(p.margin(id, label), q.margin(id, label)))
+        return false;
+  return true;
+}
+
 std::string verdict(const VerifyResult& result) {
   const std::string samples = std::to_string(result.trajectories()) + " samples";
   if (result.clean()) return "no counterexample in " + samples;

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <set>
 #include <string>
@@ -21,6 +23,7 @@
 #include "abstraction/team_summary.h"
 #include "abstraction/team_synthesis.h"
 #include "abstraction/team_verifier.h"
+#include "abstraction/verifier.h"
 #include "team_fixtures.h"
 #include "des/json_input.h"
 #include "des/language.h"
@@ -183,4 +186,36 @@ TEST_CASE("team verifier: clean flights whatever the threads, and a wider separa
   CHECK_THAT(first.reason, Catch::Contains("a and b came"));
   CHECK(first.starts.size() == 2);
   CHECK_FALSE(first.trace.empty());
+}
+
+TEST_CASE("followers whose partitions, tables and certificates agree share their region checks") {
+  const TeamModel model = two_followers();
+  const FormationModel& a = model.follower(0).model;
+  const FormationModel& b = model.follower(1).model;
+  // The leader lies elsewhere in each one's frame, so their plants differ.
+  REQUIRE(a.abstraction().forbidden != b.abstraction().forbidden);
+  REQUIRE(same_region_checks(a, b));
+  VerifyOptions options;
+  options.samples = 24;
+  options.closed_loop = false;
+  nlohmann::ordered_json first = verify_report(a, options, verify(a, nullptr, options));
+  nlohmann::ordered_json second = verify_report(b, options, verify(b, nullptr, options));
+  first.erase("scenario");
+  second.erase("scenario");
+  CHECK(first == second);
+  CHECK(first["trajectories"].get<std::size_t>() > 1000);
+
+  ModelOptions certified;
+  certified.assume_certified = true;
+  Scenario table = b.scenario();
+  VertexTable flipped = table.tables.table(5, Label::Cr_plus);
+  for (Vec2& v : flipped) v = -v;
+  table.tables.set_table(5, Label::Cr_plus, flipped);
+  CHECK_FALSE(same_region_checks(a, FormationModel(table, certified)));
+  Scenario slower = b.scenario();
+  slower.transition_time *= 2;
+  CHECK_FALSE(same_region_checks(a, FormationModel(slower, certified)));
+  Scenario windy = b.scenario();
+  windy.real_air.declared = true;
+  CHECK_FALSE(same_region_checks(FormationModel(windy, certified), FormationModel(windy, certified)));
 }

@@ -153,6 +153,11 @@ TEST_CASE("des verify flies four followers from sampled joint starts") {
   CHECK(report["synthesis"] == "prioritised");
   CHECK(report["supervisor_states"].is_null());  // one plan per joint start
   REQUIRE(report["followers"].size() == 4);
+  // The four share their partition, tables and certificates: one region check for all.
+  CHECK(report["followers"][0]["shared_with"].is_null());
+  for (int i = 1; i < 4; ++i) CHECK(report["followers"][i]["shared_with"] == "north");
+  CHECK_THAT(run.out, Catch::Contains("west: no counterexample in"));
+  CHECK_THAT(run.out, Catch::Contains("(the checks of north, which read the same)"));
   CHECK(report["team"]["failures"] == 0);
   CHECK(report["team"]["min_separation_m"].get<double>() >= 4.0);
 }

@@ -3,6 +3,8 @@
 #include "team_verify.h"
 
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "abstraction/team_model.h"
 #include "abstraction/team_synthesis.h"
@@ -41,14 +43,22 @@ int verify_team_command(abstraction::TeamScenario team, const TeamVerifyArgs& ar
   nlohmann::ordered_json report;
   nlohmann::ordered_json followers = nlohmann::ordered_json::array();
   bool clean = true;
+  // A follower whose region checks read what an earlier one's read shares its result.
+  std::vector<abstraction::VerifyResult> results;
   for (std::size_t i = 0; i < model.size(); ++i) {
     const abstraction::TeamFollower& f = model.follower(i);
-    const abstraction::VerifyResult result = abstraction::verify(f.model, nullptr, regions);
+    std::optional<std::size_t> same;
+    for (std::size_t j = 0; j < i && !same; ++j)
+      if (abstraction::same_region_checks(model.follower(j).model, f.model)) same = j;
+    results.push_back(same ? results[*same] : abstraction::verify(f.model, nullptr, regions));
+    const abstraction::VerifyResult& result = results.back();
     clean = clean && result.clean();
     nlohmann::ordered_json one = abstraction::verify_report(f.model, regions, result);
     one["name"] = f.name;
+    one["shared_with"] = same ? nlohmann::ordered_json(model.follower(*same).name) : nlohmann::ordered_json(nullptr);
     followers.push_back(std::move(one));
-    std::cout << f.name << ": " << abstraction::verdict(result) << '\n';
+    std::cout << f.name << ": " << abstraction::verdict(result)
+              << (same ? " (the checks of " + model.follower(*same).name + ", which read the same)" : "") << '\n';
     for (const abstraction::Counterexample& c : result.counterexamples)
       std::cout << "  " << abstraction::check_name(c.check) << ' ' << f.model.partition().region_name(c.region)
                 << ' ' << abstraction::label_name(c.label) << " #" << c.index << " from (" << c.initial.x()

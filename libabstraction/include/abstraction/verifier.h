@@ -130,6 +130,14 @@ struct VerifyResult {
 VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options);
 
+/// Whether verify() without its closed loop reads the same from both models, so that
+/// one's result stands for the other's (the followers of a team whose partitions and
+/// tables agree): the partition, every control table and certificate, the vertex speed
+/// and the transition time; never in real air, whose checks read the noise and gusts
+/// too. The plants may differ only where those checks do not look: the leader's
+/// forbidden and obstacle regions. O(regions x labels).
+bool same_region_checks(const FormationModel& a, const FormationModel& b);
+
 /// {"scenario", "seed", "samples", "trajectories", "region_trajectories", ...,
 /// "labels": {name: summary}, "step_control", "bisimulation", "closed_loop",
 /// "violations", "counterexamples": [{"check", "region", "label", "index", "initial",
