@@ -29,13 +29,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/leader_geometry.h"
-#include "abstraction/plant_builder.h"
-#include "abstraction/certification.h"
-#include "abstraction/multi_affine.h"
-#include "abstraction/polar_partition.h"
-#include "abstraction/vertex_controls.h"
-#include "des/automaton_io.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/model/leader_geometry.h"
+#include "abstraction/model/plant_builder.h"
+#include "abstraction/partition/multi_affine.h"
+#include "abstraction/partition/polar_partition.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/io/automaton_io.h"
 
 namespace {
 

@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/attractor.h"
-#include "des/symbolic_attractor.h"
-#include "des/symbolic_supcon.h"
+#include "des/symbolic/symbolic_attractor.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/attractor.h"
 #include "families.h"
 
 namespace {

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "abstraction/campaign.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/formation_model.h"
-#include "des/process_group.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/verification/campaign.h"
+#include "des/support/process_group.h"
 
 int main(int argc, char** argv) try {
   abstraction::CampaignOptions options;

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/codegen.h"
+#include "des/codegen/codegen.h"
 #include "supervisor_like.h"
 
 namespace {

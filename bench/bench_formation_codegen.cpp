@@ -22,9 +22,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/formation_codegen.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
+#include "abstraction/codegen/formation_codegen.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/scenario.h"
 
 namespace {
 

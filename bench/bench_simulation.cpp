@@ -14,13 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/formation_model.h"
-#include "abstraction/actuator.h"
-#include "abstraction/certification.h"
-#include "abstraction/controller.h"
-#include "abstraction/scenario.h"
-#include "abstraction/simulation.h"
-#include "des/supcon.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/simulation/simulation.h"
+#include "des/synthesis/supcon.h"
 
 namespace {
 

@@ -16,14 +16,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/closed_loop_starts.h"
-#include "abstraction/team_controller.h"
-#include "abstraction/team_model.h"
-#include "abstraction/team_plan.h"
-#include "abstraction/team_simulation.h"
-#include "abstraction/team_synthesis.h"
-#include "abstraction/team_verifier.h"
-#include "des/splitmix64.h"
+#include "abstraction/simulation/closed_loop_starts.h"
+#include "abstraction/team/team_controller.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_plan.h"
+#include "abstraction/team/team_simulation.h"
+#include "abstraction/team/team_synthesis.h"
+#include "abstraction/team/team_verifier.h"
+#include "des/support/splitmix64.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "abstraction/formation_model.h"
-#include "abstraction/verifier.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/verification/verifier.h"
 
 int main(int argc, char** argv) try {
   const std::size_t samples = argc > 1 ? std::stoul(argv[1]) : 1000;

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/automaton.h"
-#include "des/automaton_io.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
 #include "supervisor_like.h"
 
 namespace {

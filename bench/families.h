@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::bench {
 

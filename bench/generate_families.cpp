@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/atomic_write.h"
-#include "des/automaton.h"
-#include "des/automaton_io.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
+#include "des/support/atomic_write.h"
 #include "families.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::bench {
 

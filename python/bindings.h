@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/automaton.h"
-#include "des/interrupt.h"
+#include "des/core/automaton.h"
+#include "des/support/interrupt.h"
 
 namespace des::python {
 

@@ -15,28 +15,28 @@
 #include <vector>
 
 #include "bindings.h"
-#include "des/automaton.h"
-#include "des/automaton_io.h"
-#include "des/bisimulation.h"
-#include "des/control_data.h"
-#include "des/control_equivalence.h"
-#include "des/controllability.h"
-#include "des/determinize.h"
-#include "des/dot_format.h"
-#include "des/error.h"
-#include "des/language.h"
-#include "des/minimize.h"
-#include "des/nonblocking.h"
-#include "des/nonconflict.h"
-#include "des/normality.h"
-#include "des/observability.h"
-#include "des/observation_synthesis.h"
-#include "des/projection.h"
-#include "des/supcon.h"
-#include "des/symbolic_supcon.h"
-#include "des/supervision.h"
-#include "des/supervisor_reduction.h"
-#include "des/synchronous_product.h"
+#include "des/checks/bisimulation.h"
+#include "des/checks/control_equivalence.h"
+#include "des/checks/controllability.h"
+#include "des/checks/language.h"
+#include "des/checks/nonblocking.h"
+#include "des/checks/nonconflict.h"
+#include "des/checks/normality.h"
+#include "des/checks/observability.h"
+#include "des/checks/supervision.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
+#include "des/io/dot_format.h"
+#include "des/operations/determinize.h"
+#include "des/operations/minimize.h"
+#include "des/operations/projection.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/error.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/control_data.h"
+#include "des/synthesis/observation_synthesis.h"
+#include "des/synthesis/supcon.h"
+#include "des/synthesis/supervisor_reduction.h"
 
 namespace py = pybind11;
 using des::python::automaton_list;
@@ -48,7 +48,7 @@ namespace des::python {
 namespace {
 
 // Raised by the SIGINT handler of a LongCall; std::atomic<bool> is lock-free here
-// (des/interrupt.h), so the handler may set it.
+// (des/support/interrupt.h), so the handler may set it.
 std::atomic<bool> sigint_caught{false};
 // Python runs its signal handlers in the main thread only, so only a call there takes
 // SIGINT over. Set when the module is imported.

@@ -13,18 +13,18 @@
 #include <string>
 #include <utility>
 
-#include "abstraction/certification_report.h"
-#include "abstraction/controller.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/formation_model.h"
-#include "abstraction/run_summary.h"
-#include "abstraction/scenario.h"
-#include "abstraction/simulation.h"
-#include "abstraction/verifier.h"
+#include "abstraction/certification/certification_report.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/simulation/run_summary.h"
+#include "abstraction/simulation/simulation.h"
+#include "abstraction/verification/verifier.h"
 #include "bindings.h"
-#include "des/error.h"
-#include "des/json_input.h"
-#include "des/supervision.h"
+#include "des/checks/supervision.h"
+#include "des/support/error.h"
+#include "des/support/json_input.h"
 
 namespace des::python {
 

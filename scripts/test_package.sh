@@ -7,11 +7,11 @@ build=${BUILD_DIR:-build}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/des-package.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
-# The platform module and Boost are the library's own business: neither is installed or
-# asked for.
-if find "$scratch/prefix" -name large_array.h | grep -q . ||
+# Boost and the libraries' private folders are their own business: no private header is
+# installed and Boost is not asked for.
+if find "$scratch/prefix" -name product_explorer.h -o -name verify_codec.h | grep -q . ||
    grep -rqs Boost "$scratch/prefix"/lib*/cmake/des; then
-  echo "package test: the installed package exposes large_array.h or depends on Boost" >&2
+  echo "package test: the installed package exposes a private header or depends on Boost" >&2
   exit 1
 fi
 cmake -S tests/package -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \

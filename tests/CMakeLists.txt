@@ -101,3 +101,9 @@ endif()
 if(NOT DES_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The include structure of docs/architecture.md: roots, des/support's independence, no
+# private folder read across libraries, no include cycle.
+find_program(DES_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME layout COMMAND ${DES_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layout.py
+                             ${PROJECT_SOURCE_DIR})

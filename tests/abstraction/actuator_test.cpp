@@ -3,14 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "abstraction/actuator.h"
-#include "abstraction/vertex_controls.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Vec2 polar(double r, double theta) { return {r * std::cos(theta), r * std::sin(theta)}; }
 

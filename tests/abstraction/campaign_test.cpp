@@ -6,13 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "abstraction/campaign.h"
-#include "abstraction/closed_loop_starts.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/run_summary.h"
-#include "abstraction/scenario.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/simulation/closed_loop_starts.h"
+#include "abstraction/simulation/run_summary.h"
 #include "abstraction/thread_world.h"
-#include "des/error.h"
+#include "abstraction/verification/campaign.h"
+#include "des/support/error.h"
 
 using namespace abstraction;
 

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <random>
 
-#include "abstraction/certification.h"
+#include "abstraction/certification/certification.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 

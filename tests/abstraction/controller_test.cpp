@@ -7,22 +7,23 @@
 #include <tuple>
 #include <vector>
 
-#include "abstraction/fig3_supervisor.h"
-#include "abstraction/leader_geometry.h"
-#include "abstraction/plant_builder.h"
-#include "abstraction/certification.h"
-#include "abstraction/controller.h"
-#include "abstraction/vertex_controls.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/model/fig3_supervisor.h"
+#include "abstraction/model/leader_geometry.h"
+#include "abstraction/model/plant_builder.h"
+#include "abstraction/partition/vertex_controls.h"
 #include "des/build_automaton.h"
-#include "des/error.h"
-#include "des/supcon.h"
+#include "des/support/constants.h"
+#include "des/support/error.h"
+#include "des/synthesis/supcon.h"
 
 using namespace abstraction;
 using des::test::build;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 const std::set<std::string> kLabelNames{"C0", "Cr+", "Cr-", "Ctheta+", "Ctheta-"};
 
 // The paper's partition and flight-test leader, or a leader on the follower's inward

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/detector.h"
-#include "abstraction/event_naming.h"
-#include "abstraction/leader_geometry.h"
+#include "abstraction/control/detector.h"
+#include "abstraction/model/event_naming.h"
+#include "abstraction/model/leader_geometry.h"
 
 using namespace abstraction;
 

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "abstraction/event_naming.h"
+#include "abstraction/model/event_naming.h"
 
 using namespace abstraction;
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "abstraction/certification.h"
-#include "abstraction/exit_analysis.h"
-#include "abstraction/multi_affine.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/certification/exit_analysis.h"
+#include "abstraction/partition/multi_affine.h"
 
 using namespace abstraction;
 

@@ -2,10 +2,10 @@
 
 #include <string>
 
-#include "abstraction/formation_model.h"
-#include "abstraction/leader_geometry.h"
-#include "abstraction/run_summary.h"
-#include "des/error.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/leader_geometry.h"
+#include "abstraction/simulation/run_summary.h"
+#include "des/support/error.h"
 
 using namespace abstraction;
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/leader_geometry.h"
+#include "abstraction/model/leader_geometry.h"
 #include "paper_fixtures.h"
 
 using namespace abstraction;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "abstraction/multi_affine.h"
+#include "abstraction/partition/multi_affine.h"
 
 using namespace abstraction;
 

@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/certification.h"
-#include "abstraction/polar_partition.h"
-#include "abstraction/vertex_controls.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/partition/polar_partition.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/support/constants.h"
 
 namespace abstraction::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 inline Certification paper_certification(const PolarPartition& partition) {
   return certify(partition, ControlTables(partition, 1.0), VelocityBound::disc(1.0));

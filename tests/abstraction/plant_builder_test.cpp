@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/fig3_supervisor.h"
-#include "abstraction/leader_geometry.h"
-#include "abstraction/plant_builder.h"
-#include "abstraction/certification.h"
-#include "abstraction/vertex_controls.h"
-#include "des/controllability.h"
-#include "des/error.h"
-#include "des/nonblocking.h"
-#include "des/supcon.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/model/fig3_supervisor.h"
+#include "abstraction/model/leader_geometry.h"
+#include "abstraction/model/plant_builder.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/checks/controllability.h"
+#include "des/checks/nonblocking.h"
+#include "des/support/error.h"
+#include "des/synthesis/supcon.h"
 #include "paper_fixtures.h"
 
 using namespace abstraction;

@@ -6,13 +6,14 @@
 #include <optional>
 #include <random>
 
-#include "abstraction/polar_partition.h"
+#include "abstraction/partition/polar_partition.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Vec2 polar(double r, double theta) { return {r * std::cos(theta), r * std::sin(theta)}; }
 

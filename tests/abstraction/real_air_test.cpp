@@ -8,17 +8,18 @@
 #include <optional>
 #include <vector>
 
-#include "abstraction/actuator.h"
-#include "abstraction/certification.h"
-#include "abstraction/detector.h"
-#include "abstraction/exit_analysis.h"
-#include "abstraction/real_air.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/certification/exit_analysis.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/control/detector.h"
+#include "abstraction/real_air/real_air.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 // Where a flight from `start` under `label` in region `id`, with the constant wind `w`,
 // leaves the region grown by `band` (the polar box of the certificate: the radii moved

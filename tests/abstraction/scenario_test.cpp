@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/scenario.h"
-#include "abstraction/vertex_controls.h"
-#include "des/error.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/support/error.h"
 
 using namespace abstraction;
 using json = nlohmann::json;

@@ -9,13 +9,14 @@
 #include <random>
 #include <vector>
 
-#include "abstraction/sector_distance.h"
+#include "abstraction/partition/sector_distance.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Vec2 polar(const Vec2& centre, double r, double theta) {
   return centre + r * Vec2(std::cos(theta), std::sin(theta));

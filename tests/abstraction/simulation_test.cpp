@@ -8,19 +8,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/formation_model.h"
-#include "abstraction/actuator.h"
-#include "abstraction/certification.h"
-#include "abstraction/controller.h"
-#include "abstraction/scenario.h"
-#include "abstraction/simulation.h"
-#include "des/supcon.h"
+#include "abstraction/certification/certification.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/simulation/simulation.h"
+#include "des/support/constants.h"
+#include "des/synthesis/supcon.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Vec2 polar(double r, double theta) { return {r * std::cos(theta), r * std::sin(theta)}; }
 

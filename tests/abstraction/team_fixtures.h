@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <vector>
 
-#include "abstraction/team_model.h"
-#include "abstraction/team_separation.h"
-#include "des/json_input.h"
-#include "des/supcon.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_separation.h"
+#include "des/support/json_input.h"
+#include "des/synthesis/supcon.h"
 
 namespace abstraction {
 

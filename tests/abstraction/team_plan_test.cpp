@@ -15,16 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/closed_loop_starts.h"
-#include "abstraction/sector_distance.h"
-#include "abstraction/team_controller.h"
-#include "abstraction/team_plan.h"
-#include "abstraction/team_separation.h"
-#include "abstraction/team_simulation.h"
-#include "abstraction/team_synthesis.h"
-#include "abstraction/team_verifier.h"
-#include "des/error.h"
-#include "des/splitmix64.h"
+#include "abstraction/partition/sector_distance.h"
+#include "abstraction/simulation/closed_loop_starts.h"
+#include "abstraction/team/team_controller.h"
+#include "abstraction/team/team_plan.h"
+#include "abstraction/team/team_separation.h"
+#include "abstraction/team/team_simulation.h"
+#include "abstraction/team/team_synthesis.h"
+#include "abstraction/team/team_verifier.h"
+#include "des/support/error.h"
+#include "des/support/splitmix64.h"
 #include "team_fixtures.h"
 
 using namespace abstraction;

@@ -17,18 +17,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/leader_geometry.h"
-#include "abstraction/scenario.h"
-#include "abstraction/sector_distance.h"
-#include "abstraction/vertex_controls.h"
-#include "des/error.h"
+#include "abstraction/model/leader_geometry.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/partition/sector_distance.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/support/constants.h"
+#include "des/support/error.h"
 
 using namespace abstraction;
 using json = nlohmann::json;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 // "left" holds ring 1 of the file's partition; "right" overrides the partition, its
 // speed and its target ring. Leader at (6, -6) and (6, 6) in their frames, clear of

@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/control_label.h"
-#include "abstraction/plant_builder.h"
-#include "abstraction/sector_distance.h"
-#include "abstraction/team_separation.h"
-#include "des/automaton.h"
-#include "des/event_renaming.h"
+#include "abstraction/model/plant_builder.h"
+#include "abstraction/partition/control_label.h"
+#include "abstraction/partition/sector_distance.h"
+#include "abstraction/team/team_separation.h"
 #include "des/automaton_difference.h"
-#include "des/supcon.h"
-#include "des/symbolic_supcon.h"
+#include "des/core/automaton.h"
+#include "des/operations/event_renaming.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/supcon.h"
 #include "paper_fixtures.h"
 
 using namespace abstraction;

@@ -15,20 +15,21 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/sector_distance.h"
-#include "abstraction/team_controller.h"
-#include "abstraction/team_model.h"
-#include "abstraction/team_simulation.h"
-#include "abstraction/team_separation.h"
-#include "abstraction/team_summary.h"
-#include "abstraction/team_synthesis.h"
-#include "abstraction/team_verifier.h"
-#include "abstraction/verifier.h"
+#include "abstraction/partition/sector_distance.h"
+#include "abstraction/team/team_controller.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_separation.h"
+#include "abstraction/team/team_simulation.h"
+#include "abstraction/team/team_summary.h"
+#include "abstraction/team/team_synthesis.h"
+#include "abstraction/team/team_verifier.h"
+#include "abstraction/verification/verifier.h"
+#include "des/checks/language.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/json_input.h"
+#include "des/support/splitmix64.h"
+#include "des/symbolic/symbolic_supcon.h"
 #include "team_fixtures.h"
-#include "des/json_input.h"
-#include "des/language.h"
-#include "des/splitmix64.h"
-#include "des/symbolic_supcon.h"
 
 using namespace abstraction;
 

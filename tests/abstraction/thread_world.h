@@ -1,6 +1,6 @@
 #pragma once
 // Ranks of one process group as threads of this process, for the tests of what is
-// spread over processes (des/process_group.h): all_gather waits until every rank has put
+// spread over processes (des/support/process_group.h): all_gather waits until every rank has put
 // its bytes, and may lose one rank's on the way (to see the loss refused).
 
 #include <condition_variable>
@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "des/process_group.h"
+#include "des/support/process_group.h"
 
 class ThreadWorld {
  public:

@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "abstraction/velocity_bound.h"
+#include "abstraction/partition/velocity_bound.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
@@ -83,7 +84,7 @@ TEST_CASE("invalid polygons are rejected") {
   // A pentagram turns left at every corner but winds twice.
   V star;
   for (int k = 0; k < 5; ++k) {
-    double angle = 3.14159265358979323846 / 2 + k * 4 * 3.14159265358979323846 / 5;
+    double angle = des::kPi / 2 + k * 4 * des::kPi / 5;
     star.emplace_back(std::cos(angle), std::sin(angle));
   }
   CHECK_THROWS_AS(VelocityBound::polygon(star), std::invalid_argument);

@@ -4,14 +4,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
-#include "abstraction/verifier.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/verification/verifier.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 Scenario load(const std::string& name) {
   return read_scenario_file(std::string(DES_SOURCE_DIR) + "/specs/uav/" + name);

@@ -18,11 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
-#include "abstraction/verifier.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/scenario.h"
 #include "abstraction/thread_world.h"
-#include "verify_codec.h"
+#include "abstraction/verification/verifier.h"
+#include "verification/verify_codec.h"
 
 using namespace abstraction;
 

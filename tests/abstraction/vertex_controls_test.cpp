@@ -2,13 +2,14 @@
 
 #include <cmath>
 
-#include "abstraction/vertex_controls.h"
+#include "abstraction/partition/vertex_controls.h"
+#include "des/support/constants.h"
 
 using namespace abstraction;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using des::kPi;
 
 double degrees(double d) { return d * kPi / 180; }
 

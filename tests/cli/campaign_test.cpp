@@ -3,8 +3,8 @@
 
 #include <cstdio>
 
-#include "abstraction/campaign.h"
-#include "abstraction/formation_design.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/verification/campaign.h"
 #include "cli/run_des.h"
 
 using namespace des::cli_test;

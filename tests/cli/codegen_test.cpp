@@ -14,14 +14,14 @@
 #include <set>
 #include <tuple>
 
-#include "abstraction/fig3_supervisor.h"
-#include "abstraction/formation_model.h"
-#include "abstraction/scenario.h"
-#include "des/automaton_io.h"
-#include "des/codegen_names.h"
+#include "abstraction/model/fig3_supervisor.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/scenario.h"
+#include "des/codegen/codegen_names.h"
+#include "des/io/automaton_io.h"
+#include "des/io/synthesis_problem.h"
 #include "des/random_automata.h"
-#include "des/supcon.h"
-#include "des/synthesis_problem.h"
+#include "des/synthesis/supcon.h"
 
 using namespace des::cli_test;
 using des::Automaton;

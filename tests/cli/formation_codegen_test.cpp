@@ -16,14 +16,14 @@
 #include <optional>
 #include <random>
 
-#include "abstraction/actuator.h"
-#include "abstraction/controller.h"
-#include "abstraction/detector.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/formation_model.h"
-#include "abstraction/scenario.h"
-#include "abstraction/simulation.h"
-#include "des/error.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/control/detector.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/simulation/simulation.h"
+#include "des/support/error.h"
 
 using namespace des::cli_test;
 using abstraction::Label;

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "des/error.h"
+#include "des/support/error.h"
 
 using des::cli::guarded;
 

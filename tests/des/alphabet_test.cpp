@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "des/alphabet.h"
+#include "des/core/alphabet.h"
 
 using namespace des;
 

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "des/support/atomic_write.h"
+#include "des/support/error.h"
+#include "des/support/platform.h"
 #include "scratch_dir.h"
-#include "des/atomic_write.h"
-#include "des/error.h"
-#include "platform/platform.h"
 
 namespace des {
 namespace {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "des/attractor.h"
-#include "des/error.h"
 #include "des/build_automaton.h"
 #include "des/random_automata.h"
+#include "des/support/error.h"
+#include "des/synthesis/attractor.h"
 
 using namespace des;
 using des::test::build;

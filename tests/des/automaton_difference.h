@@ -7,7 +7,7 @@
 #include <string>
 #include <tuple>
 
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::test {
 

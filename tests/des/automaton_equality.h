@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "automaton_difference.h"
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::test {
 

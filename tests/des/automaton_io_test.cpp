@@ -10,12 +10,12 @@
 
 #include <unistd.h>
 
-#include "scratch_dir.h"
-#include "des/automaton.h"
-#include "des/atomic_write.h"
-#include "des/automaton_io.h"
-#include "des/error.h"
 #include "automaton_equality.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
+#include "des/support/atomic_write.h"
+#include "des/support/error.h"
+#include "scratch_dir.h"
 
 using namespace des;
 namespace fs = std::filesystem;

@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/automaton.h"
-#include "des/automaton_json.h"
-#include "des/error.h"
 #include "automaton_equality.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_json.h"
+#include "des/support/error.h"
 
 using namespace des;
 

@@ -4,9 +4,9 @@
 #include <random>
 
 #include "automaton_equality.h"
-#include "des/automaton.h"
-#include "des/error.h"
-#include "des/trim.h"
+#include "des/core/automaton.h"
+#include "des/operations/trim.h"
+#include "des/support/error.h"
 #include "random_automata.h"
 
 using namespace des;

@@ -5,10 +5,10 @@
 #include <stdexcept>
 
 #include "build_automaton.h"
-#include "des/bisimulation.h"
-#include "des/language.h"
-#include "des/minimize.h"
-#include "des/trim.h"
+#include "des/checks/bisimulation.h"
+#include "des/checks/language.h"
+#include "des/operations/minimize.h"
+#include "des/operations/trim.h"
 #include "random_automata.h"
 
 using namespace des;

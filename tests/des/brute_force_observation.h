@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton.h"
 #include "des/build_automaton.h"
+#include "des/core/automaton.h"
 #include "des/random_automata.h"
 
 namespace des::test {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::test {
 

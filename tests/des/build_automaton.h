@@ -7,7 +7,7 @@
 #include <tuple>
 #include <vector>
 
-#include "des/automaton.h"
+#include "des/core/automaton.h"
 
 namespace des::test {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "des/byte_codec.h"
+#include "des/support/byte_codec.h"
 
 namespace des {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "des/codegen_names.h"
+#include "des/codegen/codegen_names.h"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <tuple>
 #include <unistd.h>
 
-#include "des/automaton.h"
-#include "des/dot_format.h"
-#include "des/error.h"
+#include "des/core/automaton.h"
+#include "des/io/dot_format.h"
+#include "des/support/error.h"
 
 using namespace des;
 using Catch::Matchers::Contains;

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "des/build_automaton.h"
-#include "des/error.h"
-#include "des/event_renaming.h"
-#include "des/language.h"
+#include "des/checks/language.h"
+#include "des/operations/event_renaming.h"
+#include "des/support/error.h"
 
 using namespace des;
 using des::test::build;

@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "platform/large_array.h"
-#include "platform/fault_ahead.h"
+#include "des/support/fault_ahead.h"
+#include "des/support/large_array.h"
 
 namespace des {
 namespace {

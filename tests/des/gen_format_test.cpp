@@ -8,9 +8,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "des/automaton.h"
-#include "des/error.h"
-#include "des/gen_format.h"
+#include "des/core/automaton.h"
+#include "des/io/gen_format.h"
+#include "des/support/error.h"
 
 using namespace des;
 using Catch::Matchers::Contains;

@@ -11,8 +11,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "des/id_index.h"
-#include "hash_mix.h"
+#include "des/support/hash_mix.h"
+#include "des/support/id_index.h"
 
 namespace des {
 namespace {

@@ -1,4 +1,4 @@
-// The stop flag of des/interrupt.h: a raised flag stops a product exploration of its
+// The stop flag of des/support/interrupt.h: a raised flag stops a product exploration of its
 // thread with Interrupted once 65536 states are made, a lowered one lets it finish, the
 // innermost scope counts and an ended scope leaves the thread unwatched; parallel_for
 // hands the caller's flag to its workers.
@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "build_automaton.h"
-#include "des/error.h"
-#include "des/interrupt.h"
-#include "des/parallel_for.h"
-#include "des/synchronous_product.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/error.h"
+#include "des/support/interrupt.h"
+#include "des/support/parallel_for.h"
 
 using namespace des;
 

@@ -1,4 +1,4 @@
-// The validating JSON layer (des/json_input.h): duplicate keys at any depth, numbers
+// The validating JSON layer (des/support/json_input.h): duplicate keys at any depth, numbers
 // beyond a double and syntax errors as InputError with their place, and the typed views'
 // failures naming the JSON pointer (RFC 6901) of the value.
 
@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "des/error.h"
-#include "des/json_input.h"
+#include "des/support/error.h"
+#include "des/support/json_input.h"
 
 using namespace des;
 using json = nlohmann::json;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <random>
 
-#include "des/determinize.h"
-#include "des/error.h"
-#include "des/language.h"
+#include "des/checks/language.h"
+#include "des/operations/determinize.h"
+#include "des/support/error.h"
 #include "random_automata.h"
 
 using namespace des;

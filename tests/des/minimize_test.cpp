@@ -4,10 +4,10 @@
 #include <numeric>
 #include <random>
 
-#include "des/error.h"
-#include "des/language.h"
-#include "des/minimize.h"
-#include "des/trim.h"
+#include "des/checks/language.h"
+#include "des/operations/minimize.h"
+#include "des/operations/trim.h"
+#include "des/support/error.h"
 #include "random_automata.h"
 
 using namespace des;

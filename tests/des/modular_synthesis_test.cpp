@@ -1,6 +1,6 @@
 // Local modular synthesis on Wonham's small factory and transfer lines: local plants,
 // the nonconflict verdict, and, when nonconflicting, the closed loop of all local
-// supervisors against the monolithic supcon (des/language.h).
+// supervisors against the monolithic supcon (des/checks/language.h).
 
 #include <catch2/catch.hpp>
 
@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton_io.h"
-#include "des/error.h"
-#include "des/language.h"
-#include "des/modular_synthesis.h"
-#include "des/nonconflict.h"
-#include "des/supcon.h"
-#include "des/synchronous_product.h"
-#include "des/synthesis_problem.h"
+#include "des/checks/language.h"
+#include "des/checks/nonconflict.h"
+#include "des/io/automaton_io.h"
+#include "des/io/synthesis_problem.h"
+#include "des/operations/synchronous_product.h"
 #include "des/random_automata.h"
+#include "des/support/error.h"
+#include "des/synthesis/modular_synthesis.h"
+#include "des/synthesis/supcon.h"
 
 using namespace des;
 

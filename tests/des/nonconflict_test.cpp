@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "des/build_automaton.h"
-#include "des/nonblocking.h"
-#include "des/nonconflict.h"
+#include "des/checks/nonblocking.h"
+#include "des/checks/nonconflict.h"
+#include "des/operations/synchronous_product.h"
+#include "des/operations/trim.h"
 #include "des/random_automata.h"
-#include "des/synchronous_product.h"
-#include "des/trim.h"
 
 using namespace des;
 using namespace des::test;

@@ -6,12 +6,12 @@
 
 #include <random>
 
-#include "des/build_automaton.h"
 #include "des/brute_force_observation.h"
-#include "des/error.h"
-#include "des/normality.h"
-#include "des/observability.h"
+#include "des/build_automaton.h"
+#include "des/checks/normality.h"
+#include "des/checks/observability.h"
 #include "des/random_automata.h"
+#include "des/support/error.h"
 
 using namespace des;
 using des::test::attributes;

@@ -14,17 +14,18 @@
 
 #include "des/brute_force_observation.h"
 #include "des/build_automaton.h"
-#include "des/controllability.h"
-#include "des/error.h"
-#include "des/language.h"
-#include "des/nonblocking.h"
-#include "des/normality.h"
-#include "des/observability.h"
-#include "des/observation_synthesis.h"
-#include "des/projection.h"
+#include "des/checks/controllability.h"
+#include "des/checks/language.h"
+#include "des/checks/nonblocking.h"
+#include "des/checks/normality.h"
+#include "des/checks/observability.h"
+#include "des/operations/projection.h"
+#include "des/operations/synchronous_product.h"
+#include "des/operations/trim.h"
 #include "des/random_automata.h"
-#include "des/supcon.h"
-#include "des/trim.h"
+#include "des/support/error.h"
+#include "des/synthesis/observation_synthesis.h"
+#include "des/synthesis/supcon.h"
 
 using namespace des;
 using des::test::attributes;

@@ -10,11 +10,11 @@
 
 #include "des/brute_force_observation.h"
 #include "des/build_automaton.h"
-#include "des/controllability.h"
-#include "des/error.h"
-#include "des/observability.h"
-#include "des/observer_control.h"
+#include "des/checks/controllability.h"
+#include "des/checks/observability.h"
 #include "des/random_automata.h"
+#include "des/support/error.h"
+#include "des/synthesis/observer_control.h"
 
 using namespace des;
 using des::test::attributes;

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "des/parallel_for.h"
+#include "des/support/parallel_for.h"
 
 namespace des {
 namespace {

@@ -19,15 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
+#include "des/io/automaton_json.h"
+#include "des/support/atomic_write.h"
+#include "des/support/error.h"
+#include "des/support/fault_ahead.h"
+#include "des/support/large_array.h"
+#include "des/support/platform.h"
 #include "scratch_dir.h"
-#include "des/atomic_write.h"
-#include "des/automaton.h"
-#include "des/automaton_io.h"
-#include "des/automaton_json.h"
-#include "des/error.h"
-#include "platform/fault_ahead.h"
-#include "platform/large_array.h"
-#include "platform/platform.h"
 
 namespace des {
 namespace {

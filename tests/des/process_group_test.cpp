@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "des/process_group.h"
+#include "des/support/process_group.h"
 
 namespace des {
 namespace {

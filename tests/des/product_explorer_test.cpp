@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "des/error.h"
-#include "product_explorer.h"
 #include "des/random_automata.h"
+#include "des/support/error.h"
+#include "operations/product_explorer.h"
 
 namespace des {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <random>
 
-#include "des/determinize.h"
-#include "des/error.h"
-#include "des/minimize.h"
-#include "des/projection.h"
+#include "des/operations/determinize.h"
+#include "des/operations/minimize.h"
+#include "des/operations/projection.h"
+#include "des/support/error.h"
 #include "random_automata.h"
 
 using namespace des;

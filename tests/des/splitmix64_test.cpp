@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "des/splitmix64.h"
+#include "des/support/splitmix64.h"
 
 namespace des {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "des/strongly_connected.h"
+#include "des/operations/strongly_connected.h"
 #include "random_automata.h"
 
 namespace {

@@ -12,14 +12,14 @@
 
 #include "des/automaton_difference.h"
 #include "des/brute_force_supervisor.h"
-#include "des/controllability.h"
-#include "des/nonblocking.h"
+#include "des/checks/controllability.h"
+#include "des/checks/nonblocking.h"
+#include "des/operations/synchronous_product.h"
+#include "des/operations/trim.h"
 #include "des/random_automata.h"
-#include "des/supcon.h"
-#include "des/symbolic_checks.h"
-#include "des/symbolic_supcon.h"
-#include "des/synchronous_product.h"
-#include "des/trim.h"
+#include "des/symbolic/symbolic_checks.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/supcon.h"
 
 using namespace des;
 using namespace des::test;

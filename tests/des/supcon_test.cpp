@@ -1,12 +1,12 @@
 #include <catch2/catch.hpp>
 
-#include "des/control_data.h"
-#include "des/controllability.h"
-#include "des/nonblocking.h"
-#include "des/supcon.h"
-#include "des/synchronous_product.h"
-#include "des/error.h"
 #include "des/build_automaton.h"
+#include "des/checks/controllability.h"
+#include "des/checks/nonblocking.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/error.h"
+#include "des/synthesis/control_data.h"
+#include "des/synthesis/supcon.h"
 
 using namespace des;
 using des::test::build;

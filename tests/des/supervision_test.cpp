@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "build_automaton.h"
-#include "des/error.h"
-#include "des/supervision.h"
+#include "des/checks/supervision.h"
+#include "des/support/error.h"
 
 using namespace des;
 

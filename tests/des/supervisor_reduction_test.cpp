@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton_io.h"
 #include "des/build_automaton.h"
-#include "des/control_equivalence.h"
-#include "des/error.h"
+#include "des/checks/control_equivalence.h"
+#include "des/io/automaton_io.h"
+#include "des/io/synthesis_problem.h"
 #include "des/random_automata.h"
-#include "des/supcon.h"
-#include "des/supervisor_reduction.h"
-#include "des/synthesis_problem.h"
+#include "des/support/error.h"
+#include "des/synthesis/supcon.h"
+#include "des/synthesis/supervisor_reduction.h"
 #include "families.h"
 
 using namespace des;

@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "des/attractor.h"
-#include "des/error.h"
+#include "des/operations/synchronous_product.h"
 #include "des/random_automata.h"
-#include "des/supcon.h"
-#include "des/supervisor.h"
-#include "des/symbolic_attractor.h"
-#include "des/symbolic_supcon.h"
-#include "des/synchronous_product.h"
+#include "des/support/error.h"
+#include "des/symbolic/symbolic_attractor.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/attractor.h"
+#include "des/synthesis/supcon.h"
+#include "des/synthesis/supervisor.h"
 #include "families.h"
 
 using namespace des;

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "des/automaton_difference.h"
-#include "des/error.h"
-#include "des/supcon.h"
-#include "des/supervisor.h"
-#include "des/symbolic_supcon.h"
-#include "des/synthesis_problem.h"
+#include "des/io/synthesis_problem.h"
+#include "des/support/error.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/supcon.h"
+#include "des/synthesis/supervisor.h"
 #include "families.h"
 #include "random_automata.h"
 #include "symbolic/exact_count.h"

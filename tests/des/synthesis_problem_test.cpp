@@ -6,9 +6,9 @@
 
 #include <unistd.h>
 
-#include "des/automaton.h"
-#include "des/error.h"
-#include "des/synthesis_problem.h"
+#include "des/core/automaton.h"
+#include "des/io/synthesis_problem.h"
+#include "des/support/error.h"
 
 using namespace des;
 namespace fs = std::filesystem;

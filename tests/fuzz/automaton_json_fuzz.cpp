@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "des/automaton_json.h"
-#include "des/error.h"
+#include "des/io/automaton_json.h"
+#include "des/support/error.h"
 #include "input_bounds.h"
 #include "round_trip.h"
 

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "des/error.h"
-#include "des/gen_format.h"
+#include "des/io/gen_format.h"
+#include "des/support/error.h"
 #include "input_bounds.h"
 #include "round_trip.h"
 

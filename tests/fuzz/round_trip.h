@@ -10,9 +10,9 @@
 #include <string>
 
 #include "automaton_difference.h"
-#include "des/automaton.h"
-#include "des/automaton_json.h"
-#include "des/gen_format.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_json.h"
+#include "des/io/gen_format.h"
 
 namespace des::fuzz {
 

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/scenario.h"
-#include "des/error.h"
-#include "des/json_input.h"
+#include "abstraction/model/scenario.h"
+#include "des/support/error.h"
+#include "des/support/json_input.h"
 #include "round_trip.h"
 
 namespace {

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "des/error.h"
-#include "des/synthesis_problem.h"
+#include "des/io/synthesis_problem.h"
+#include "des/support/error.h"
 #include "input_bounds.h"
 #include "round_trip.h"
 

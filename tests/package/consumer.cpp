@@ -2,8 +2,8 @@
 // supervisor's size so the caller can compare it with the known 12 states.
 #include <iostream>
 
-#include "des/supcon.h"
-#include "des/synthesis_problem.h"
+#include "des/io/synthesis_problem.h"
+#include "des/synthesis/supcon.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

@@ -4,8 +4,8 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/certification_report.h"
-#include "abstraction/formation_model.h"
+#include "abstraction/certification/certification_report.h"
+#include "abstraction/model/formation_model.h"
 #include "command.h"
 #include "formation_files.h"
 

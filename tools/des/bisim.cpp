@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/bisimulation.h"
+#include "des/checks/bisimulation.h"
 
 namespace des::cli {
 

@@ -6,14 +6,14 @@
 #include <memory>
 
 #include "command.h"
-#include "des/control_equivalence.h"
-#include "des/controllability.h"
-#include "des/language.h"
-#include "des/nonblocking.h"
-#include "des/nonconflict.h"
-#include "des/normality.h"
-#include "des/observability.h"
-#include "des/symbolic_checks.h"
+#include "des/checks/control_equivalence.h"
+#include "des/checks/controllability.h"
+#include "des/checks/language.h"
+#include "des/checks/nonblocking.h"
+#include "des/checks/nonconflict.h"
+#include "des/checks/normality.h"
+#include "des/checks/observability.h"
+#include "des/symbolic/symbolic_checks.h"
 
 namespace des::cli {
 

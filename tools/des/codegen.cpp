@@ -6,13 +6,13 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/formation_codegen.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/scenario.h"
+#include "abstraction/codegen/formation_codegen.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/scenario.h"
 #include "command.h"
-#include "des/codegen.h"
-#include "des/codegen_names.h"
-#include "des/error.h"
+#include "des/codegen/codegen.h"
+#include "des/codegen/codegen_names.h"
+#include "des/support/error.h"
 
 namespace des::cli {
 

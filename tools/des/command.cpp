@@ -11,8 +11,8 @@
 #include <string>
 #include <system_error>
 
-#include "des/error.h"
-#include "des/supervision.h"
+#include "des/checks/supervision.h"
+#include "des/support/error.h"
 
 namespace des::cli {
 

@@ -10,12 +10,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "des/automaton.h"
-#include "des/atomic_write.h"
-#include "des/automaton_io.h"
-#include "des/automaton_json.h"
-#include "des/symbolic_options.h"
-#include "des/synchronous_product.h"
+#include "des/core/automaton.h"
+#include "des/io/automaton_io.h"
+#include "des/io/automaton_json.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/atomic_write.h"
+#include "des/symbolic/symbolic_options.h"
 
 namespace des::cli {
 

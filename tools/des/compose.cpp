@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "command.h"
+#include "des/operations/synchronous_product.h"
 
 namespace des::cli {
 

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "command.h"
-#include "des/automaton_io.h"
-#include "des/control_data.h"
-#include "des/observer_control.h"
+#include "des/io/automaton_io.h"
+#include "des/synthesis/control_data.h"
+#include "des/synthesis/observer_control.h"
 
 namespace des::cli {
 

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "command.h"
-#include "des/control_data.h"
-#include "des/dot_format.h"
-#include "des/error.h"
+#include "des/io/dot_format.h"
+#include "des/support/error.h"
+#include "des/synthesis/control_data.h"
 #include "formation_files.h"
 
 namespace des::cli {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "abstraction/formation_design.h"
-#include "abstraction/formation_model.h"
-#include "abstraction/simulation.h"
-#include "des/automaton.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/model/formation_model.h"
+#include "abstraction/simulation/simulation.h"
+#include "des/core/automaton.h"
 
 namespace des::cli {
 

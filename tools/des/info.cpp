@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "command.h"
-#include "des/strongly_connected.h"
-#include "des/trim.h"
+#include "des/operations/strongly_connected.h"
+#include "des/operations/trim.h"
 
 namespace des::cli {
 

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "command.h"
-#include "des/bisimulation.h"
-#include "des/determinize.h"
-#include "des/minimize.h"
+#include "des/checks/bisimulation.h"
+#include "des/operations/determinize.h"
+#include "des/operations/minimize.h"
 
 namespace des::cli {
 

@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "command.h"
-#include "des/error.h"
-#include "des/projection.h"
+#include "des/operations/projection.h"
+#include "des/support/error.h"
 
 namespace des::cli {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/supervisor_reduction.h"
+#include "des/synthesis/supervisor_reduction.h"
 
 namespace des::cli {
 

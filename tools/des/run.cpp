@@ -6,12 +6,12 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/certification_report.h"
-#include "abstraction/controller.h"
-#include "abstraction/formation_design.h"
-#include "abstraction/run_summary.h"
+#include "abstraction/certification/certification_report.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/simulation/run_summary.h"
 #include "command.h"
-#include "des/json_input.h"
+#include "des/support/json_input.h"
 #include "formation_files.h"
 #include "team_run.h"
 

@@ -3,8 +3,8 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/controller.h"
-#include "abstraction/run_summary.h"
+#include "abstraction/control/controller.h"
+#include "abstraction/simulation/run_summary.h"
 #include "command.h"
 #include "formation_files.h"
 

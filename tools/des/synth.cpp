@@ -8,19 +8,20 @@
 #include <optional>
 
 #include "command.h"
-#include "des/automaton_io.h"
-#include "des/control_data.h"
-#include "des/dot_format.h"
-#include "des/error.h"
-#include "des/guards_format.h"
-#include "des/minimize.h"
-#include "des/modular_synthesis.h"
-#include "des/nonconflict.h"
-#include "des/observation_synthesis.h"
-#include "des/supcon.h"
-#include "des/supervisor_reduction.h"
-#include "des/symbolic_supcon.h"
-#include "des/synthesis_problem.h"
+#include "des/checks/nonconflict.h"
+#include "des/io/automaton_io.h"
+#include "des/io/dot_format.h"
+#include "des/io/guards_format.h"
+#include "des/io/synthesis_problem.h"
+#include "des/operations/minimize.h"
+#include "des/operations/synchronous_product.h"
+#include "des/support/error.h"
+#include "des/symbolic/symbolic_supcon.h"
+#include "des/synthesis/control_data.h"
+#include "des/synthesis/modular_synthesis.h"
+#include "des/synthesis/observation_synthesis.h"
+#include "des/synthesis/supcon.h"
+#include "des/synthesis/supervisor_reduction.h"
 
 namespace des::cli {
 

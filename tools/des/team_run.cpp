@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include "abstraction/certification_report.h"
-#include "abstraction/team_model.h"
-#include "abstraction/team_plan.h"
-#include "abstraction/team_simulation.h"
-#include "abstraction/team_summary.h"
-#include "abstraction/team_synthesis.h"
+#include "abstraction/certification/certification_report.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_plan.h"
+#include "abstraction/team/team_simulation.h"
+#include "abstraction/team/team_summary.h"
+#include "abstraction/team/team_synthesis.h"
 #include "command.h"
-#include "des/guards_format.h"
+#include "des/io/guards_format.h"
 #include "formation_files.h"
 
 namespace des::cli {

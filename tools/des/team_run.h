@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "abstraction/scenario.h"
-#include "abstraction/team_synthesis.h"
+#include "abstraction/model/scenario.h"
+#include "abstraction/team/team_synthesis.h"
 
 namespace des::cli {
 

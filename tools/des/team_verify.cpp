@@ -6,10 +6,10 @@
 #include <optional>
 #include <vector>
 
-#include "abstraction/team_model.h"
-#include "abstraction/team_synthesis.h"
-#include "abstraction/team_verifier.h"
-#include "abstraction/verifier.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_synthesis.h"
+#include "abstraction/team/team_verifier.h"
+#include "abstraction/verification/verifier.h"
 #include "command.h"
 #include "formation_files.h"
 #include "team_run.h"

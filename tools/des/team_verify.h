@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "abstraction/scenario.h"
+#include "abstraction/model/scenario.h"
 
 namespace des::cli {
 

@@ -6,12 +6,12 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/formation_design.h"
-#include "abstraction/verifier.h"
+#include "abstraction/model/formation_design.h"
+#include "abstraction/verification/verifier.h"
 #include "command.h"
-#include "des/error.h"
-#include "des/process_group.h"
-#include "des/json_input.h"
+#include "des/support/error.h"
+#include "des/support/json_input.h"
+#include "des/support/process_group.h"
 #include "formation_files.h"
 #include "team_verify.h"
 

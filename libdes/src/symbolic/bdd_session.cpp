@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "des/error.h"
+#include "des/support/error.h"
 
 namespace des::detail {
 

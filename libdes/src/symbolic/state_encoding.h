@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "des/automaton.h"
-#include "des/symbolic_options.h"
+#include "des/core/automaton.h"
+#include "des/symbolic/symbolic_options.h"
 
 namespace des::detail {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "des/error.h"
-#include "des/interrupt.h"
+#include "des/support/error.h"
+#include "des/support/interrupt.h"
 
 namespace des::detail {
 

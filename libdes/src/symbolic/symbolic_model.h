@@ -10,10 +10,10 @@
 #include <optional>
 #include <vector>
 
-#include "des/automaton.h"
-#include "des/decision_diagram.h"
-#include "des/synchronous_product.h"
-#include "des/symbolic_options.h"
+#include "des/core/automaton.h"
+#include "des/operations/synchronous_product.h"
+#include "des/symbolic/decision_diagram.h"
+#include "des/symbolic/symbolic_options.h"
 #include "symbolic/bdd_session.h"
 #include "symbolic/exact_count.h"
 #include "symbolic/state_encoding.h"

@@ -1,0 +1,83 @@
+#pragma once
+// The prioritised team plan: followers fly in waves, each to its target ring where it
+// holds, while the others wait in their regions under C0 (a decision not taken). A turn is
+// the follower's attractor (des/synthesis/attractor.h) on its own team plant with every region
+// forbidden that conflicts with another follower's present region or with a region on the
+// turn of one flying in the same wave. A wave takes, in file order (those that cannot
+// wait first), every follower whose turn can then be forced. Never builds a joint state
+// set: O(N^2 turns x (plant states + transitions)) per joint start.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "abstraction/partition/control_label.h"
+#include "abstraction/team/team_model.h"
+#include "des/core/automaton.h"
+
+namespace abstraction {
+
+/// One abstract step of the plan: a label (controllable) or an event the plant raises.
+struct TeamPlanStep {
+  std::size_t follower = 0;
+  des::EventId event = 0;      // follower's team plant event
+  std::optional<Label> label;  // set for a label
+};
+
+/// One follower's turn: the plan's steps [begin, end).
+struct TeamPlanTurn {
+  std::size_t follower = 0;
+  std::size_t begin = 0, end = 0;
+};
+
+struct TeamPlan {
+  /// Each follower's team plant state once its start is admitted and detected: the
+  /// plan's first joint state.
+  std::vector<des::StateId> start_states;
+  /// The followers that fly together, wave after wave; every follower once. The steps
+  /// of one wave's turns may interleave in any order.
+  std::vector<std::vector<TeamPlanTurn>> waves;
+  std::vector<TeamPlanStep> steps;  // every label and event after the starts' detections
+};
+
+class TeamPlanner {
+ public:
+  /// Kept by reference. O(followers x plant states + conflicting region pairs).
+  explicit TeamPlanner(const TeamModel& model);
+
+  /// The plan from the joint start (one region per follower), or nullopt with `why` set:
+  /// a start the leader forbids, two starts in conflicting regions, a follower that would
+  /// have to wait where C0 is not offered, or a point where no remaining follower's turn
+  /// can be forced.
+  std::optional<TeamPlan> plan(const std::vector<RegionId>& starts, std::string* why = nullptr) const;
+
+  /// A bound on the plan's flight time, s: per wave, the longest turn's exit-time bounds
+  /// (abstraction/certification/exit_analysis.h) and transition times; the waves one after another.
+  /// Infinite where a label's margin is not positive or a follower's model is not
+  /// certified.
+  double time_bound(const TeamPlan& plan) const;
+
+  /// Whether follower i in region a and follower j in region b conflict (i != j).
+  bool conflict(std::size_t i, RegionId a, std::size_t j, RegionId b) const;
+  /// The regions follower i may occupy in team plant state s (none, one or two).
+  const std::vector<RegionId>& occupied(std::size_t i, des::StateId s) const { return occupied_[i][s]; }
+
+ private:
+  /// Follower i's turn from `state`, kept apart from the other followers' `regions`
+  /// (each a follower and a region it may occupy): appends its steps and the regions it
+  /// passes, and returns its final state, or kNoState when it cannot be forced.
+  des::StateId turn(std::size_t i, des::StateId state,
+                    const std::vector<std::pair<std::size_t, RegionId>>& regions,
+                    std::vector<TeamPlanStep>& steps, std::vector<RegionId>& passed) const;
+  /// Follows the events the plant raises by itself (P's detection, Ob) from `state`.
+  des::StateId settle(std::size_t i, des::StateId state) const;
+
+  const TeamModel& model_;
+  std::vector<std::vector<std::vector<RegionId>>> occupied_;  // [follower][state]
+  /// [i * N + j][b]: the regions of follower i that conflict with region b of follower j.
+  std::vector<std::vector<std::vector<RegionId>>> conflicting_;
+};
+
+}  // namespace abstraction

@@ -1,0 +1,204 @@
+// The prioritised team plan, see abstraction/team/team_plan.h.
+
+#include "abstraction/team/team_plan.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "abstraction/certification/exit_analysis.h"
+#include "abstraction/team/team_separation.h"
+#include "des/synthesis/attractor.h"
+
+namespace abstraction {
+
+TeamPlanner::TeamPlanner(const TeamModel& model) : model_(model) {
+  const std::size_t n = model.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const TeamFollower& f = model.follower(i);
+    const PolarPartition& partition = f.model.partition();
+    std::vector<std::vector<RegionId>>& where = occupied_.emplace_back(f.plant.num_states());
+    for (RegionId r = 0; r < partition.num_regions(); ++r)
+      for (const des::StateId s : region_states(partition, f.layout, r)) where[s].push_back(r);
+  }
+  conflicting_.resize(n * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      conflicting_[i * n + j].resize(model.follower(j).model.partition().num_regions());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (const auto& [a, b] : model.conflicts(i, j)) {
+        conflicting_[i * n + j][b].push_back(a);
+        conflicting_[j * n + i][a].push_back(b);
+      }
+}
+
+bool TeamPlanner::conflict(std::size_t i, RegionId a, std::size_t j, RegionId b) const {
+  for (const RegionId c : conflicting_[i * model_.size() + j][b])
+    if (c == a) return true;
+  return false;
+}
+
+des::StateId TeamPlanner::settle(std::size_t i, des::StateId state) const {
+  const des::Automaton& plant = model_.follower(i).plant;
+  for (;;) {
+    const des::TransitionRange out = plant.transitions_from(state);
+    if (out.size() != 1 || plant.alphabet()[out.begin()->event].controllable()) return state;
+    state = out.begin()->target;
+  }
+}
+
+des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
+                               const std::vector<std::pair<std::size_t, RegionId>>& regions,
+                               std::vector<TeamPlanStep>& steps, std::vector<RegionId>& passed) const {
+  const TeamFollower& f = model_.follower(i);
+  const des::Automaton& plant = f.plant;
+  const std::size_t n = model_.size();
+  std::vector<std::uint8_t> blocked(f.model.partition().num_regions(), 0);
+  for (RegionId r = 0; r < blocked.size(); ++r) blocked[r] = f.model.forbidden(r);
+  for (const auto& [j, region] : regions)
+    for (const RegionId r : conflicting_[i * n + j][region]) blocked[r] = 1;
+
+  // The plant with every state in a blocked region (and beyond the horizon) made an
+  // unmarked sink: a controllable move there is never chosen, and a raised event
+  // leading there leaves its source unranked.
+  const auto sink = [&](des::StateId s) {
+    if (s == f.layout.outside) return true;
+    for (const RegionId r : occupied_[i][s])
+      if (blocked[r]) return true;
+    return false;
+  };
+  des::RowBuilder rows(plant.name(), plant.alphabet().size(), plant.num_states(), plant.num_transitions());
+  for (des::StateId s = 0; s < plant.num_states(); ++s) {
+    if (sink(s)) continue;
+    rows.set_marked(s, plant.is_marked(s));
+    for (const des::Transition& t : plant.transitions_from(s)) rows.add(s, t.event, t.target);
+  }
+  rows.add_initial(plant.initial_state());
+  const std::vector<std::size_t> ranks = des::attractor_ranks(std::move(rows).build(plant.alphabet()));
+  if (ranks[state] == des::kNoRank) return des::kNoState;
+
+  const auto pass = [&](des::StateId s) {
+    passed.insert(passed.end(), occupied_[i][s].begin(), occupied_[i][s].end());
+  };
+  pass(state);
+  while (ranks[state] != 0) {
+    std::optional<TeamPlanStep> next;
+    for (const Label label : kLabels) {
+      const des::EventId e = FormationEvents::label(label);
+      const des::StateId to = plant.successor(state, e);
+      if (to != des::kNoState && ranks[to] + 1 == ranks[state] &&
+          (!next || tie_place(label) < tie_place(*next->label)))
+        next = TeamPlanStep{i, e, label};
+    }
+    if (!next) {
+      // The rank is achieved by waiting: the plant's one event here.
+      const des::TransitionRange out = plant.transitions_from(state);
+      if (out.size() != 1 || plant.alphabet()[out.begin()->event].controllable())
+        throw std::logic_error("team plan: " + plant.state_label(state) + " raises more than one event");
+      next = TeamPlanStep{i, out.begin()->event, std::nullopt};
+    }
+    steps.push_back(*next);
+    state = plant.successor(state, next->event);
+    pass(state);
+  }
+  return state;
+}
+
+std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, std::string* why) const {
+  const std::size_t n = model_.size();
+  if (starts.size() != n) throw std::invalid_argument("team plan: one start per follower is needed");
+  const auto refuse = [&](std::string reason) -> std::optional<TeamPlan> {
+    if (why) *why = std::move(reason);
+    return std::nullopt;
+  };
+  const auto where = [&](std::size_t i, RegionId r) {
+    return model_.follower(i).name + " in " + model_.follower(i).model.partition().region_name(r);
+  };
+  TeamPlan plan;
+  for (std::size_t i = 0; i < n; ++i) {
+    const des::Automaton& plant = model_.follower(i).plant;
+    const des::StateId started = plant.successor(plant.initial_state(), model_.start_event(i, starts[i]));
+    if (started == des::kNoState) return refuse(where(i, starts[i]) + " starts where the leader forbids");
+    for (std::size_t j = 0; j < i; ++j)
+      if (conflict(j, starts[j], i, starts[i]))
+        return refuse(where(j, starts[j]) + " and " + where(i, starts[i]) + " start in conflict");
+    plan.start_states.push_back(settle(i, started));
+  }
+
+  std::vector<RegionId> at = starts;
+  std::vector<des::StateId> state = plan.start_states;
+  std::vector<std::uint8_t> done(n, 0);
+  for (std::size_t flown = 0; flown < n;) {
+    // Those that cannot hold where they are must fly in this wave: they go first.
+    std::vector<std::size_t> candidates;
+    for (const bool can_wait : {false, true})
+      for (std::size_t i = 0; i < n; ++i)
+        if (!done[i] && (model_.follower(i).layout.hold[at[i]] != des::kNoState) == can_wait)
+          candidates.push_back(i);
+    std::vector<TeamPlanTurn>& wave = plan.waves.emplace_back();
+    // What the next turn must keep apart from: the present regions of those not flying,
+    // every region on the turns of those flying.
+    std::vector<std::pair<std::size_t, RegionId>> apart;
+    for (std::size_t j = 0; j < n; ++j) apart.emplace_back(j, at[j]);
+    std::vector<des::StateId> end(n, des::kNoState);
+    for (const std::size_t i : candidates) {
+      std::vector<TeamPlanStep> steps;
+      std::vector<RegionId> passed;
+      std::vector<std::pair<std::size_t, RegionId>> others;
+      for (const auto& [j, r] : apart)
+        if (j != i) others.emplace_back(j, r);
+      end[i] = turn(i, state[i], others, steps, passed);
+      if (end[i] == des::kNoState) {
+        if (model_.follower(i).layout.hold[at[i]] == des::kNoState)
+          return refuse(where(i, at[i]) + " can neither wait nor fly");
+        continue;
+      }
+      wave.push_back({i, plan.steps.size(), plan.steps.size() + steps.size()});
+      plan.steps.insert(plan.steps.end(), steps.begin(), steps.end());
+      for (const RegionId r : passed) apart.emplace_back(i, r);
+    }
+    if (wave.empty()) {
+      std::string stuck;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!done[i]) stuck += (stuck.empty() ? "" : ", ") + where(i, at[i]);
+      return refuse("no turn can be forced for " + stuck + " with the others where they are");
+    }
+    for (const TeamPlanTurn& t : wave) {
+      state[t.follower] = end[t.follower];
+      at[t.follower] = occupied_[t.follower][end[t.follower]].front();
+      done[t.follower] = 1;
+      ++flown;
+    }
+  }
+  return plan;
+}
+
+double TeamPlanner::time_bound(const TeamPlan& plan) const {
+  std::vector<des::StateId> state = plan.start_states;
+  double total = 0;
+  for (const std::vector<TeamPlanTurn>& wave : plan.waves) {
+    double longest = 0;
+    for (const TeamPlanTurn& turn : wave) {
+      const FormationModel& m = model_.follower(turn.follower).model;
+      if (!m.certified()) return std::numeric_limits<double>::infinity();
+      double time = 0;
+      for (std::size_t k = turn.begin; k < turn.end; ++k) {
+        const TeamPlanStep& step = plan.steps[k];
+        des::StateId& s = state[turn.follower];
+        if (step.label && *step.label != Label::C0) {
+          const RegionId region = occupied_[turn.follower][s].front();
+          time += exit_time_bound(m.partition(), region, *step.label,
+                                  m.certification().margin(region, *step.label)) +
+                  m.scenario().transition_time;
+        }
+        s = model_.follower(turn.follower).plant.successor(s, step.event);
+      }
+      longest = std::max(longest, time);
+    }
+    total += longest;
+  }
+  return total;
+}
+
+}  // namespace abstraction

@@ -1,0 +1,29 @@
+#pragma once
+// What every check of a supervisor against its plant components shares, whatever the
+// front end (the des command, the Python module): the events' attributes overridden by
+// the caller's lists, and the rule that a supervisor has only plant events. O(events).
+
+#include <string>
+#include <vector>
+
+#include "des/core/alphabet.h"
+#include "des/core/automaton.h"
+
+namespace des {
+
+/// Makes exactly `events` controllable and every other event uncontrollable. Throws
+/// InputError(source, "", ...) naming the first event not in `alphabet`; `source` names
+/// the list to the user (a flag, an argument).
+void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events,
+                      const std::string& source);
+
+/// Makes exactly `events` observable, as set_controllable does controllable.
+void set_observable(Alphabet& alphabet, const std::vector<std::string>& events,
+                    const std::string& source);
+
+/// Throws InputError(source, "", ...) naming the first event of `automaton` that no
+/// plant component has: a supervisor of those plants cannot have it.
+void require_plant_events(const std::vector<const Automaton*>& plants, const Automaton& automaton,
+                          const std::string& source);
+
+}  // namespace des

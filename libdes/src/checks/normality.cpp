@@ -1,0 +1,48 @@
+// Normality check (Lin & Wonham 1988), see des/checks/normality.h. K fails to be normal exactly
+// when some s in L(G) \ K looks like some t in K. Since K is prefix-closed, the first
+// event of s that leaves K gives such a pair already, so the first run follows the plant
+// only until it leaves K, and the search stops there.
+
+#include "des/checks/normality.h"
+
+#include "checks/closed_loop.h"
+
+namespace des {
+
+Verdict is_normal(const std::vector<const Automaton*>& plants, const Automaton& supervisor,
+                  const ObservationOptions& options) {
+  const detail::ClosedLoop loop(plants, supervisor, options.alphabet, "the normality check");
+  Verdict verdict;
+  if (!loop.started()) return verdict;  // K is empty (normal) or L(G) is (so is K)
+  detail::RunPairSearch search(options.max_states);
+  const StateId g0 = loop.plant_initial(), k0 = loop.supervisor_initial();
+  search.reach({g0, k0, g0, k0}, kNoState, 0, detail::Mover::both);
+  StateId id = 0;
+  detail::RunPair p{};
+  while (search.next(id, p)) {
+    if (p[1] == kNoState) {
+      const auto [s, t] = search.runs_to(id);
+      verdict.holds = false;
+      verdict.witness = detail::event_names(loop, s);
+      verdict.look_alike = detail::event_names(loop, t);
+      verdict.explanation = "the plant can execute the witness, which leaves the supervised language, "
+                            "but an observer cannot tell it from the look-alike string, which stays in it";
+      return verdict;
+    }
+    for (EventId e = 0; e < loop.num_events(); ++e) {
+      const StateId g1 = loop.plant_step(p[0], e);
+      const StateId k1 = g1 == kNoState ? kNoState : loop.supervisor_step(p[1], e);
+      const StateId g2 = loop.plant_step(p[2], e);
+      const StateId k2 = g2 == kNoState ? kNoState : loop.supervisor_step(p[3], e);
+      if (loop.observable(e)) {
+        if (g1 != kNoState && k2 != kNoState) search.reach({g1, k1, g2, k2}, id, e, detail::Mover::both);
+        continue;
+      }
+      if (g1 != kNoState) search.reach({g1, k1, p[2], p[3]}, id, e, detail::Mover::first);
+      if (k2 != kNoState) search.reach({p[0], p[1], g2, k2}, id, e, detail::Mover::second);
+    }
+  }
+  return verdict;
+}
+
+}  // namespace des

@@ -1,0 +1,43 @@
+#include "des/checks/supervision.h"
+
+#include "des/support/error.h"
+
+namespace des {
+
+namespace {
+
+// Checks every name before changing anything, so that a bad list leaves `alphabet` whole.
+void require_events(const Alphabet& alphabet, const std::vector<std::string>& events,
+                    const std::string& source) {
+  for (const std::string& name : events)
+    if (!alphabet.contains(name))
+      throw InputError(source, "", "event '" + name + "' occurs in no input");
+}
+
+}  // namespace
+
+void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events,
+                      const std::string& source) {
+  require_events(alphabet, events, source);
+  for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].control = Control::uncontrollable;
+  for (const std::string& name : events) alphabet[alphabet.find(name)].control = Control::controllable;
+}
+
+void set_observable(Alphabet& alphabet, const std::vector<std::string>& events,
+                    const std::string& source) {
+  require_events(alphabet, events, source);
+  for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].observable = false;
+  for (const std::string& name : events) alphabet[alphabet.find(name)].observable = true;
+}
+
+void require_plant_events(const std::vector<const Automaton*>& plants, const Automaton& automaton,
+                          const std::string& source) {
+  for (const Event& e : automaton.alphabet()) {
+    bool found = false;
+    for (const Automaton* p : plants) found = found || p->alphabet().contains(e.name);
+    if (!found)
+      throw InputError(source, "", "event '" + e.name + "' is in no plant component's alphabet");
+  }
+}
+
+}  // namespace des
