@@ -156,6 +156,25 @@ TEST_CASE("in real air, the constant winds of the bound find no counterexample",
   CHECK(report["real_air"]["wind_trajectories"] == result.wind_trajectories);
 }
 
+TEST_CASE("a verification that sampled nothing is not clean and says why", "[verifier]") {
+  // Certified as it is, broken_too_windy keeps no label: no region-level sample, an
+  // empty supervisor, no closed-loop run.
+  const Checked empty = check(load("broken_too_windy.json"), false, 4, 1, true, 2);
+  CHECK(empty.result.trajectories() == 0);
+  CHECK(empty.result.violations == 0);
+  CHECK_FALSE(empty.result.clean());
+  REQUIRE(empty.result.empty_checks.size() == 2);
+  CHECK(empty.result.empty_checks[0].check == Check::region);
+  CHECK(empty.result.empty_checks[1].check == Check::closed_loop);
+  CHECK(empty.supervisor.num_states() == 0);
+  CHECK_THAT(verdict(empty.result), Catch::Contains("the closed_loop check had nothing to sample"));
+  CHECK(verify_report(empty.model, {}, empty.result)["empty_checks"].size() == 2);
+  // The same scenario with its labels kept samples every check.
+  const Checked kept = check(load("broken_too_windy.json"), true, 2, 1, false, 0);
+  CHECK(kept.result.region_trajectories > 0);
+  CHECK(kept.result.empty_checks.empty());
+}
+
 TEST_CASE("a wind above a label's robust bound is a counterexample naming it", "[verifier]") {
   // W = 0.8 m/s, kept with --assume-certified for labels whose bound is lower.
   const Checked checked = check(load("broken_too_windy.json"), true, 8);

@@ -88,9 +88,30 @@ TEST_CASE("des verify: a nominal report has the nominal keys only") {
   std::sort(keys.begin(), keys.end());
   CHECK(keys == std::vector<std::string>{
                     "assume_certified", "bisimulation", "closed_loop", "counterexamples",
-                    "equilibria_checked", "labels", "processes", "region_trajectories",
+                    "empty_checks", "equilibria_checked", "labels", "processes", "region_trajectories",
                     "samples", "scenario", "seconds", "seed", "step_control", "threads",
                     "trajectories", "transition_trajectories", "verdict", "violations"});
+}
+
+TEST_CASE("des verify: a verification that sampled nothing does not pass") {
+  // Certification removes every label of broken_too_windy: nothing is flown, and the
+  // report says which checks were empty and why.
+  ScratchDir dir("verify_empty");
+  const Run run = run_des({"verify", uav("broken_too_windy.json"), "--samples", "4", "--report",
+                           dir / "report.json"});
+  INFO(describe(run));
+  CHECK(run.code == 1);
+  CHECK_THAT(run.out, Catch::Contains("the region check had nothing to sample: no region has a "
+                                      "certified label"));
+  const json report = json::parse(read_text(dir / "report.json"));
+  CHECK(report["trajectories"] == 0);
+  REQUIRE(report["empty_checks"].size() == 2);
+  CHECK(report["empty_checks"][0]["check"] == "region");
+  CHECK(report["empty_checks"][1]["check"] == "closed_loop");
+  CHECK(report["empty_checks"][1]["reason"] == "the supervisor is empty");
+  // The paper's flight test samples every check: none is empty.
+  run_ok({"verify", uav("paper_flight_test.json"), "--samples", "4", "--report", dir / "paper.json"});
+  CHECK(json::parse(read_text(dir / "paper.json"))["empty_checks"].empty());
 }
 
 TEST_CASE("des verify: in real air, no wind of the bound is a counterexample") {

@@ -175,6 +175,19 @@ def test_verify_in_real_air_matches_des_verify(tmp_path):
     assert got["real_air"]["air_samples"] == 2
 
 
+def test_verify_with_nothing_to_sample_names_the_empty_checks(tmp_path):
+    too_windy = UAV / "broken_too_windy.json"
+    report_file = tmp_path / "report.json"
+    run_des("verify", too_windy, "--samples", 2, "--report", report_file, expect=1)
+    expected = json.loads(report_file.read_text())
+    got = des.verify(des.Scenario.load(too_windy), samples=2)
+    got.pop("seconds")
+    expected.pop("seconds")
+    assert got == expected
+    assert [c["check"] for c in got["empty_checks"]] == ["region", "closed_loop"]
+    assert got["trajectories"] == 0
+
+
 def test_bad_verify_arguments_raise():
     scenario = des.Scenario.load(PAPER)
     plant, _ = des.abstract(scenario)

@@ -124,6 +124,9 @@ std::string team_verdict(const TeamVerifyResult& result) {
   std::ostringstream text;
   if (result.clean())
     text << "no counterexample in " << result.runs << " team flights";
+  else if (result.failures == 0)
+    text << "no counterexample in " << result.runs << " team flights, but " << result.unadmitted
+         << " runs found no admitted start";
   else
     text << result.failures << " of " << result.runs << " team flights fail"
          << (result.unadmitted ? ", " + std::to_string(result.unadmitted) + " runs found no admitted start" : "");

@@ -325,6 +325,7 @@ class Verifier {
     if (air.declared && options_.air_samples > 0) check_air();
     if (options_.closed_loop && supervisor) check_closed_loop(*supervisor);
     collect(result);
+    name_empty_checks(result, supervisor);
     return result;
   }
 
@@ -848,6 +849,29 @@ class Verifier {
               });
   }
 
+  // Each check that ran and sampled nothing, with the reason. Without a certified label
+  // every region-level check is empty for that one reason, named once.
+  void name_empty_checks(VerifyResult& result, const des::Automaton* supervisor) const {
+    const auto empty = [&](Check check, std::string reason) {
+      result.empty_checks.push_back({check, std::move(reason)});
+    };
+    if (pairs_.empty()) {
+      empty(Check::region, "no region has a certified label (certification removed every label)");
+    } else {
+      if (!transition_tasks_.empty() && result.transition_trajectories == 0)
+        empty(Check::transition, "no certified exit leads into a region with a certified label");
+      if (!air_tasks_.empty() && result.air_trajectories == 0)
+        empty(Check::air, "no flight through the detector could be started");
+    }
+    if (options_.closed_loop && supervisor && result.closed_loop_runs == 0)
+      empty(Check::closed_loop,
+            supervisor->num_states() == 0
+                ? "the supervisor is empty"
+                : "no admitted start: all " + std::to_string(result.closed_loop_skipped) +
+                      " keyed starts lie outside the partition, in a forbidden region or where "
+                      "the supervisor cannot reach the target");
+  }
+
   const FormationModel& model_;
   const PolarPartition& partition_;
   const ControlTables& tables_;
@@ -893,8 +917,19 @@ bool same_region_checks(const FormationModel& a, const FormationModel& b) {
 std::string verdict(const VerifyResult& result) {
   const std::string samples = std::to_string(result.trajectories()) + " samples";
   if (result.clean()) return "no counterexample in " + samples;
-  std::string text = std::to_string(result.violations) + " violations in " + samples;
-  if (!result.bisimilar) text += "; the observed moves are not bisimilar to the abstraction";
+  std::string text = result.violations == 0
+                         ? "no counterexample in " + samples + ", but"
+                         : std::to_string(result.violations) + " violations in " + samples + ";";
+  std::string separator = " ";
+  if (!result.bisimilar) {
+    text += " the observed moves are not bisimilar to the abstraction";
+    separator = "; ";
+  }
+  for (const EmptyCheck& empty : result.empty_checks) {
+    text += separator + "the " + std::string(check_name(empty.check)) +
+            " check had nothing to sample: " + empty.reason;
+    separator = "; ";
+  }
   return text;
 }
 
@@ -988,6 +1023,10 @@ nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOp
     examples.push_back(example);
   }
   report["counterexamples"] = examples;
+  ordered_json empty_checks = ordered_json::array();
+  for (const EmptyCheck& empty : result.empty_checks)
+    empty_checks.push_back({{"check", check_name(empty.check)}, {"reason", empty.reason}});
+  report["empty_checks"] = std::move(empty_checks);
   report["verdict"] = verdict(result);
   return report;
 }

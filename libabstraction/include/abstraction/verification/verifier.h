@@ -92,6 +92,13 @@ struct StepControl {
   double rest_fraction = 1e-9;    // at rest: a step moves less than this x speed x step
 };
 
+/// A check that had nothing to sample, and why (no certified label, an empty supervisor,
+/// no admitted start): a verification that flew nothing of a check does not pass.
+struct EmptyCheck {
+  Check check = Check::region;
+  std::string reason;
+};
+
 struct VerifyResult {
   std::size_t region_trajectories = 0;
   std::size_t transition_trajectories = 0;
@@ -112,12 +119,13 @@ struct VerifyResult {
   double largest_reach_bound = 0;    // s, from the abstract paths
   std::size_t violations = 0;        // all found, including those not listed
   std::vector<Counterexample> counterexamples;  // sorted by check, region, label, index
+  std::vector<EmptyCheck> empty_checks;  // in the order the checks run
 
   std::size_t trajectories() const {
     return region_trajectories + transition_trajectories + wind_trajectories + air_trajectories +
            closed_loop_runs;
   }
-  bool clean() const { return violations == 0 && bisimilar; }
+  bool clean() const { return violations == 0 && bisimilar && empty_checks.empty(); }
 };
 
 /// Runs the checks on a certified model. `supervisor` may be null (no closed loop);
