@@ -367,3 +367,47 @@ TEST_CASE("team plan flights: three keep the separation and form, the verifier f
   REQUIRE_FALSE(strict.counterexamples.empty());
   CHECK(strict.counterexamples[0].reason.find("closer than the separation 6") != std::string::npos);
 }
+
+TEST_CASE("team plan: a start is planned once and that plan is the one flown") {
+  const TeamModel model = small_team(kThree);
+  TeamSynthesisOptions options;
+  options.route = TeamRoute::prioritised;
+  const TeamSupervision supervision = synthesise_team(model, options);
+  const TeamPlanner& planner = *supervision.planner;
+  SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
+  // Keyed starts until one has a plan: its flight with the shared plan is the flight
+  // that plans for itself.
+  std::vector<Vec2> starts;
+  PlannedStart planned;
+  for (std::uint64_t key = 1; !planned.plan; ++key) {
+    REQUIRE(key < 1000);
+    starts.clear();
+    for (std::size_t i = 0; i < model.size(); ++i)
+      starts.push_back(disc_start(model.follower(i).model.partition(), des::splitmix64(key * 7 + i)));
+    planned = planner.plan_start(starts);
+  }
+  CHECK(planned.regions.size() == model.size());
+  CHECK(planned.time_bound == planner.time_bound(*planned.plan));
+  const TeamSimulationResult alone = simulate_team(model, supervision, starts, simulation);
+  const TeamSimulationResult shared = simulate_team(model, supervision, starts, simulation, &planned);
+  REQUIRE(alone.trace.size() == shared.trace.size());
+  for (std::size_t k = 0; k < alone.trace.size(); ++k) CHECK(alone.trace[k].event == shared.trace[k].event);
+  CHECK(alone.status == shared.status);
+  CHECK(to_json(model, planned)["steps"] == planned.plan->steps.size());
+
+  // The controller flies the plan it is given, not one of its own: a refusal handed in
+  // for these very starts is the refusal the flight reports.
+  PlannedStart refused;
+  refused.regions = planned.regions;
+  refused.refusal = "the refusal handed in";
+  const TeamSimulationResult stopped = simulate_team(model, supervision, starts, simulation, &refused);
+  CHECK(stopped.status == SimulationStatus::no_rank_at_start);
+  CHECK(stopped.stop_reason.find("the refusal handed in") != std::string::npos);
+  CHECK(to_json(model, refused)["refused"] == "the refusal handed in");
+  // A start beyond a follower's horizon has no plan.
+  std::vector<Vec2> outside = starts;
+  outside[1] = Vec2(1e6, 0);
+  const PlannedStart beyond = planner.plan_start(outside);
+  CHECK_FALSE(beyond.plan);
+  CHECK(beyond.refusal.find("beyond its horizon") != std::string::npos);
+}

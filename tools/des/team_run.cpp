@@ -3,7 +3,6 @@
 
 #include "team_run.h"
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -106,34 +105,21 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
   if (args.duration) simulation.duration = *args.duration;
   // Prioritised: the plan from the file's joint start, which the controller follows.
   nlohmann::ordered_json plan_record;
+  std::optional<abstraction::PlannedStart> planned;
   if (supervision.planner) {
-    std::vector<abstraction::RegionId> regions;
-    for (std::size_t i = 0; i < model.size(); ++i)
-      regions.push_back(model.follower(i).model.partition().locate(starts[i]).value_or(0));
-    std::string why;
-    if (const std::optional<abstraction::TeamPlan> plan = supervision.planner->plan(regions, &why)) {
-      nlohmann::ordered_json waves = nlohmann::ordered_json::array();
-      for (const std::vector<abstraction::TeamPlanTurn>& wave : plan->waves) {
-        nlohmann::ordered_json names = nlohmann::ordered_json::array();
-        for (const abstraction::TeamPlanTurn& turn : wave) names.push_back(model.follower(turn.follower).name);
-        waves.push_back(std::move(names));
-      }
-      const double bound = supervision.planner->time_bound(*plan);
-      plan_record = {{"waves", std::move(waves)},
-                     {"steps", plan->steps.size()},
-                     {"time_bound_s", std::isfinite(bound) ? nlohmann::ordered_json(bound) : nlohmann::ordered_json(nullptr)}};
-      if (bound > simulation.duration)
-        std::cerr << "des: note: the plan may need up to " << bound << " s of flight, and the run lasts "
-                  << simulation.duration << " s (duration_s, --duration)\n";
-    } else {
-      plan_record = {{"refused", why}};
-    }
+    planned = supervision.planner->plan_start(starts);
+    plan_record = abstraction::to_json(model, *planned);
+    if (planned->plan && planned->time_bound > simulation.duration)
+      std::cerr << "des: note: the plan may need up to " << planned->time_bound
+                << " s of flight, and the run lasts " << simulation.duration
+                << " s (duration_s, --duration)\n";
   }
+  const abstraction::PlannedStart* plan = planned ? &*planned : nullptr;
   const abstraction::TeamSimulationResult smoothed =
-      abstraction::simulate_team(model, supervision, starts, simulation);
+      abstraction::simulate_team(model, supervision, starts, simulation, plan);
   simulation.smoothing = false;
   const abstraction::TeamSimulationResult unsmoothed =
-      abstraction::simulate_team(model, supervision, starts, simulation);
+      abstraction::simulate_team(model, supervision, starts, simulation, plan);
   const abstraction::TeamSummary summary = abstraction::summarize_team(model, supervision, smoothed, unsmoothed);
 
   create_output_dir(args.out);

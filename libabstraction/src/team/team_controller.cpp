@@ -98,7 +98,8 @@ class RankedController final : public TeamController {
 // happen.
 class PlannedController final : public TeamController {
  public:
-  PlannedController(const TeamModel& model, const TeamPlanner& planner) : model_(model), planner_(planner) {
+  PlannedController(const TeamModel& model, const TeamPlanner& planner, const PlannedStart* planned)
+      : model_(model), planner_(planner), planned_(planned) {
     reset();
   }
 
@@ -123,7 +124,12 @@ class PlannedController final : public TeamController {
     }
     starts_.push_back(region);
     if (starts_.size() == model_.size()) {
-      plan_ = planner_.plan(starts_, &refusal_);
+      if (planned_ && planned_->regions == starts_) {
+        plan_ = planned_->plan;
+        refusal_ = planned_->refusal;
+      } else {
+        plan_ = planner_.plan(starts_, &refusal_);
+      }
       if (!plan_) {
         starts_.pop_back();
         return false;
@@ -208,6 +214,7 @@ class PlannedController final : public TeamController {
 
   const TeamModel& model_;
   const TeamPlanner& planner_;
+  const PlannedStart* planned_;
   std::vector<des::StateId> state_;  // each follower's team plant state
   std::vector<RegionId> starts_;
   std::optional<TeamPlan> plan_;
@@ -219,9 +226,10 @@ class PlannedController final : public TeamController {
 
 }  // namespace
 
-std::unique_ptr<TeamController> make_team_controller(const TeamModel& model, const TeamSupervision& supervision) {
+std::unique_ptr<TeamController> make_team_controller(const TeamModel& model, const TeamSupervision& supervision,
+                                                     const PlannedStart* planned) {
   if (supervision.route == TeamRoute::prioritised)
-    return std::make_unique<PlannedController>(model, *supervision.planner);
+    return std::make_unique<PlannedController>(model, *supervision.planner, planned);
   return std::make_unique<RankedController>(model, supervision);
 }
 

@@ -3,8 +3,11 @@
 #include "abstraction/team/team_plan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "abstraction/certification/exit_analysis.h"
 #include "abstraction/team/team_separation.h"
@@ -172,6 +175,35 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
     }
   }
   return plan;
+}
+
+nlohmann::ordered_json to_json(const TeamModel& model, const PlannedStart& planned) {
+  using json = nlohmann::ordered_json;
+  if (!planned.plan) return {{"refused", planned.refusal}};
+  json waves = json::array();
+  for (const std::vector<TeamPlanTurn>& wave : planned.plan->waves) {
+    json names = json::array();
+    for (const TeamPlanTurn& turn : wave) names.push_back(model.follower(turn.follower).name);
+    waves.push_back(std::move(names));
+  }
+  return {{"waves", std::move(waves)},
+          {"steps", planned.plan->steps.size()},
+          {"time_bound_s", std::isfinite(planned.time_bound) ? json(planned.time_bound) : json(nullptr)}};
+}
+
+PlannedStart TeamPlanner::plan_start(const std::vector<Vec2>& starts) const {
+  PlannedStart planned;
+  for (std::size_t i = 0; i < model_.size(); ++i) {
+    const std::optional<RegionId> region = model_.follower(i).model.partition().locate(starts.at(i));
+    if (!region) {
+      planned.refusal = model_.follower(i).name + " starts beyond its horizon";
+      return planned;
+    }
+    planned.regions.push_back(*region);
+  }
+  planned.plan = plan(planned.regions, &planned.refusal);
+  if (planned.plan) planned.time_bound = time_bound(*planned.plan);
+  return planned;
 }
 
 double TeamPlanner::time_bound(const TeamPlan& plan) const {

@@ -16,8 +16,9 @@ namespace {
 
 class TeamRun {
  public:
-  TeamRun(const TeamModel& model, const TeamSupervision& supervision, const SimulationOptions& options)
-      : model_(model), options_(options), controller_(make_team_controller(model, supervision)) {
+  TeamRun(const TeamModel& model, const TeamSupervision& supervision, const SimulationOptions& options,
+          const PlannedStart* planned)
+      : model_(model), options_(options), controller_(make_team_controller(model, supervision, planned)) {
     for (std::size_t i = 0; i < model.size(); ++i) {
       const FormationModel& m = model.follower(i).model;
       detectors_.emplace_back(m);
@@ -215,14 +216,15 @@ class TeamRun {
 }  // namespace
 
 TeamSimulationResult simulate_team(const TeamModel& model, const TeamSupervision& supervision,
-                                   const std::vector<Vec2>& starts, const SimulationOptions& options) {
+                                   const std::vector<Vec2>& starts, const SimulationOptions& options,
+                                   const PlannedStart* planned) {
   require_valid(options);
   if (starts.size() != model.size())
     throw std::invalid_argument("simulate_team: one start per follower is needed");
   for (std::size_t i = 0; i < model.size(); ++i)
     if (model.follower(i).model.scenario().real_air.declared)
       throw std::invalid_argument("simulate_team: a team is flown on the nominal path only");
-  return TeamRun(model, supervision, options).run(starts);
+  return TeamRun(model, supervision, options, planned).run(starts);
 }
 
 }  // namespace abstraction

@@ -47,16 +47,16 @@ Flight fly(const TeamModel& model, const TeamSupervision& supervision, const Tea
       flight.starts.push_back(disc_start(model.follower(i).model.partition(), des::splitmix64(run_key ^ (draw * n + i))));
     ++flight.draws;
     SimulationOptions flown = simulation;
+    std::optional<PlannedStart> planned;
     if (supervision.planner) {
-      // A plan fixes its flight's time bound before the run: fly at least that long.
-      std::vector<RegionId> regions;
-      for (std::size_t i = 0; i < n; ++i)
-        regions.push_back(model.follower(i).model.partition().locate(flight.starts[i]).value_or(0));
-      const std::optional<TeamPlan> plan = supervision.planner->plan(regions);
-      const double bound = plan ? supervision.planner->time_bound(*plan) : 0;
-      if (std::isfinite(bound)) flown.duration = run_duration(simulation.duration, simulation.transition_time, bound);
+      // A start without a plan is not admitted; a plan fixes its flight's time bound
+      // before the run: fly at least that long.
+      planned = supervision.planner->plan_start(flight.starts);
+      if (!planned->plan) continue;
+      if (std::isfinite(planned->time_bound))
+        flown.duration = run_duration(simulation.duration, simulation.transition_time, planned->time_bound);
     }
-    run = simulate_team(model, supervision, flight.starts, flown);
+    run = simulate_team(model, supervision, flight.starts, flown, planned ? &*planned : nullptr);
     flight.admitted = run.status != SimulationStatus::no_rank_at_start;
   }
   if (!flight.admitted) return flight;

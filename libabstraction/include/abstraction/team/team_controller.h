@@ -51,8 +51,10 @@ class TeamController {
 };
 
 /// The controller of the supervision's route: least attractor rank over its closed loop
-/// (modular, monolithic), or the plan of abstraction/team/team_plan.h computed once every
-/// start is admitted (prioritised), followed step by step. Both are kept by reference.
-std::unique_ptr<TeamController> make_team_controller(const TeamModel& model, const TeamSupervision& supervision);
+/// (modular, monolithic), or the plan of abstraction/team/team_plan.h followed step by
+/// step (prioritised): `planned`'s when its regions are the admitted starts, else one
+/// computed once every start is admitted. All are kept by reference.
+std::unique_ptr<TeamController> make_team_controller(const TeamModel& model, const TeamSupervision& supervision,
+                                                     const PlannedStart* planned = nullptr);
 
 }  // namespace abstraction

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "abstraction/partition/control_label.h"
 #include "abstraction/team/team_model.h"
 #include "des/core/automaton.h"
@@ -42,6 +44,19 @@ struct TeamPlan {
   std::vector<TeamPlanStep> steps;  // every label and event after the starts' detections
 };
 
+/// A joint start and its plan, made once and shared by everything that flies it: the
+/// run's record and its two flights, and the verifier's flight.
+struct PlannedStart {
+  std::vector<RegionId> regions;  // each follower's start region
+  std::optional<TeamPlan> plan;   // nullopt: refused, for `refusal`
+  std::string refusal;
+  double time_bound = 0;  // s, TeamPlanner::time_bound of the plan; 0 without one
+};
+
+/// {"waves": [[follower names]], "steps", "time_bound_s" (null when unbounded)}, or
+/// {"refused": why}: the plan of team.json.
+nlohmann::ordered_json to_json(const TeamModel& model, const PlannedStart& planned);
+
 class TeamPlanner {
  public:
   /// Kept by reference. O(followers x plant states + conflicting region pairs).
@@ -58,6 +73,10 @@ class TeamPlanner {
   /// Infinite where a label's margin is not positive or a follower's model is not
   /// certified.
   double time_bound(const TeamPlan& plan) const;
+
+  /// The plan of the joint start at `starts` (each follower's position relative to its
+  /// desired one); a start outside a follower's partition is refused.
+  PlannedStart plan_start(const std::vector<Vec2>& starts) const;
 
   /// Whether follower i in region a and follower j in region b conflict (i != j).
   bool conflict(std::size_t i, RegionId a, std::size_t j, RegionId b) const;

@@ -54,10 +54,12 @@ struct TeamSimulationResult {
 /// Flies the team from `starts` (follower i's position relative to its desired one) on
 /// the nominal path. Stops early, without throwing, when the supervisor does not admit
 /// the joint start (no_rank_at_start), rejects an event (event_rejected) or makes a
-/// follower wait where C0 is not offered (no_label). Throws std::invalid_argument for
-/// options simulate() refuses, a start count other than the team's, and a scenario in
-/// real air (not yet flown by a team).
+/// follower wait where C0 is not offered (no_label). Prioritised, `planned` (made from
+/// these starts by TeamPlanner::plan_start) spares planning the start again. Throws
+/// std::invalid_argument for options simulate() refuses, a start count other than the
+/// team's, and a scenario in real air (not yet flown by a team).
 TeamSimulationResult simulate_team(const TeamModel& model, const TeamSupervision& supervision,
-                                   const std::vector<Vec2>& starts, const SimulationOptions& options);
+                                   const std::vector<Vec2>& starts, const SimulationOptions& options,
+                                   const PlannedStart* planned = nullptr);
 
 }  // namespace abstraction
