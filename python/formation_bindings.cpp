@@ -7,7 +7,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,7 +19,9 @@
 #include "abstraction/model/scenario.h"
 #include "abstraction/simulation/run_summary.h"
 #include "abstraction/simulation/simulation.h"
-#include "abstraction/verification/verifier.h"
+#include "abstraction/team/team_model.h"
+#include "abstraction/team/team_verification.h"
+#include "abstraction/verification/verification.h"
 #include "bindings.h"
 #include "des/checks/supervision.h"
 #include "des/support/error.h"
@@ -175,28 +176,39 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
   {
     const LongCall call;
     const ab::FormationModel model = formation_model(scenario, given, assume_certified, true);
-    Automaton designed;
-    const Automaton* used = &designed;
-    if (chosen.pointers.empty()) {
-      designed = ab::design_supervisor(model).supervisor;
-    } else {
-      used = chosen.pointers[0];
-      des::require_plant_events({&model.plant()}, *used, "supervisor");
-    }
-    ab::VerifyOptions verify_options;
-    verify_options.samples = samples;
-    verify_options.threads = threads;
-    verify_options.seed = seed;
-    verify_options.wind_directions = wind_directions;
-    verify_options.air_samples = air_samples;
-    const auto start = std::chrono::steady_clock::now();
-    const ab::VerifyResult result = ab::verify(model, used, verify_options);
-    report = ab::verify_report(model, verify_options, result);
-    report["assume_certified"] = assume_certified;
-    report["threads"] = threads;
-    report["processes"] = 1;
-    report["seconds"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ab::VerificationOptions options;
+    options.assume_certified = assume_certified;
+    options.checks.samples = samples;
+    options.checks.threads = threads;
+    options.checks.seed = seed;
+    options.checks.wind_directions = wind_directions;
+    options.checks.air_samples = air_samples;
+    const des::Automaton used = ab::supervisor_to_verify(
+        model, chosen.pointers.empty() ? nullptr : chosen.pointers[0], "supervisor");
+    report = ab::to_json(model, ab::verify_formation(model, used, options));
+  }
+  return to_python(report);
+}
+
+py::object verify_team_scenario(const ab::TeamScenario& team, std::size_t samples, std::uint64_t seed,
+                                unsigned threads, bool assume_certified, std::size_t wind_directions,
+                                std::size_t air_samples, const std::string& synthesis) {
+  nlohmann::ordered_json report;
+  {
+    const LongCall call;
+    ab::TeamVerificationOptions options;
+    options.route = ab::team_route(synthesis, "synthesis");
+    options.assume_certified = assume_certified;
+    options.checks.samples = samples;
+    options.checks.threads = threads;
+    options.checks.seed = seed;
+    options.checks.wind_directions = wind_directions;
+    options.checks.air_samples = air_samples;
+    ab::require_nominal_team(team, "verified");
+    const ab::TeamModel model(team, model_options(assume_certified));
+    const ab::TeamVerification verification = ab::verify_team_formation(model, options);
+    if (verification.supervisor_empty) throw des::ModelError(ab::empty_team_supervisor_reason());
+    report = ab::to_json(model, verification);
   }
   return to_python(report);
 }
@@ -241,6 +253,38 @@ void bind_formation(py::module_& m) {
       .def("__repr__", [](const ab::Scenario& s) {
         return "<des.Scenario " + py::repr(py::str(s.name)).cast<std::string>() + ": " +
                std::to_string(s.partition.num_regions()) + " regions>";
+      });
+
+  py::class_<ab::TeamScenario>(m, "TeamScenario",
+                               "A team of followers around one leader (docs/formats.md, "
+                               "\"Teams\"), read and validated in full.")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::string file = path_string(path);
+            const LongCall call;
+            return ab::read_team_scenario_file(file);
+          },
+          py::arg("path"), "Reads a team scenario file (.json).")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d) {
+            const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+            return ab::read_team_scenario(des::parse_json(text, "<dict>"), "<dict>");
+          },
+          py::arg("d"), "A team scenario from a dict of the file's form.")
+      .def_readonly("name", &ab::TeamScenario::name)
+      .def_property_readonly(
+          "followers",
+          [](const ab::TeamScenario& team) {
+            std::vector<std::string> names;
+            for (const ab::TeamMember& member : team.followers) names.push_back(member.name);
+            return names;
+          },
+          "The followers' names, in file order.")
+      .def("__repr__", [](const ab::TeamScenario& team) {
+        return "<des.TeamScenario " + py::repr(py::str(team.name)).cast<std::string>() + ": " +
+               std::to_string(team.followers.size()) + " followers>";
       });
 
   m.def(
@@ -293,6 +337,13 @@ void bind_formation(py::module_& m) {
         "des verify --report: the report dict (supervisor: synthesised when None; plant: "
         "one written before, which needs its supervisor; wind_directions and air_samples "
         "as --wind-directions and --air-samples, in real air).");
+  m.def("verify", &verify_team_scenario, py::arg("scenario"), py::kw_only(),
+        py::arg("samples") = 1000, py::arg("seed") = 1, py::arg("threads") = 1,
+        py::arg("assume_certified") = false, py::arg("wind_directions") = 8,
+        py::arg("air_samples") = 16, py::arg("synthesis") = "automatic",
+        "des verify on a team (a TeamScenario): the report dict, each follower's region "
+        "checks and the team's flights; synthesis as --synthesis. Raises ModelError when "
+        "the team's supervisor is empty.");
 }
 
 }  // namespace des::python

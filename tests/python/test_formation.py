@@ -195,9 +195,10 @@ def test_bad_verify_arguments_raise():
         des.verify(scenario, plant=plant)
     foreign = des.Automaton.from_dict({"name": "S", "events": ["zz"], "states": ["s"],
                                        "initial": "s", "marked": ["s"], "transitions": []})
-    with pytest.raises(des.InputError, match="'zz' is in no plant") as caught:
+    # The command's message for the same supervisor (tests/cli/verify_test.cpp): one check.
+    with pytest.raises(des.InputError, match='event "zz" is not an event of the abstraction') as caught:
         des.verify(scenario, supervisor=foreign, samples=1)
-    assert caught.value.file == "supervisor"
+    assert (caught.value.file, caught.value.place) == ("supervisor", "/events")
     with pytest.raises(ValueError):
         des.verify(scenario, samples=0)
     other = des.abstract(des.Scenario.load(ON_PATH))[0]
@@ -214,3 +215,41 @@ def test_run_from_several_threads_agrees():
     for summary, other in results:
         assert summary == expected
         assert np.array_equal(other["relative"], trajectory["relative"])
+
+
+TEAM = UAV / "team_three_line.json"
+
+
+def test_team_scenario_load_and_from_dict_agree():
+    loaded = des.TeamScenario.load(TEAM)
+    assert loaded.followers == [f["name"] for f in json.loads(TEAM.read_text())["followers"]]
+    assert repr(loaded).startswith("<des.TeamScenario 'team_three_line': 3 followers")
+    from_dict = des.TeamScenario.from_dict(json.loads(TEAM.read_text()))
+    assert from_dict.followers == loaded.followers
+    with pytest.raises(des.InputError) as caught:
+        des.TeamScenario.load(UAV / "broken_team_impossible.json")
+    assert caught.value.place == "/followers/1/offset"
+
+
+def test_team_verify_matches_des_verify(tmp_path):
+    report_file = tmp_path / "report.json"
+    run_des("verify", TEAM, "--samples", 3, "--seed", 5, "--report", report_file)
+    expected = json.loads(report_file.read_text())
+    got = des.verify(des.TeamScenario.load(TEAM), samples=3, seed=5)
+    assert got.pop("seconds") >= 0
+    expected.pop("seconds")
+    assert got == expected
+    assert got["synthesis"] == "prioritised"
+    assert [f["name"] for f in got["followers"]] == des.TeamScenario.load(TEAM).followers
+    # A flipped Cr- table, offered anyway, is a region counterexample of every follower.
+    flipped = UAV / "broken_team_flipped_sign.json"
+    run_des("verify", flipped, "--assume-certified", "--samples", 2, "--report", report_file,
+            expect=1)
+    expected = json.loads(report_file.read_text())
+    got = des.verify(des.TeamScenario.load(flipped), assume_certified=True, samples=2)
+    got.pop("seconds")
+    expected.pop("seconds")
+    assert got == expected
+    assert got["followers"][0]["violations"] > 0
+    with pytest.raises(des.InputError, match="synthesis"):
+        des.verify(des.TeamScenario.load(TEAM), synthesis="fastest")

@@ -87,15 +87,6 @@ abstraction::FormationModel read_formation_model(const std::string& scenario_pat
                                      std::move(certification));
 }
 
-void check_supervisor_events(const abstraction::FormationModel& model,
-                             const Automaton& supervisor, const std::string& file) {
-  const Alphabet& events = supervisor.alphabet();
-  for (EventId e = 0; e < events.size(); ++e)
-    if (!model.plant().alphabet().contains(events[e].name))
-      throw InputError(file, "/events",
-                       "event \"" + events[e].name + "\" is not an event of the abstraction");
-}
-
 void write_simulation(const std::string& path, const abstraction::FormationModel& model,
                       const abstraction::SimulationResult& result) {
   const auto ends_with = [&](const std::string& suffix) {

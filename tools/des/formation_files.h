@@ -47,10 +47,6 @@ abstraction::FormationModel read_formation_model(const std::string& scenario_pat
                                                  const abstraction::ModelOptions& options,
                                                  bool certify_given = false);
 
-/// Throws InputError naming `file` when `supervisor` uses an event the model's plant lacks.
-void check_supervisor_events(const abstraction::FormationModel& model,
-                             const Automaton& supervisor, const std::string& file);
-
 /// Writes a simulation as CSV (.csv) or JSON (.json), by extension, atomically.
 void write_simulation(const std::string& path, const abstraction::FormationModel& model,
                       const abstraction::SimulationResult& result);

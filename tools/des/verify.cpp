@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <iostream>
 #include <memory>
+#include <optional>
 
-#include "abstraction/model/formation_design.h"
-#include "abstraction/verification/verifier.h"
+#include "abstraction/verification/verification.h"
 #include "command.h"
 #include "des/support/error.h"
 #include "des/support/json_input.h"
@@ -25,15 +25,15 @@ struct VerifyArgs {
   bool assume_certified = false;
 };
 
-// verify() on every process of `world`. A failure of one process alone (memory, an
-// interrupt) would leave the others waiting in an all-gather, so it ends them all, with
-// the message and exit code guarded() gives it.
-abstraction::VerifyResult verify_everywhere(const ProcessWorld& world,
+// The verification on every process of `world`. A failure of one process alone
+// (memory, an interrupt) would leave the others waiting in an all-gather, so it ends them
+// all, with the message and exit code guarded() gives it.
+abstraction::Verification verify_everywhere(const ProcessWorld& world,
                                             const abstraction::FormationModel& model,
                                             const Automaton& supervisor,
-                                            const abstraction::VerifyOptions& options) {
+                                            const abstraction::VerificationOptions& options) {
   try {
-    return abstraction::verify(model, &supervisor, options);
+    return abstraction::verify_formation(model, supervisor, options);
   } catch (...) {
     if (world.size() == 1) throw;
     world.abort(guarded([]() -> int { throw; }));
@@ -42,33 +42,13 @@ abstraction::VerifyResult verify_everywhere(const ProcessWorld& world,
 
 // The report, and the verdict and counterexamples on stdout.
 int write_outputs(const VerifyArgs& args, const abstraction::FormationModel& model,
-                  const abstraction::VerifyOptions& options,
-                  const abstraction::VerifyResult& result, unsigned processes, double seconds) {
-  nlohmann::ordered_json report = abstraction::verify_report(model, options, result);
-  report["assume_certified"] = args.assume_certified;
-  report["threads"] = args.threads;
-  report["processes"] = processes;
-  report["seconds"] = seconds;
-  if (!args.report.empty()) write_json(args.report, report);
-
-  std::cout << abstraction::verdict(result) << '\n';
-  for (const abstraction::Counterexample& c : result.counterexamples) {
-    std::cout << "  " << abstraction::check_name(c.check) << ' '
-              << model.partition().region_name(c.region) << ' '
-              << abstraction::label_name(c.label) << " #" << c.index << " from ("
-              << c.initial.x() << ", " << c.initial.y() << ")";
-    if (c.check == abstraction::Check::air && c.noise_seed)
-      std::cout << " with noise seed " << *c.noise_seed;
-    if (c.wind) std::cout << " in the wind (" << c.wind->x() << ", " << c.wind->y() << ")";
-    if (c.realisation_seed && c.noise_seed)
-      std::cout << " with realisation seed " << *c.realisation_seed << " and noise seed "
-                << *c.noise_seed;
-    std::cout << ": " << c.reason << '\n';
-  }
+                  const abstraction::Verification& verification) {
+  if (!args.report.empty()) write_json(args.report, abstraction::to_json(model, verification));
+  std::cout << abstraction::verification_text(model, verification.result);
   // Out before MPI is finalised: once all have finalised, mpirun ends the job at the
   // first non-zero exit, and with it what this process had not yet written.
   std::cout.flush();
-  return result.clean() ? kSuccess : kPropertyFails;
+  return verification.passed() ? kSuccess : kPropertyFails;
 }
 
 int run_team_verify(const nlohmann::json& document, const VerifyArgs& args) {
@@ -95,34 +75,29 @@ int run_verify(const VerifyArgs& args) {
   model_options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model =
       read_formation_model(args.scenario, args.plant, model_options, true);
-  Automaton supervisor;
-  if (args.supervisor.empty()) {
-    supervisor = abstraction::design_supervisor(model).supervisor;
-  } else {
-    supervisor = read_automata({args.supervisor}).front();
-    check_supervisor_events(model, supervisor, args.supervisor);
-  }
-  abstraction::VerifyOptions options;
-  options.samples = static_cast<std::size_t>(args.samples);
-  options.threads = static_cast<unsigned>(args.threads);
-  options.seed = args.seed;
-  options.wind_directions = static_cast<std::size_t>(args.wind_directions);
-  options.air_samples = static_cast<std::size_t>(args.air_samples);
+  std::optional<Automaton> given;
+  if (!args.supervisor.empty()) given = read_automata({args.supervisor}).front();
+  const Automaton supervisor =
+      abstraction::supervisor_to_verify(model, given ? &*given : nullptr, args.supervisor);
+  abstraction::VerificationOptions options;
+  options.assume_certified = args.assume_certified;
+  options.checks.samples = static_cast<std::size_t>(args.samples);
+  options.checks.threads = static_cast<unsigned>(args.threads);
+  options.checks.seed = args.seed;
+  options.checks.wind_directions = static_cast<std::size_t>(args.wind_directions);
+  options.checks.air_samples = static_cast<std::size_t>(args.air_samples);
   // Every process has read the same files and built the same model by now, so an input
   // error has ended them all alike, before any joined MPI.
   const ProcessWorld world;
-  options.processes = &world;
-  const Stopwatch clock;
-  const abstraction::VerifyResult result = verify_everywhere(world, model, supervisor, options);
-  const double seconds = clock.elapsed_ms() / 1000;
-  if (world.size() == 1) return write_outputs(args, model, options, result, 1, seconds);
+  options.checks.processes = &world;
+  const abstraction::Verification verification =
+      verify_everywhere(world, model, supervisor, options);
+  if (world.size() == 1) return write_outputs(args, model, verification);
   // The others hold the same result. The first process writes it, and all exit with its
   // code, which also says whether the outputs could be written.
   const std::string code =
       world.rank() == 0
-          ? std::string(1, static_cast<char>(guarded([&] {
-              return write_outputs(args, model, options, result, world.size(), seconds);
-            })))
+          ? std::string(1, static_cast<char>(guarded([&] { return write_outputs(args, model, verification); })))
           : std::string();
   return world.all_gather(code).front().at(0);
 }

@@ -24,6 +24,14 @@ FormationSupervisor design_supervisor(const FormationModel& model, SupervisorSou
   return design;
 }
 
+void require_abstraction_events(const FormationModel& model, const des::Automaton& supervisor,
+                                const std::string& source) {
+  for (const des::Event& event : supervisor.alphabet())
+    if (!model.plant().alphabet().contains(event.name))
+      throw des::InputError(source, "/events",
+                            "event \"" + event.name + "\" is not an event of the abstraction");
+}
+
 std::vector<std::optional<Label>> entry_labels(const FormationModel& model, Controller& controller) {
   const Detector detector(model);
   std::vector<std::optional<Label>> labels(model.partition().num_regions());

@@ -5,6 +5,7 @@
 #include "abstraction/partition/sector_distance.h"
 #include "abstraction/team/team_separation.h"
 #include "des/operations/event_renaming.h"
+#include "des/support/error.h"
 
 namespace abstraction {
 
@@ -111,6 +112,12 @@ std::vector<std::pair<std::size_t, std::size_t>> TeamModel::interacting_pairs() 
     for (std::size_t j = i + 1; j < size(); ++j)
       if (!conflicts(i, j).empty()) pairs.emplace_back(i, j);
   return pairs;
+}
+
+void require_nominal_team(const TeamScenario& team, const std::string& what) {
+  for (const TeamMember& member : team.followers)
+    if (member.scenario.real_air.declared)
+      throw des::InputError("", "", "a team is " + what + " on the nominal path only: its scenario names real-air keys");
 }
 
 }  // namespace abstraction

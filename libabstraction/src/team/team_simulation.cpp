@@ -221,9 +221,7 @@ TeamSimulationResult simulate_team(const TeamModel& model, const TeamSupervision
   require_valid(options);
   if (starts.size() != model.size())
     throw std::invalid_argument("simulate_team: one start per follower is needed");
-  for (std::size_t i = 0; i < model.size(); ++i)
-    if (model.follower(i).model.scenario().real_air.declared)
-      throw std::invalid_argument("simulate_team: a team is flown on the nominal path only");
+  require_nominal_team(model.scenario(), "flown");
   return TeamRun(model, supervision, options, planned).run(starts);
 }
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "des/support/error.h"
 #include "des/synthesis/supcon.h"
 
 namespace abstraction {
@@ -85,6 +86,14 @@ std::string team_route_name(TeamRoute route) {
     case TeamRoute::prioritised: return "prioritised";
   }
   throw std::invalid_argument("team_route_name: not a route");
+}
+
+TeamRoute team_route(const std::string& name, const std::string& source) {
+  for (const TeamRoute route :
+       {TeamRoute::automatic, TeamRoute::modular, TeamRoute::monolithic, TeamRoute::prioritised})
+    if (team_route_name(route) == name) return route;
+  throw des::InputError(source, "",
+                        "expected automatic, modular, monolithic or prioritised, not \"" + name + "\"");
 }
 
 TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options) {

@@ -917,19 +917,16 @@ bool same_region_checks(const FormationModel& a, const FormationModel& b) {
 std::string verdict(const VerifyResult& result) {
   const std::string samples = std::to_string(result.trajectories()) + " samples";
   if (result.clean()) return "no counterexample in " + samples;
+  std::vector<std::string> findings;
+  if (!result.bisimilar) findings.push_back("the observed moves are not bisimilar to the abstraction");
+  for (const EmptyCheck& empty : result.empty_checks)
+    findings.push_back("the " + std::string(check_name(empty.check)) +
+                       " check had nothing to sample: " + empty.reason);
   std::string text = result.violations == 0
-                         ? "no counterexample in " + samples + ", but"
-                         : std::to_string(result.violations) + " violations in " + samples + ";";
-  std::string separator = " ";
-  if (!result.bisimilar) {
-    text += " the observed moves are not bisimilar to the abstraction";
-    separator = "; ";
-  }
-  for (const EmptyCheck& empty : result.empty_checks) {
-    text += separator + "the " + std::string(check_name(empty.check)) +
-            " check had nothing to sample: " + empty.reason;
-    separator = "; ";
-  }
+                         ? "no counterexample in " + samples + ", but "
+                         : std::to_string(result.violations) + " violations in " + samples +
+                               (findings.empty() ? "" : "; ");
+  for (std::size_t k = 0; k < findings.size(); ++k) text += (k ? "; " : "") + findings[k];
   return text;
 }
 

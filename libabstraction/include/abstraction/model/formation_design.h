@@ -22,6 +22,11 @@ struct FormationSupervisor {
 FormationSupervisor design_supervisor(const FormationModel& model,
                                       SupervisorSource source = SupervisorSource::synthesis);
 
+/// Throws des::InputError naming `source` (a file, an argument) at "/events" when
+/// `supervisor` uses an event the model's plant lacks.
+void require_abstraction_events(const FormationModel& model, const des::Automaton& supervisor,
+                                const std::string& source);
+
 /// For each region, the label the controller applies when a run starts there (after the
 /// region's detection and, in obstacle regions, Ob); nullopt in forbidden regions and
 /// where the start has no rank. Leaves the controller reset.

@@ -61,4 +61,8 @@ class TeamModel {
   std::size_t pair_index(std::size_t i, std::size_t j) const;
 };
 
+/// Throws des::InputError when a follower's scenario names real-air keys: a team is
+/// `what` ("flown", "verified") on the nominal path only.
+void require_nominal_team(const TeamScenario& team, const std::string& what);
+
 }  // namespace abstraction

@@ -56,8 +56,8 @@ struct TeamSimulationResult {
 /// the joint start (no_rank_at_start), rejects an event (event_rejected) or makes a
 /// follower wait where C0 is not offered (no_label). Prioritised, `planned` (made from
 /// these starts by TeamPlanner::plan_start) spares planning the start again. Throws
-/// std::invalid_argument for options simulate() refuses, a start count other than the
-/// team's, and a scenario in real air (not yet flown by a team).
+/// std::invalid_argument for options simulate() refuses and a start count other than
+/// the team's, des::InputError for a scenario in real air (require_nominal_team).
 TeamSimulationResult simulate_team(const TeamModel& model, const TeamSupervision& supervision,
                                    const std::vector<Vec2>& starts, const SimulationOptions& options,
                                    const PlannedStart* planned = nullptr);

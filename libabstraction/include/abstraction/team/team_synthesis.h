@@ -29,6 +29,9 @@ enum class TeamRoute { automatic, modular, monolithic, prioritised };
 
 /// "automatic", "modular", "monolithic", "prioritised".
 std::string team_route_name(TeamRoute route);
+/// The route of that name; throws des::InputError naming `source` (an option, a key)
+/// for any other.
+TeamRoute team_route(const std::string& name, const std::string& source);
 
 struct TeamSynthesisOptions {
   /// modular: the local supervisors, and the monolithic one when they conflict (or the
