@@ -17,6 +17,7 @@
 #include "abstraction/model/formation_design.h"
 #include "abstraction/model/formation_model.h"
 #include "abstraction/model/scenario.h"
+#include "abstraction/simulation/flight_request.h"
 #include "abstraction/simulation/run_summary.h"
 #include "abstraction/simulation/simulation.h"
 #include "abstraction/team/team_model.h"
@@ -142,10 +143,19 @@ ab::FormationModel formation_model(const ab::Scenario& scenario, const Automaton
 }
 
 py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supervisor,
-                            const py::object& plant, bool smoothing, bool assume_certified) {
+                            const py::object& plant, bool smoothing, bool assume_certified,
+                            std::optional<std::uint64_t> realisation_seed,
+                            std::optional<std::uint64_t> noise_seed,
+                            std::optional<std::pair<double, double>> relative_start,
+                            std::optional<double> duration) {
   const AutomatonList given = optional_automaton(plant, "plant");
   const AutomatonList chosen = optional_automaton(supervisor, "supervisor");
   if (chosen.pointers.empty()) throw py::type_error("simulate: supervisor= is required");
+  ab::FlightRequest request;
+  request.realisation_seed = realisation_seed;
+  request.noise_seed = noise_seed;
+  if (relative_start) request.relative_start = ab::Vec2(relative_start->first, relative_start->second);
+  request.duration = duration;
   ab::SimulationResult result;
   nlohmann::ordered_json line;
   {
@@ -154,12 +164,9 @@ py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supe
     ab::Controller controller(model.plant(), *chosen.pointers[0]);
     ab::SimulationOptions options = ab::simulation_options(scenario);
     options.smoothing = smoothing;
-    result = ab::simulate(model, controller, scenario.follower_start, options);
-    line["status"] = std::string(ab::status_name(result.status));
-    line["samples"] = result.samples.size();
-    line["events"] = result.events.size();
-    line["switches"] = result.switches.size();
-    line["max_control_step"] = ab::max_control_step(result);
+    const ab::Vec2 start = ab::flight_start(request, model, options);
+    result = ab::simulate(model, controller, start, options);
+    line = ab::simulation_line(model, result);
   }
   return py::make_tuple(to_python(line), trajectory(result));
 }
@@ -324,10 +331,14 @@ void bind_formation(py::module_& m) {
 
   m.def("simulate", &simulate_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("supervisor"), py::arg("plant") = py::none(), py::arg("smoothing") = true,
-        py::arg("assume_certified") = false,
+        py::arg("assume_certified") = false, py::arg("realisation_seed") = py::none(),
+        py::arg("noise_seed") = py::none(), py::arg("relative_start") = py::none(),
+        py::arg("duration") = py::none(),
         "des simulate: the closed loop under a given supervisor (over a plant written "
         "before when plant= is given): the dict of the line it prints (status, samples, "
-        "events, switches, max_control_step) and the trajectory, as run's.");
+        "events, switches, max_control_step; in real air detections and chatter) and the "
+        "trajectory, as run's. realisation_seed, noise_seed, relative_start (x, y) and "
+        "duration as --realisation-seed, --noise-seed, --relative-start and --duration.");
 
   m.def("verify", &verify_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("supervisor") = py::none(), py::arg("plant") = py::none(),

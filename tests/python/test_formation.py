@@ -118,6 +118,32 @@ def test_simulate_matches_des_simulate(tmp_path, paper_run, smoothing):
     assert again == line
 
 
+def test_simulate_in_real_air_matches_des_simulate(tmp_path):
+    # The keys of real air (detections, chatter) and a flight flown again from its seeds,
+    # start and duration, as the command takes them.
+    run_dir = tmp_path / "windy"
+    run_des("run", WINDY, "--out", run_dir, "--no-figures")
+    out = tmp_path / "sim.json"
+    line = json.loads(run_des("simulate", WINDY, "--supervisor", run_dir / "supervisor.json",
+                              "-o", out, "--realisation-seed", 11, "--noise-seed", 12,
+                              "--relative-start", "6,-4", "--duration", 30))
+    scenario = des.Scenario.load(WINDY)
+    got, trajectory = des.simulate(scenario, supervisor=des.read(run_dir / "supervisor.json"),
+                                   realisation_seed=11, noise_seed=12, relative_start=(6, -4),
+                                   duration=30)
+    assert got == line
+    assert "detections" in got and "chatter" in got
+    assert_trajectory_is(trajectory, json.loads(out.read_text())["samples"],
+                         scenario.region_names)
+    with pytest.raises(des.InputError, match="beyond the horizon") as caught:
+        des.simulate(scenario, supervisor=des.read(run_dir / "supervisor.json"),
+                     relative_start=(1000, 0))
+    assert caught.value.file == "relative_start"
+    with pytest.raises(des.InputError, match="not in real air"):
+        des.simulate(des.Scenario.load(PAPER), supervisor=des.read(run_dir / "supervisor.json"),
+                     noise_seed=1)
+
+
 def test_simulate_refuses_a_foreign_supervisor():
     foreign = des.Automaton.from_dict({"name": "S", "events": ["zz"], "states": ["s"],
                                        "initial": "s", "marked": ["s"], "transitions": []})

@@ -1,7 +1,6 @@
 #include <iostream>
 #include <optional>
 #include <ostream>
-#include <sstream>
 
 #include "command.h"
 #include "des/io/dot_format.h"
@@ -46,32 +45,15 @@ void add_flight_options(CLI::App& app, FlightArgs& args) {
       ->check(CLI::PositiveNumber);
 }
 
-abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
-                               abstraction::SimulationOptions& options) {
-  const abstraction::Scenario& scenario = model.scenario();
-  const auto require_real_air = [&](const char* option) {
-    if (!scenario.real_air.declared)
-      throw InputError(option, "",
-                       "the scenario is not in real air (it names none of disturbance, "
-                       "position_noise_m, noise_seed, detector_hysteresis_m, regulation_lag_s)");
-  };
-  if (args.realisation_seed) require_real_air("--realisation-seed");
-  if (args.noise_seed) require_real_air("--noise-seed");
-  options.realisation_seed = args.realisation_seed;
-  options.noise_seed = args.noise_seed;
-  if (args.duration) options.duration = *args.duration;
-  if (args.relative_start.empty()) return scenario.follower_start;
-  const abstraction::Vec2 start(args.relative_start[0], args.relative_start[1]);
-  if (!start.allFinite())
-    throw InputError("--relative-start", "", "the start must be finite");
-  if (start.norm() > model.partition().horizon()) {
-    std::ostringstream reason;
-    reason << "the follower starts " << start.norm()
-           << " m from its desired position, beyond the horizon Rm = "
-           << model.partition().horizon() << " m";
-    throw InputError("--relative-start", "", reason.str());
-  }
-  return start;
+abstraction::FlightRequest flight_request(const FlightArgs& args) {
+  abstraction::FlightRequest request;
+  request.realisation_seed = args.realisation_seed;
+  request.noise_seed = args.noise_seed;
+  if (!args.relative_start.empty())
+    request.relative_start = abstraction::Vec2(args.relative_start[0], args.relative_start[1]);
+  request.duration = args.duration;
+  request.names = {"--realisation-seed", "--noise-seed", "--relative-start"};
+  return request;
 }
 
 abstraction::FormationModel read_formation_model(const std::string& scenario_path,

@@ -9,6 +9,7 @@
 
 #include "abstraction/model/formation_design.h"
 #include "abstraction/model/formation_model.h"
+#include "abstraction/simulation/flight_request.h"
 #include "abstraction/simulation/simulation.h"
 #include "des/core/automaton.h"
 
@@ -32,12 +33,8 @@ struct FlightArgs {
 };
 void add_flight_options(CLI::App& app, FlightArgs& args);
 
-/// Where the model's flight starts (the scenario's follower_start unless
-/// --relative-start), with `options` given the seeds and duration asked. Throws
-/// InputError naming the option for a seed when the scenario is not in real air, and
-/// for a start that is not finite or lies beyond the horizon.
-abstraction::Vec2 flight_start(const FlightArgs& args, const abstraction::FormationModel& model,
-                               abstraction::SimulationOptions& options);
+/// The library's flight request of these options, its errors naming them.
+abstraction::FlightRequest flight_request(const FlightArgs& args);
 
 /// The model of the scenario at `scenario_path`, over the plant at `plant_path` when it
 /// is not empty (checked against the scenario, neither rebuilt nor re-certified), else

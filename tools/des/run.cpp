@@ -36,7 +36,7 @@ RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& arg
   options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model(std::move(scenario_read), options);
   abstraction::SimulationOptions simulation = abstraction::simulation_options(model.scenario());
-  const abstraction::Vec2 start = flight_start(args.flight, model, simulation);
+  const abstraction::Vec2 start = abstraction::flight_start(flight_request(args.flight), model, simulation);
   const abstraction::FormationSupervisor design = abstraction::design_supervisor(
       model, args.fig3 ? abstraction::SupervisorSource::fig3
                        : abstraction::SupervisorSource::synthesis);

@@ -24,24 +24,14 @@ int run_simulate(const SimulateArgs& args) {
       read_formation_model(args.scenario, args.plant, model_options);
   abstraction::SimulationOptions options = abstraction::simulation_options(model.scenario());
   options.smoothing = !args.no_smoothing;
-  const abstraction::Vec2 start = flight_start(args.flight, model, options);
+  const abstraction::Vec2 start = abstraction::flight_start(flight_request(args.flight), model, options);
   const Automaton supervisor = read_automata({args.supervisor}).front();
   abstraction::Controller controller(model.plant(), supervisor);
   const abstraction::SimulationResult result =
       abstraction::simulate(model, controller, start, options);
   write_simulation(args.output, model, result);
 
-  nlohmann::ordered_json line;
-  line["status"] = std::string(abstraction::status_name(result.status));
-  line["samples"] = result.samples.size();
-  line["events"] = result.events.size();
-  line["switches"] = result.switches.size();
-  line["max_control_step"] = abstraction::max_control_step(result);
-  if (model.scenario().real_air.declared) {
-    line["detections"] = result.declarations.size() - 1;
-    line["chatter"] = abstraction::count_chatter(result.declarations);
-  }
-  std::cout << line.dump() << '\n';
+  std::cout << abstraction::simulation_line(model, result).dump() << '\n';
   if (result.status != abstraction::SimulationStatus::completed) {
     std::cerr << "des: the closed loop stopped at t = " << result.stop_time << " s: "
               << result.stop_reason << '\n';

@@ -110,4 +110,18 @@ nlohmann::ordered_json to_json(const RunSummary& summary) {
   return out;
 }
 
+nlohmann::ordered_json simulation_line(const FormationModel& model, const SimulationResult& result) {
+  nlohmann::ordered_json line;
+  line["status"] = std::string(status_name(result.status));
+  line["samples"] = result.samples.size();
+  line["events"] = result.events.size();
+  line["switches"] = result.switches.size();
+  line["max_control_step"] = max_control_step(result);
+  if (model.scenario().real_air.declared) {
+    line["detections"] = result.declarations.empty() ? 0 : result.declarations.size() - 1;
+    line["chatter"] = count_chatter(result.declarations);
+  }
+  return line;
+}
+
 }  // namespace abstraction

@@ -57,6 +57,10 @@ RunSummary summarize_run(const FormationModel& model, const SimulationResult& sm
 /// The largest |u_{k+1} - u_k| between consecutive samples.
 double max_control_step(const SimulationResult& result);
 
+/// The line des simulate prints: status, samples, events, switches, max_control_step;
+/// in real air then detections (region changes declared after t = 0) and chatter.
+nlohmann::ordered_json simulation_line(const FormationModel& model, const SimulationResult& result);
+
 /// The summary.json object: reach_time_s (null when never reached), formation_kept,
 /// final_distance_m, min_leader_distance_m, entered_forbidden, max_control_step,
 /// max_control_step_unsmoothed, ob_events, regions, labels, status; in real air then
