@@ -5,7 +5,6 @@
 #include "abstraction/model/scenario.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,8 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "abstraction/model/leader_geometry.h"
+#include "model/holding_regions.h"
 #include "abstraction/partition/control_label.h"
-#include "abstraction/partition/sector_distance.h"
 #include "des/support/constants.h"
 #include "des/support/error.h"
 #include "des/support/json_input.h"
@@ -89,119 +88,6 @@ std::string number_text(double value) {
 
 std::string point_text(const Vec2& p) {
   return "(" + number_text(p.x()) + ", " + number_text(p.y()) + ")";
-}
-
-// The regions of a follower's target ring that the leader's safety disc leaves free, the
-// places where it may hold its formation, as footprints in the leader's frame.
-struct HoldingRegions {
-  const PolarPartition* partition;
-  int ring;
-  Vec2 centre;               // the follower's offset
-  std::vector<int> sectors;  // ascending
-};
-
-// Holding regions [lo, hi) of one follower.
-struct Run {
-  const HoldingRegions* of;
-  std::size_t lo, hi;
-  std::size_t size() const { return hi - lo; }
-  double mid_angle(std::size_t k) const {
-    return of->partition->angle(of->sectors[k]) + of->partition->sector_width() / 2;
-  }
-  // From the first sector's middle to the last one's, in [0, 2pi).
-  double extent() const { return mid_angle(hi - 1) - mid_angle(lo); }
-};
-
-struct Disc {
-  Vec2 centre;
-  double radius;
-};
-
-// A disc that holds the points at distance rho from the run's centre at the middle
-// angle of each of its sectors (an arc; when it spans at most pi, the disc on its chord).
-Disc arc_disc(const Run& run, double rho) {
-  const double e = run.extent();
-  if (e > kPi) return {run.of->centre, rho};
-  const double middle = run.mid_angle(run.lo) + e / 2;
-  return {run.of->centre + rho * std::cos(e / 2) * Vec2(std::cos(middle), std::sin(middle)),
-          rho * std::sin(e / 2)};
-}
-
-// At least the distance of every pair of sectors, one of each run. Each sector holds
-// its points at the middle angle on the inner arc, halfway out and on the outer arc, so
-// two sectors are no farther apart than any such point of one from any of the other;
-// of the nine choices of radii, the least bound is the tightest. Raised by the rounding
-// of its terms (a few ulps of the magnitudes involved), so that it stays a bound.
-double farthest_bound(const Run& a, const Run& b) {
-  const auto radii = [](const Run& run) {
-    const double inner = run.of->partition->radius(run.of->ring);
-    const double outer = run.of->partition->radius(run.of->ring + 1);
-    return std::array<double, 3>{inner, (inner + outer) / 2, outer};
-  };
-  double best = std::numeric_limits<double>::infinity();
-  for (const double ra : radii(a))
-    for (const double rb : radii(b)) {
-      const Disc da = arc_disc(a, ra), db = arc_disc(b, rb);
-      const double terms = da.centre.norm() + db.centre.norm() + da.radius + db.radius;
-      best = std::min(best,
-                      (da.centre - db.centre).norm() + da.radius + db.radius + 1e-13 * terms);
-    }
-  return best;
-}
-
-// The run as one annular sector, when its sectors are adjacent and span at most pi.
-std::optional<AnnularSector> as_one_sector(const Run& run) {
-  const PolarPartition& p = *run.of->partition;
-  const int first = run.of->sectors[run.lo], last = run.of->sectors[run.hi - 1];
-  const double span = (last - first + 1) * p.sector_width();
-  if (static_cast<std::size_t>(last - first + 1) != run.size() || span > kPi) return std::nullopt;
-  AnnularSector sector = region_sector(p, p.id({run.of->ring, first}), run.of->centre);
-  sector.span = span;
-  return sector;
-}
-
-double region_pair_distance(const HoldingRegions& a, std::size_t k, const HoldingRegions& b,
-                            std::size_t l) {
-  const PolarPartition &p = *a.partition, &q = *b.partition;
-  return sector_distance(region_sector(p, p.id({a.ring, a.sectors[k]}), a.centre),
-                         region_sector(q, q.id({b.ring, b.sectors[l]}), b.centre));
-}
-
-// Whether some sector of `a` and some of `b` lie at least `apart` from each other, by
-// halving the runs: a pair of runs is settled at once when even its farthest bound
-// falls short (no pair qualifies) or its union sectors are that far apart (every pair
-// does). A clear answer is found after a few splits even on rings of 10^5 sectors
-// (tests/abstraction/team_scenario_test.cpp); where the bound is loose, as between
-// the apexes of two first rings at a separation just below their distance, runs are
-// split down to single sectors and the cost nears the product of the rings' sizes.
-bool some_pair_apart(const Run& a, const Run& b, double apart) {
-  if (a.size() == 0 || b.size() == 0) return false;
-  if (farthest_bound(a, b) < apart) return false;
-  const bool single = a.size() == 1 && b.size() == 1;
-  bool whole = single;
-  if (!single) {
-    const std::optional<AnnularSector> sa = as_one_sector(a), sb = as_one_sector(b);
-    whole = sa && sb && sector_distance(*sa, *sb) >= apart;
-  }
-  // The decision is the pairwise distance itself, so that a union rounding the other
-  // way cannot contradict it.
-  if (whole && region_pair_distance(*a.of, a.lo, *b.of, b.lo) >= apart) return true;
-  if (single) return false;
-  const bool split_a = b.size() == 1 || (a.size() > 1 && a.extent() >= b.extent());
-  const Run& whole_run = split_a ? a : b;
-  const std::size_t middle = whole_run.lo + whole_run.size() / 2;
-  Run first = whole_run, second = whole_run;
-  first.hi = middle;
-  second.lo = middle;
-  const auto with = [&](const Run& half) {
-    return split_a ? std::make_pair(half, b) : std::make_pair(a, half);
-  };
-  std::pair<Run, Run> near = with(first), far = with(second);
-  // The half that may lie farther away is the likelier to hold a pair far enough apart.
-  if (farthest_bound(near.first, near.second) > farthest_bound(far.first, far.second))
-    std::swap(near, far);
-  return some_pair_apart(far.first, far.second, apart) ||
-         some_pair_apart(near.first, near.second, apart);
 }
 
 class ScenarioReader {
@@ -623,22 +509,12 @@ class ScenarioReader {
   static void check_formations_compatible(const TeamScenario& team,
                                           const std::vector<des::JsonValue>& offsets) {
     std::vector<HoldingRegions> holding;
-    for (const TeamMember& member : team.followers) {
-      const Scenario& s = member.scenario;
-      HoldingRegions h{&s.partition, s.target_ring, member.offset, {}};
-      for (int sector = 0; sector < s.partition.num_sectors(); ++sector)
-        if (region_distance(s.partition, s.partition.id({s.target_ring, sector}), s.leader) >
-            s.safety_radius)
-          h.sectors.push_back(sector);
-      holding.push_back(std::move(h));
-    }
+    for (const TeamMember& member : team.followers)
+      holding.push_back(holding_regions(member.scenario, member.offset));
     for (std::size_t j = 1; j < holding.size(); ++j)
       for (std::size_t i = 0; i < j; ++i) {
         const double apart = conflict_distance(team, i, j);
-        if (some_pair_apart(Run{&holding[i], 0, holding[i].sectors.size()},
-                            Run{&holding[j], 0, holding[j].sectors.size()},
-                            apart * (1 + kTieMargin)))
-          continue;
+        if (some_holding_pair_apart(holding[i], holding[j], apart * (1 + kTieMargin))) continue;
         const double band_i = team.followers[i].scenario.real_air.band();
         const double band_j = team.followers[j].scenario.real_air.band();
         std::string needed = "the separation " + number_text(apart) + " m";
