@@ -22,6 +22,7 @@
 #include "des/support/constants.h"
 #include "des/support/error.h"
 #include "des/support/json_input.h"
+#include "des/support/number_text.h"
 
 namespace abstraction {
 
@@ -80,14 +81,8 @@ using des::kPi;
 // at such a tie, where every bound equals the threshold, still prunes.
 constexpr double kTieMargin = 1e-9;
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 std::string point_text(const Vec2& p) {
-  return "(" + number_text(p.x()) + ", " + number_text(p.y()) + ")";
+  return "(" + des::number_text(p.x()) + ", " + des::number_text(p.y()) + ")";
 }
 
 class ScenarioReader {
@@ -141,15 +136,15 @@ class ScenarioReader {
       Scenario scenario =
           build(shared, own, {name, start - offset, start_value, -offset, offset_value});
       if (start.norm() < shared.safety)
-        start_value.fail("follower \"" + name + "\" starts " + number_text(start.norm()) +
+        start_value.fail("follower \"" + name + "\" starts " + des::number_text(start.norm()) +
                          " m from the leader, inside its safety disc of radius " +
-                         number_text(shared.safety) + " m");
+                         des::number_text(shared.safety) + " m");
       for (const TeamMember& other : team.followers) {
         const double apart = (start - other.start).norm();
         if (apart < separation)
-          start_value.fail("follower \"" + name + "\" starts " + number_text(apart) +
+          start_value.fail("follower \"" + name + "\" starts " + des::number_text(apart) +
                            " m from follower \"" + other.name +
-                           "\", closer than the separation " + number_text(separation) + " m");
+                           "\", closer than the separation " + des::number_text(separation) + " m");
       }
       team.followers.push_back({name, offset, start, std::move(scenario)});
       offsets.push_back(offset_value);
@@ -257,9 +252,9 @@ class ScenarioReader {
     if (at.start.norm() > f.Rm)
       at.start_value.fail((at.follower.empty() ? std::string("the follower")
                                                : "follower \"" + at.follower + "\"") +
-                          " starts " + number_text(at.start.norm()) +
+                          " starts " + des::number_text(at.start.norm()) +
                           " m from its desired position, beyond the horizon Rm = " +
-                          number_text(f.Rm) + " m");
+                          des::number_text(f.Rm) + " m");
     check_target_reachable(partition, at, shared.safety, f.target - 1);
     std::vector<Override> overrides;
     if (shared.tables_value) overrides = vertex_tables(*shared.tables_value, partition, bound, at);
@@ -335,8 +330,8 @@ class ScenarioReader {
   static Vec2 within_bound(const des::JsonValue& value, const std::string& key, double bound) {
     const Vec2 velocity = point(value);
     if (velocity.norm() > bound)
-      value.fail("|" + key + "| = " + number_text(velocity.norm()) +
-                 " m/s exceeds the disturbance bound bound_mps = " + number_text(bound) + " m/s");
+      value.fail("|" + key + "| = " + des::number_text(velocity.norm()) +
+                 " m/s exceeds the disturbance bound bound_mps = " + des::number_text(bound) + " m/s");
     return velocity;
   }
 
@@ -432,7 +427,7 @@ class ScenarioReader {
     // region once, with the same distance.
     for (int sector = 0; sector < partition.num_sectors(); ++sector)
       if (region_distance(partition, partition.id({ring, sector}), at.leader) > safety) return;
-    at.leader_value.fail("the safety disc of radius " + number_text(safety) +
+    at.leader_value.fail("the safety disc of radius " + des::number_text(safety) +
                          " m about the leader at " + point_text(at.leader) +
                          " touches every region of target ring " + std::to_string(ring + 1) +
                          of(at) + ": the formation is impossible");
@@ -517,11 +512,11 @@ class ScenarioReader {
         if (some_holding_pair_apart(holding[i], holding[j], apart * (1 + kTieMargin))) continue;
         const double band_i = team.followers[i].scenario.real_air.band();
         const double band_j = team.followers[j].scenario.real_air.band();
-        std::string needed = "the separation " + number_text(apart) + " m";
+        std::string needed = "the separation " + des::number_text(apart) + " m";
         if (band_i > 0 || band_j > 0)
-          needed = number_text(apart) + " m (the separation " + number_text(team.separation) +
-                   " m plus the detector bands " + number_text(band_i) + " m and " +
-                   number_text(band_j) + " m)";
+          needed = des::number_text(apart) + " m (the separation " + des::number_text(team.separation) +
+                   " m plus the detector bands " + des::number_text(band_i) + " m and " +
+                   des::number_text(band_j) + " m)";
         offsets[j].fail("followers \"" + team.followers[i].name + "\" and \"" +
                         team.followers[j].name +
                         "\" cannot hold their target rings together: every pair of their "

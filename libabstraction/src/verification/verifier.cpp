@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +30,8 @@
 #include "des/support/byte_codec.h"
 #include "des/support/constants.h"
 #include "des/support/parallel_for.h"
+#include "des/support/number_text.h"
+#include "verification/sampling.h"
 #include "verification/verify_codec.h"
 
 namespace abstraction {
@@ -38,67 +39,11 @@ namespace abstraction {
 namespace {
 
 using des::kPi;
-// Sample points keep this local distance from the edges, so that they start inside.
-constexpr double kEdgeOffset = 1e-4;
-// Entry-edge starts: just inside the entered region.
-constexpr double kEntryOffset = 1e-7;
 // Destinations of a move: staying in the region and leaving the horizon.
 constexpr std::int64_t kStay = -2;
 constexpr std::int64_t kOut = -1;
 // Keys of the closed-loop starts use this region, which no partition reaches.
 constexpr RegionId kClosedLoopKey = 0xFFFFFFFFu;
-
-// The sample point of index k of n in local coordinates: the four corners, then points
-// near each edge (stratified along it), a jittered grid, and uniform points.
-std::array<double, 2> sample_local(std::uint64_t key, std::size_t k, std::size_t n) {
-  const double u1 = unit_interval(key);
-  const double u2 = unit_interval(splitmix64(key));
-  const double lo = kEdgeOffset, hi = 1 - kEdgeOffset;
-  const auto inside = [&](double v) { return std::clamp(v, lo, hi); };
-  if (k < 4) return {k % 2 ? hi : lo, k / 2 ? hi : lo};
-  const std::size_t per_edge = std::max<std::size_t>(1, n / 16);
-  const std::size_t near = std::min(n, 4 + 4 * per_edge);
-  if (k < near) {
-    const std::size_t q = k - 4;
-    const double s = inside((static_cast<double>(q / 4) + u1) / static_cast<double>(per_edge));
-    switch (kEdges[q % 4]) {
-      case Edge::r_plus: return {hi, s};
-      case Edge::r_minus: return {lo, s};
-      case Edge::theta_plus: return {s, hi};
-      case Edge::theta_minus: return {s, lo};
-    }
-  }
-  const std::size_t g = static_cast<std::size_t>(std::sqrt(static_cast<double>(n - near) / 2));
-  if (k - near < g * g) {
-    const std::size_t q = k - near;
-    return {inside((static_cast<double>(q / g) + u1) / static_cast<double>(g)),
-            inside((static_cast<double>(q % g) + u2) / static_cast<double>(g))};
-  }
-  return {inside(u1), inside(u2)};
-}
-
-Vec2 local_point(const PolarPartition& partition, RegionId id, double lr, double lt) {
-  const RegionIndex index = partition.index(id);
-  const double r = partition.radius(index.ring) + lr * partition.ring_width();
-  const double theta = partition.angle(index.sector) + lt * partition.sector_width();
-  return {r * std::cos(theta), r * std::sin(theta)};
-}
-
-double table_speed(const VertexTable& table) {
-  double speed = 0;
-  for (const Vec2& u : table) speed = std::max(speed, u.norm());
-  return speed;
-}
-
-// The region's smaller extent (ring width or middle arc) and its crossing extent.
-double region_size(const PolarPartition& partition, RegionId id) {
-  const double middle = partition.radius(partition.index(id).ring) + 0.5 * partition.ring_width();
-  return std::min(partition.ring_width(), middle * partition.sector_width());
-}
-double region_extent(const PolarPartition& partition, RegionId id) {
-  return partition.ring_width() +
-         partition.radius(partition.index(id).ring + 1) * partition.sector_width();
-}
 
 struct Outcome {
   bool left = false;
@@ -153,56 +98,6 @@ std::string edge_list(const std::array<bool, 4>& edges) {
     names += edge_name(kEdges[k]);
   }
   return names.empty() ? "no edge" : names;
-}
-
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
-struct TaskResult {
-  std::size_t trajectories = 0;
-  double largest_exit_time = 0;
-  double largest_ratio = 0;
-  std::vector<std::int64_t> destinations;  // distinct, as observed
-  std::size_t violations = 0;
-  std::vector<Counterexample> examples;
-  // Closed loop only.
-  bool ran = false;
-  double largest_step = 0, largest_step_ratio = 0, reach = 0, reach_bound = 0;
-};
-
-// Every field of TaskResult, in order: one added there must be added here.
-void put_task(des::ByteWriter& writer, const TaskResult& task) {
-  writer.put_u64(task.trajectories);
-  writer.put_f64(task.largest_exit_time);
-  writer.put_f64(task.largest_ratio);
-  writer.put_u64(task.destinations.size());
-  for (std::int64_t destination : task.destinations) writer.put_i64(destination);
-  writer.put_u64(task.violations);
-  writer.put_u64(task.examples.size());
-  for (const Counterexample& example : task.examples) put_counterexample(writer, example);
-  writer.put_bool(task.ran);
-  for (double value : {task.largest_step, task.largest_step_ratio, task.reach, task.reach_bound})
-    writer.put_f64(value);
-}
-
-TaskResult read_task(des::ByteReader& reader) {
-  TaskResult task;
-  task.trajectories = reader.unsigned_as<std::size_t>();
-  task.largest_exit_time = reader.f64();
-  task.largest_ratio = reader.f64();
-  const std::size_t destinations = reader.unsigned_as<std::size_t>();
-  for (std::size_t k = 0; k < destinations; ++k) task.destinations.push_back(reader.i64());
-  task.violations = reader.unsigned_as<std::size_t>();
-  const std::size_t examples = reader.unsigned_as<std::size_t>();
-  for (std::size_t k = 0; k < examples; ++k) task.examples.push_back(read_counterexample(reader));
-  task.ran = reader.boolean();
-  for (double* value :
-       {&task.largest_step, &task.largest_step_ratio, &task.reach, &task.reach_bound})
-    *value = reader.f64();
-  return task;
 }
 
 void add_destination(TaskResult& result, std::int64_t destination) {
@@ -282,21 +177,6 @@ double control_rate_bound(const PolarPartition& partition, double speed, double 
          2 * speed * speed *
              (1 / partition.ring_width() + 1 / (r * partition.sector_width()));
 }
-
-}  // namespace
-
-std::string_view check_name(Check check) {
-  switch (check) {
-    case Check::region: return "region";
-    case Check::finite_exit: return "finite_exit";
-    case Check::transition: return "transition";
-    case Check::air: return "air";
-    case Check::closed_loop: return "closed_loop";
-  }
-  throw std::invalid_argument("check_name: not a check");
-}
-
-namespace {
 
 // The checks of verify(), one member function each, over the tasks they share.
 class Verifier {
@@ -403,14 +283,14 @@ class Verifier {
     if (!exit) {
       if (!outcome.left) return kStay;
       fail("left under C0 through " + edge_list(outcome.edges) + " after " +
-           format_number(outcome.time) + " s");
+           des::number_text(outcome.time) + " s");
       return outcome.beyond ? static_cast<std::int64_t>(*outcome.beyond) : kOut;
     }
     if (!outcome.left) {
-      fail(outcome.at_rest ? "came to rest at (" + format_number(outcome.end.x()) + ", " +
-                                 format_number(outcome.end.y()) + ") after " +
-                                 format_number(outcome.time) + " s"
-                           : "no exit within the cap of " + format_number(horizon) + " s");
+      fail(outcome.at_rest ? "came to rest at (" + des::number_text(outcome.end.x()) + ", " +
+                                 des::number_text(outcome.end.y()) + ") after " +
+                                 des::number_text(outcome.time) + " s"
+                           : "no exit within the cap of " + des::number_text(horizon) + " s");
       return kStay;
     }
     task.largest_exit_time = std::max(task.largest_exit_time, outcome.time);
@@ -433,8 +313,8 @@ class Verifier {
           add_violation(task, options_,
                         example_of(Check::finite_exit, id, label, 0, e.point,
                                    {detections_[id], std::string(label_name(label))},
-                                   "equilibrium at lambda = (" + format_number(e.lambda_r) + ", " +
-                                       format_number(e.lambda_theta) +
+                                   "equilibrium at lambda = (" + des::number_text(e.lambda_r) + ", " +
+                                       des::number_text(e.lambda_theta) +
                                        "): trajectories from it never leave"));
       }
       const double speed = std::max(table_speed(table), 1e-12 * model_.scenario().vertex_speed);
@@ -665,7 +545,7 @@ class Verifier {
           example.noise_seed = noise_seed;
           add_violation(task, options_, std::move(example));
         };
-        const std::string when = " after " + format_number(t) + " s";
+        const std::string when = " after " + des::number_text(t) + " s";
         if (!exit) {
           if (declared)
             fail("declared " + (seen ? partition_.region_name(*seen) : std::string("outside")) +
@@ -673,7 +553,7 @@ class Verifier {
           continue;
         }
         if (!declared) {
-          fail("no region declared within the cap of " + format_number(horizon) + " s");
+          fail("no region declared within the cap of " + des::number_text(horizon) + " s");
           continue;
         }
         task.largest_exit_time = std::max(task.largest_exit_time, t);
@@ -747,24 +627,24 @@ class Verifier {
       add_violation(task, options_, std::move(example));
     };
     if (outcome.status != SimulationStatus::completed) {
-      fail(std::string(status_name(outcome.status)) + " at " + format_number(outcome.stop_time) +
+      fail(std::string(status_name(outcome.status)) + " at " + des::number_text(outcome.stop_time) +
            " s: " + outcome.stop_reason);
       return;
     }
     const FormationReach reach = formation_reach(model_, outcome);
     task.reach = reach.time.value_or(0);
     if (!(reach.time && *reach.time <= task.reach_bound * (1 + 1e-9) + 1e-9))
-      fail(reach.time ? "reached the target ring after " + format_number(*reach.time) +
-                            " s, beyond the bound of " + format_number(task.reach_bound) + " s"
+      fail(reach.time ? "reached the target ring after " + des::number_text(*reach.time) +
+                            " s, beyond the bound of " + des::number_text(task.reach_bound) + " s"
                       : "never settled in the target ring (bound " +
-                            format_number(task.reach_bound) + " s)");
+                            des::number_text(task.reach_bound) + " s)");
     for (const Sample& s : outcome.samples)
       if (s.region && model_.forbidden(*s.region)) {
         fail("entered the forbidden region " + partition_.region_name(*s.region) + " at " +
-             format_number(s.t) + " s");
+             des::number_text(s.t) + " s");
         break;
       }
-    if (reach.left_at) fail("left the target ring at " + format_number(*reach.left_at) + " s");
+    if (reach.left_at) fail("left the target ring at " + des::number_text(*reach.left_at) + " s");
     if (!sim.smoothing || !(sim.transition_time > 0)) return;
     for (std::size_t i = 0; i + 1 < outcome.samples.size(); ++i) {
       const Sample& a = outcome.samples[i];
@@ -778,8 +658,8 @@ class Verifier {
           sim.dt * control_rate_bound(partition_, speed, sim.transition_time, r_low);
       task.largest_step_ratio = std::max(task.largest_step_ratio, change / bound);
       if (change > bound) {
-        fail("control step of " + format_number(change) + " m/s at " + format_number(a.t) +
-             " s exceeds its bound of " + format_number(bound) + " m/s");
+        fail("control step of " + des::number_text(change) + " m/s at " + des::number_text(a.t) +
+             " s exceeds its bound of " + des::number_text(bound) + " m/s");
         break;
       }
     }
@@ -912,120 +792,6 @@ bool same_region_checks(const FormationModel& a, const FormationModel& b) {
           !same(p.margin(id, label), q.margin(id, label)))
         return false;
   return true;
-}
-
-std::string verdict(const VerifyResult& result) {
-  const std::string samples = std::to_string(result.trajectories()) + " samples";
-  if (result.clean()) return "no counterexample in " + samples;
-  std::vector<std::string> findings;
-  if (!result.bisimilar) findings.push_back("the observed moves are not bisimilar to the abstraction");
-  for (const EmptyCheck& empty : result.empty_checks)
-    findings.push_back("the " + std::string(check_name(empty.check)) +
-                       " check had nothing to sample: " + empty.reason);
-  std::string text = result.violations == 0
-                         ? "no counterexample in " + samples + ", but "
-                         : std::to_string(result.violations) + " violations in " + samples +
-                               (findings.empty() ? "" : "; ");
-  for (std::size_t k = 0; k < findings.size(); ++k) text += (k ? "; " : "") + findings[k];
-  return text;
-}
-
-nlohmann::ordered_json verify_report(const FormationModel& model, const VerifyOptions& options,
-                                     const VerifyResult& result) {
-  const Scenario& scenario = model.scenario();
-  using nlohmann::ordered_json;
-  const auto number = [](double value) {
-    return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);
-  };
-  const PolarPartition& partition = scenario.partition;
-  ordered_json report;
-  report["scenario"] = scenario.name;
-  report["seed"] = options.seed;
-  report["samples"] = options.samples;
-  report["trajectories"] = result.trajectories();
-  report["region_trajectories"] = result.region_trajectories;
-  report["transition_trajectories"] = result.transition_trajectories;
-  report["equilibria_checked"] = result.equilibria_checked;
-  ordered_json labels = ordered_json::object();
-  for (Label label : kLabels) {
-    const LabelSummary& s = result.labels[static_cast<int>(label)];
-    labels[std::string(label_name(label))] = {
-        {"regions", s.regions},
-        {"trajectories", s.trajectories},
-        {"worst_margin", number(s.worst_margin)},
-        {"largest_exit_time_bound_s", label == Label::C0 ? ordered_json(nullptr)
-                                                         : number(s.largest_bound)},
-        {"largest_exit_time_s", s.largest_exit_time},
-        {"largest_time_over_bound", s.largest_bound_ratio}};
-  }
-  report["labels"] = labels;
-  const StepControl& step = result.step;
-  report["step_control"] = {
-      {"integrator", "RK4, fixed step"},
-      {"step", "min(ring width, middle arc) / (largest vertex speed x " +
-                   std::to_string(step.steps_per_region) + ")"},
-      {"crossing", "regula falsi (Illinois) on the sub-step length to " +
-                       format_number(step.bisection_fraction) + " of the step"},
-      {"exit_edges", "the boundary functions above -4 x speed x bracket at the crossing (both "
-                     "incident edges near a corner)"},
-      {"exit_label_cap", format_number(step.cap_factor) + " x the exit-time bound when certified, "
-                         "else " + format_number(step.uncertified_cap) +
-                         " crossing times (ring width plus outer arc over the speed); smooth "
-                         "transitions add the transition time"},
-      {"invariant_horizon", format_number(step.invariant_horizon) +
-                                " crossing times under C0, or until a step moves less than " +
-                                format_number(step.rest_fraction) + " x speed x step"},
-      {"entry_invariant_horizon", "C0 entered during a rotation: the transition time plus " +
-                                      format_number(step.entry_invariant_horizon) +
-                                      " crossing times"},
-      {"edge_offset", kEdgeOffset},
-      {"entry_offset", kEntryOffset}};
-  report["bisimulation"] = {{"bisimilar", result.bisimilar},
-                            {"blocks", result.blocks},
-                            {"explanation", result.bisimulation}};
-  report["closed_loop"] = {{"runs", result.closed_loop_runs},
-                           {"skipped", result.closed_loop_skipped},
-                           {"largest_reach_time_s", result.largest_reach_time},
-                           {"largest_reach_bound_s", number(result.largest_reach_bound)},
-                           {"largest_control_step", result.largest_control_step},
-                           {"largest_step_over_bound", result.largest_step_ratio}};
-  if (scenario.real_air.declared)
-    report["real_air"] = {
-        {"disturbance_bound_mps", scenario.real_air.disturbance_bound},
-        {"wind_directions", options.wind_directions},
-        {"wind_trajectories", result.wind_trajectories},
-        {"largest_time_over_wind_bound", result.largest_wind_bound_ratio},
-        {"air_samples", options.air_samples},
-        {"air_trajectories", result.air_trajectories},
-        {"position_noise_m", scenario.real_air.position_noise},
-        {"detector_hysteresis_m", scenario.real_air.hysteresis},
-        {"regulation_lag_s", scenario.real_air.regulation_lag},
-        {"closed_loop", "each run with its own realisation_seed and noise_seed"}};
-  report["violations"] = result.violations;
-  ordered_json examples = ordered_json::array();
-  for (const Counterexample& c : result.counterexamples) {
-    ordered_json example = {{"check", check_name(c.check)},
-                            {"region", partition.region_name(c.region)},
-                            {"label", label_name(c.label)},
-                            {"index", c.index},
-                            {"initial", {c.initial.x(), c.initial.y()}},
-                            {"trace", c.trace},
-                            {"reason", c.reason}};
-    if (c.wind) {
-      example["wind"] = {c.wind->x(), c.wind->y()};
-      example["wind_direction"] = c.wind_direction;
-    }
-    if (c.realisation_seed) example["realisation_seed"] = *c.realisation_seed;
-    if (c.noise_seed) example["noise_seed"] = *c.noise_seed;
-    examples.push_back(example);
-  }
-  report["counterexamples"] = examples;
-  ordered_json empty_checks = ordered_json::array();
-  for (const EmptyCheck& empty : result.empty_checks)
-    empty_checks.push_back({{"check", check_name(empty.check)}, {"reason", empty.reason}});
-  report["empty_checks"] = std::move(empty_checks);
-  report["verdict"] = verdict(result);
-  return report;
 }
 
 }  // namespace abstraction

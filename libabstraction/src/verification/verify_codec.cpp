@@ -1,5 +1,5 @@
-// The byte form of a counterexample: its fields in declaration order, an optional one
-// as a presence flag and then its value. O(trace length).
+// The byte form of a task's results and counterexamples (see verify_codec.h): their fields in
+// declaration order, an optional one as a presence flag and then its value.
 
 #include "verification/verify_codec.h"
 
@@ -56,6 +56,38 @@ Counterexample read_counterexample(des::ByteReader& reader) {
   example.realisation_seed = read_optional(reader);
   example.noise_seed = read_optional(reader);
   return example;
+}
+
+// Every field of TaskResult, in order: one added there must be added here.
+void put_task(des::ByteWriter& writer, const TaskResult& task) {
+  writer.put_u64(task.trajectories);
+  writer.put_f64(task.largest_exit_time);
+  writer.put_f64(task.largest_ratio);
+  writer.put_u64(task.destinations.size());
+  for (std::int64_t destination : task.destinations) writer.put_i64(destination);
+  writer.put_u64(task.violations);
+  writer.put_u64(task.examples.size());
+  for (const Counterexample& example : task.examples) put_counterexample(writer, example);
+  writer.put_bool(task.ran);
+  for (double value : {task.largest_step, task.largest_step_ratio, task.reach, task.reach_bound})
+    writer.put_f64(value);
+}
+
+TaskResult read_task(des::ByteReader& reader) {
+  TaskResult task;
+  task.trajectories = reader.unsigned_as<std::size_t>();
+  task.largest_exit_time = reader.f64();
+  task.largest_ratio = reader.f64();
+  const std::size_t destinations = reader.unsigned_as<std::size_t>();
+  for (std::size_t k = 0; k < destinations; ++k) task.destinations.push_back(reader.i64());
+  task.violations = reader.unsigned_as<std::size_t>();
+  const std::size_t examples = reader.unsigned_as<std::size_t>();
+  for (std::size_t k = 0; k < examples; ++k) task.examples.push_back(read_counterexample(reader));
+  task.ran = reader.boolean();
+  for (double* value :
+       {&task.largest_step, &task.largest_step_ratio, &task.reach, &task.reach_bound})
+    *value = reader.f64();
+  return task;
 }
 
 }  // namespace abstraction
