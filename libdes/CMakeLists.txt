@@ -1,6 +1,7 @@
 # Two libraries. des_support (des/support/): what libdes and libabstraction share that is
-# not about automata: errors, the JSON input layer, atomic writes, the id index, the
-# parallel loop, process groups and their byte codec, splitmix64 and the platform module.
+# not about automata: errors, the JSON input layer, atomic writes and output directories,
+# the id index, the parallel loop, process groups and their byte codec, splitmix64 and the
+# platform module.
 # des: automata and everything built on them, one folder per concept (docs/architecture.md).
 file(GLOB DES_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/support/*.cpp)
 add_library(des_support ${DES_SUPPORT_SOURCES})
