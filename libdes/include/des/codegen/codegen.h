@@ -51,10 +51,9 @@ void append_c_values(std::string& out, const Values& values) {
   }
 }
 
-/// Writes `files` into `directory`. A directory that does not exist is built as a
-/// temporary sibling and renamed into place, so it appears whole or not at all. An
-/// existing one may hold only files of `files` that an earlier generation wrote (their
-/// first line holds kGeneratedMarker); those are replaced, each atomically.
+/// Writes `files` into `directory`, all or nothing (des/support/output_directory.h): a
+/// directory that exists may be empty or hold only files of `files` that an earlier
+/// generation wrote (their first line holds kGeneratedMarker); it is replaced whole.
 /// Throws InputError(directory, "", reason) when it holds anything else (nothing is
 /// written then) or on a file-system error.
 void write_generated_files(const std::string& directory, const std::vector<GeneratedFile>& files);
