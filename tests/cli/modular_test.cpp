@@ -43,6 +43,8 @@ TEST_CASE("modular: nonconflicting supervisors, the directory and its manifest (
   // A second run replaces its own output.
   run_ok({"synth", "--modular", kProblem, "-o", out, "--format", "gen"});
   CHECK(directory_entries(out) == std::vector<std::string>{"BUF.gen", "modular.json"});
+  CHECK(json::parse(read_text(out + "/modular.json"))["files"] == json{"BUF.gen"});
+  CHECK(dir.entries() == std::vector<std::string>{"out", "whole.json"});
 }
 
 TEST_CASE("modular: Wonham's transfer line conflicts (exit 1), naming the subset") {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -168,39 +167,6 @@ void write_result(const std::string& path, const Automaton& automaton,
   } else {
     write_automaton_file(path, automaton, options);
   }
-}
-
-std::vector<std::string> prepare_output_dir(const std::string& dir, const std::string& manifest) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (!fs::exists(dir, error)) return {};
-  if (!fs::is_directory(dir, error)) throw InputError(dir, "", "exists and is not a directory");
-  std::vector<std::string> listed;
-  const fs::path manifest_path = fs::path(dir) / manifest;
-  if (fs::exists(manifest_path, error)) {
-    std::ifstream in(manifest_path);
-    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (old.is_discarded() || !old.contains("files") || !old["files"].is_array())
-      throw InputError(manifest_path.string(), "", "not a manifest of this command; not overwriting");
-    // Only plain names count: a manifest must not make a later run replace or remove
-    // anything outside the directory.
-    for (const nlohmann::json& file : old["files"])
-      if (file.is_string()) {
-        const std::string name = file.get<std::string>();
-        if (name != "." && name != ".." && fs::path(name).filename().string() == name)
-          listed.push_back(name);
-      }
-  }
-  // Only what an earlier run wrote may be replaced: anything else in the directory
-  // belongs to someone else.
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
-    const std::string name = entry.path().filename().string();
-    if (name != manifest && std::find(listed.begin(), listed.end(), name) == listed.end())
-      throw InputError(dir, "", "holds '" + name +
-                                    "', which no earlier run wrote; give a new or empty directory");
-  }
-  if (error) throw InputError(dir, "", "cannot list directory: " + error.message());
-  return listed;
 }
 
 void create_output_dir(const std::string& dir) {

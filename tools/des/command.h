@@ -114,12 +114,6 @@ std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options = {}, const std::string& format = {});
 
-/// Checks, before any work, that `dir` may take the files of a command that lists them in
-/// the JSON manifest `manifest` there (its "files" array): a missing `dir` may; an
-/// existing one must be empty or hold only the manifest and the files it lists (a
-/// previous run's output, to be replaced), else InputError names the first foreign
-/// entry. Returns the files the old manifest listed (plain names only).
-std::vector<std::string> prepare_output_dir(const std::string& dir, const std::string& manifest);
 /// Creates `dir` and its parents when missing; InputError when it cannot.
 void create_output_dir(const std::string& dir);
 

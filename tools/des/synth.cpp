@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,6 +15,7 @@
 #include "des/operations/minimize.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
+#include "des/support/output_directory.h"
 #include "des/symbolic/symbolic_supcon.h"
 #include "des/synthesis/control_data.h"
 #include "des/synthesis/modular_synthesis.h"
@@ -124,7 +124,8 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
     throw InputError(args.problem, "/forbidden", "forbidden states need the monolithic des synth");
   if (problem.specs.empty())
     throw InputError("--modular", "", "no specification: give --spec FILE,... or a problem file");
-  const std::vector<std::string> old_files = prepare_output_dir(args.output, kManifest);
+  // Checked now, written after the synthesis and the check: a run that stops creates nothing.
+  OutputDirectory output(args.output, OutputOwnership::manifest(kManifest));
 
   ModularOptions options;
   options.max_states = problem.max_states;
@@ -165,9 +166,7 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
                                                                                 : "unknown";
 
   nlohmann::json manifest = {{"supervisors", nlohmann::json::array()},
-                             {"files", nlohmann::json::array()},
                              {"nonconflict", verdict_name}};
-  create_output_dir(args.output);
   std::vector<std::string> used{kManifest};
   const std::string extension = args.format == "gen" ? ".gen" : ".json";
   for (std::size_t s = 0; s < locals.size(); ++s) {
@@ -181,20 +180,12 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
                                        {"states", local.supervisor.num_states()},
                                        {"transitions", local.supervisor.num_transitions()},
                                        {"product_states", local.stats.product_states}});
-    manifest["files"].push_back(file);
-    write_result((std::filesystem::path(args.output) / file).string(), local.supervisor, {},
-                 args.format);
+    write_result(output.stage(file), local.supervisor, {}, args.format);
     if (local.supervisor.num_states() == 0)
       std::cerr << "des: warning: the local supervisor of '" << problem.specs[s].name()
                 << "' is empty\n";
   }
-  write_file_atomically((std::filesystem::path(args.output) / kManifest).string(),
-                        [&](std::ostream& out) { out << manifest.dump(2) << '\n'; });
-  for (const std::string& old : old_files)
-    if (std::find(used.begin(), used.end(), old) == used.end()) {
-      std::error_code ignored;
-      std::filesystem::remove(std::filesystem::path(args.output) / old, ignored);
-    }
+  output.commit(manifest);  // adds "files"
 
   std::vector<std::string> subset;
   for (std::size_t i : verdict.subset) subset.push_back(component_name(i));
