@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "directory_snapshot.h"
 #include "run_des.h"
 
 using namespace des::cli_test;
@@ -146,6 +147,50 @@ TEST_CASE("des plot draws a run's figures, and names what it cannot draw") {
   CHECK(failing.code == 2);
   CHECK_THAT(failing.err, Catch::Contains("no figures"));
   CHECK(fs::exists(dir / "out/summary.json"));
+}
+
+TEST_CASE("des run replaces its own directory, figures included, and refuses another's") {
+  ScratchDir dir("rerun");
+  const std::string out = dir / "out";
+  const std::string flight = scenario("paper_flight_test.json");
+  run_ok({"run", flight, "--out", out});
+  // The figures plot_formation.py drew are the ones the manifest expects.
+  for (const char* figure : {"paths.png", "follower_states.png", "control.png", "distance.png", "label_map.png"})
+    CHECK(fs::exists(fs::path(out) / figure));
+  CHECK(undeclared_files(out).empty());
+  const nlohmann::json manifest = nlohmann::json::parse(read_text(out + "/run_manifest.json"));
+  CHECK(manifest["files"].size() == 10);
+  CHECK(manifest["later"].size() == 5);
+  // Twice, as scripts/demo.sh does; then without figures, which removes the old ones.
+  const std::string summary = read_text(out + "/summary.json");
+  run_ok({"run", flight, "--out", out});
+  CHECK(read_text(out + "/summary.json") == summary);
+  CHECK(undeclared_files(out).empty());
+  run_ok({"run", flight, "--out", out, "--no-figures"});
+  CHECK_FALSE(fs::exists(out + "/paths.png"));
+  CHECK(directory_entries(out).size() == 11);
+  CHECK(dir.entries() == std::vector<std::string>{"out"});
+  // A directory an earlier des run wrote, before the manifest, is a run's too.
+  fs::remove(out + "/run_manifest.json");
+  run_ok({"run", flight, "--out", out, "--no-figures"});
+  CHECK(fs::exists(out + "/run_manifest.json"));
+
+  // A foreign file: refused before the work, the directory left as it was.
+  dir.put("out/notes.txt", "mine\n");
+  const auto before = des::test::directory_snapshot(out);
+  require_input_error(run_des({"run", flight, "--out", out}), out, "", "holds 'notes.txt'");
+  CHECK(des::test::directory_snapshot(out) == before);
+  CHECK(dir.entries() == std::vector<std::string>{"out"});
+  // Another command's directory is not a run's, nor a run's another command's.
+  run_ok({"synth", "--modular", kProblem, "-o", dir / "modular"});
+  require_input_error(run_des({"run", flight, "--out", dir / "modular", "--no-figures"}), dir / "modular",
+                      "", "holds '");
+  fs::remove(out + "/notes.txt");
+  require_input_error(run_des({"codegen", kMachine1, "--lang", "c", "-o", out}), out, "", "holds '");
+  require_input_error(run_des({"synth", "--modular", kProblem, "-o", out}), out, "", "holds '");
+  const std::string plain = dir.put("plain", "x\n");
+  require_input_error(run_des({"run", flight, "--out", plain}), plain, "", "not a directory");
+  CHECK(read_text(plain) == "x\n");
 }
 
 TEST_CASE("a scenario whose leader covers the target ring is refused with exit 2") {

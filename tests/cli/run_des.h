@@ -140,6 +140,22 @@ inline std::vector<std::string> directory_entries(const fs::path& path) {
   return names;
 }
 
+/// The files under a des run directory that its manifest, run_manifest.json, neither lists
+/// under "files" nor expects under "later": a second run would refuse them.
+inline std::vector<std::string> undeclared_files(const fs::path& dir) {
+  const nlohmann::json manifest = nlohmann::json::parse(read_text((dir / "run_manifest.json").string()));
+  std::vector<std::string> declared{"run_manifest.json"};
+  for (const char* key : {"files", "later"})
+    for (const nlohmann::json& name : manifest.value(key, nlohmann::json::array())) declared.push_back(name);
+  std::vector<std::string> undeclared;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = entry.path().lexically_relative(dir).generic_string();
+    if (!entry.is_directory() && std::find(declared.begin(), declared.end(), name) == declared.end())
+      undeclared.push_back(name);
+  }
+  return undeclared;
+}
+
 /// A fresh directory per test case, removed afterwards; in the system's temporary
 /// directory, or under `base` (the build tree, for tests that keep within it).
 struct ScratchDir {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "directory_snapshot.h"
 #include "run_des.h"
 
 using namespace des::cli_test;
@@ -46,6 +47,36 @@ TEST_CASE("des run flies two crossing followers apart into formation") {
   CHECK(team["waits"].size() == summary["waits"]);
   CHECK(team["trace"].front()["event"] == "left.start_6_19");
   CHECK(team["interacting_pairs"].size() == 1);
+}
+
+TEST_CASE("des run on a team replaces its own directory and refuses a foreign file") {
+  ScratchDir dir("team_rerun");
+  const std::string out = dir / "out";
+  const std::string two = scenario("team_two_crossing.json");
+  run_ok({"run", two, "--out", out});
+  for (const char* figure : {"team_paths.png", "team_separation.png", "team_labels.png", "left/paths.png",
+                             "right/label_map.png"})
+    CHECK(fs::exists(fs::path(out) / figure));
+  CHECK(undeclared_files(out).empty());
+  // Again, on the prioritised route, which writes no guards.json; the figures go too.
+  CHECK(fs::exists(out + "/guards.json"));
+  run_ok({"run", two, "--out", out, "--no-figures", "--synthesis", "prioritised"});
+  CHECK_FALSE(fs::exists(out + "/guards.json"));
+  CHECK_FALSE(fs::exists(out + "/team_paths.png"));
+  CHECK_FALSE(fs::exists(out + "/left/paths.png"));
+  CHECK(undeclared_files(out).empty());
+  CHECK(dir.entries() == std::vector<std::string>{"out"});
+  // A directory an earlier des run wrote, before the manifest, is a run's too.
+  fs::remove(out + "/run_manifest.json");
+  dir.put("out/supervisors/left|right.json", "{}");
+  run_ok({"run", two, "--out", out, "--no-figures", "--synthesis", "prioritised"});
+  CHECK_FALSE(fs::exists(out + "/supervisors"));
+  // A foreign file in a follower's folder: exit 2 before the work, nothing touched.
+  dir.put("out/left/notes.txt", "mine\n");
+  const auto before = des::test::directory_snapshot(out);
+  require_input_error(run_des({"run", two, "--out", out, "--no-figures"}), out, "", "holds 'left/notes.txt'");
+  CHECK(des::test::directory_snapshot(out) == before);
+  CHECK(dir.entries() == std::vector<std::string>{"out"});
 }
 
 TEST_CASE("des run refuses a team that cannot form and single-follower options") {

@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -167,12 +166,6 @@ void write_result(const std::string& path, const Automaton& automaton,
   } else {
     write_automaton_file(path, automaton, options);
   }
-}
-
-void create_output_dir(const std::string& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError(dir, "", "cannot create directory: " + error.message());
 }
 
 StateNaming parse_naming(const std::string& value) {

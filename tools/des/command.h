@@ -114,9 +114,6 @@ std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options = {}, const std::string& format = {});
 
-/// Creates `dir` and its parents when missing; InputError when it cannot.
-void create_output_dir(const std::string& dir);
-
 /// --max-states N (0 = no bound), refusing negative numbers, which would wrap around.
 void add_max_states_option(CLI::App& app, std::size_t& value, const std::string& description);
 

@@ -1,6 +1,7 @@
 #pragma once
 // What the formation subcommands share: reading a scenario (and a given plant) into the
-// formation model, writing the artefacts of a design, drawing the figures.
+// formation model, writing the artefacts of a design, drawing the figures and naming
+// them in the run's manifest.
 
 #include <cstdint>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "abstraction/model/formation_model.h"
 #include "abstraction/simulation/simulation.h"
 #include "des/core/automaton.h"
+#include "des/support/output_directory.h"
 
 namespace des::cli {
 
@@ -70,5 +72,17 @@ void write_supervisor_dot(const std::string& path, const Automaton& plant,
 /// Runs the plotting script (python/plot_formation.py) on the artefacts in `dir`, its
 /// output sent to stderr; false, with a warning, when the script is missing or fails.
 bool plot_formation(const std::string& dir);
+
+/// The manifest by which des run (single or team) owns its output directory.
+inline const std::string kRunManifest = "run_manifest.json";
+
+/// How des run owns its directory: by kRunManifest or, in a directory written before
+/// des run wrote one, by the names it wrote then for these followers (none: one
+/// follower), figures included, so that such a directory is replaced too.
+OutputOwnership run_ownership(const std::vector<std::string>& followers);
+
+/// Declares in `output`'s manifest the figures plot_formation.py draws after the commit:
+/// a single run's, or with `followers`, each follower's in its folder and the team's.
+void add_figures(OutputDirectory& output, const std::vector<std::string>& followers);
 
 }  // namespace des::cli

@@ -2,7 +2,6 @@
 // synthesise, simulate with and without smoothing, export; then, as its last step, draw
 // the figures (des plot).
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +11,7 @@
 #include "abstraction/simulation/run_summary.h"
 #include "command.h"
 #include "des/support/json_input.h"
+#include "des/support/output_directory.h"
 #include "formation_files.h"
 #include "team_run.h"
 
@@ -31,7 +31,7 @@ struct RunOutcome {
 };
 
 RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& args) {
-  namespace fs = std::filesystem;
+  OutputDirectory output(args.out, run_ownership({}));
   abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model(std::move(scenario_read), options);
@@ -56,20 +56,16 @@ RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& arg
       abstraction::simulate(model, controller, start, simulation);
   const abstraction::RunSummary summary = abstraction::summarize_run(model, smoothed, unsmoothed);
 
-  std::error_code error;
-  fs::create_directories(args.out, error);
-  if (error) throw InputError(args.out, "", "cannot create directory: " + error.message());
-  const auto in_out = [&](const char* name) { return (fs::path(args.out) / name).string(); };
-  write_result(in_out("plant.json"), model.plant());
-  write_result(in_out("spec.json"), model.abstraction().spec);
-  write_result(in_out("supervisor.json"), design.supervisor);
-  write_supervisor_dot(in_out("supervisor.dot"), model.plant(), design.supervisor);
-  write_json(in_out("certification.json"),
+  write_result(output.stage("plant.json"), model.plant());
+  write_result(output.stage("spec.json"), model.abstraction().spec);
+  write_result(output.stage("supervisor.json"), design.supervisor);
+  write_supervisor_dot(output.stage("supervisor.dot"), model.plant(), design.supervisor);
+  write_json(output.stage("certification.json"),
              abstraction::certification_report(model.partition(), model.certification()));
-  write_json(in_out("regions.json"), region_map(model, labels));
-  write_simulation(in_out("run.csv"), model, smoothed);
-  write_simulation(in_out("run.json"), model, smoothed);
-  write_simulation(in_out("run_unsmoothed.csv"), model, unsmoothed);
+  write_json(output.stage("regions.json"), region_map(model, labels));
+  write_simulation(output.stage("run.csv"), model, smoothed);
+  write_simulation(output.stage("run.json"), model, smoothed);
+  write_simulation(output.stage("run_unsmoothed.csv"), model, unsmoothed);
 
   RunOutcome outcome;
   nlohmann::ordered_json& summary_json = outcome.summary = abstraction::to_json(summary);
@@ -79,7 +75,9 @@ RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& arg
   summary_json["supervisor_transitions"] = design.supervisor.num_transitions();
   summary_json["plant_states"] = model.plant().num_states();
   summary_json["plant_transitions"] = model.plant().num_transitions();
-  write_json(in_out("summary.json"), summary_json);
+  write_json(output.stage("summary.json"), summary_json);
+  add_figures(output, {});
+  output.commit();
 
   if (smoothed.status != abstraction::SimulationStatus::completed) {
     std::cerr << "des: the closed loop stopped at t = " << smoothed.stop_time
@@ -119,7 +117,9 @@ Subcommand add_run(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "run", "End to end: certify, abstract, synthesise, simulate, export and plot a scenario");
   add_scenario_argument(*app, args->scenario);
-  app->add_option("--out", args->out, "Output directory (created if missing)")->required();
+  app->add_option("--out", args->out,
+                  "Output directory (created; an existing one may hold only an earlier run's output)")
+      ->required();
   app->add_flag("--fig3", args->fig3, "Use the paper's Fig. 3 supervisor instead of synthesis");
   app->add_flag("--no-figures", args->no_figures, "Do not run the plotting script (des plot)");
   add_assume_certified_flag(*app, args->assume_certified);

@@ -4,7 +4,6 @@
 #include "team_run.h"
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
 #include "abstraction/certification/certification_report.h"
@@ -15,6 +14,7 @@
 #include "abstraction/team/team_synthesis.h"
 #include "command.h"
 #include "des/io/guards_format.h"
+#include "des/support/output_directory.h"
 #include "formation_files.h"
 
 namespace des::cli {
@@ -82,8 +82,10 @@ abstraction::TeamRoute parse_team_route(const std::string& name) {
 }
 
 TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args) {
-  namespace fs = std::filesystem;
   const abstraction::TeamRoute route = parse_team_route(args.synthesis);
+  std::vector<std::string> names;
+  for (const abstraction::TeamMember& member : team.followers) names.push_back(member.name);
+  OutputDirectory output(args.out, run_ownership(names));
   abstraction::ModelOptions model_options;
   model_options.assume_certified = args.assume_certified;
   std::vector<abstraction::Vec2> starts;
@@ -136,13 +138,9 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
       abstraction::simulate_team(model, supervision, starts, simulation);
   const abstraction::TeamSummary summary = abstraction::summarize_team(model, supervision, smoothed, unsmoothed);
 
-  create_output_dir(args.out);
-  const fs::path out(args.out);
   for (std::size_t i = 0; i < model.size(); ++i) {
     const abstraction::TeamFollower& f = model.follower(i);
-    const fs::path dir = out / f.name;
-    create_output_dir(dir.string());
-    const auto in = [&](const char* name) { return (dir / name).string(); };
+    const auto in = [&](const char* name) { return output.stage(f.name + "/" + name); };
     write_result(in("plant.json"), f.plant);
     write_result(in("spec.json"), f.spec);
     write_json(in("certification.json"),
@@ -158,20 +156,21 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
     write_json(in("summary.json"), single);
   }
   if (supervision.route == abstraction::TeamRoute::modular) {
-    create_output_dir((out / "supervisors").string());
     for (const abstraction::TeamModule& module : supervision.modules)
-      write_result((out / "supervisors" / (module.name + ".json")).string(), module.supervisor);
+      write_result(output.stage("supervisors/" + module.name + ".json"), module.supervisor);
   } else if (supervision.route == abstraction::TeamRoute::monolithic) {
-    write_file_atomically((out / "guards.json").string(), [&](std::ostream& stream) {
+    output.write("guards.json", [&](std::ostream& stream) {
       write_guards_json(stream, supervision.supervisor, supervision.components);
     });
   }
-  write_json((out / "team.json").string(), team_record(model, supervision, smoothed, std::move(plan_record)));
+  write_json(output.stage("team.json"), team_record(model, supervision, smoothed, std::move(plan_record)));
 
   TeamRunOutcome outcome;
   outcome.summary = abstraction::to_json(summary);
   outcome.summary["scenario"] = model.scenario().name;
-  write_json((out / "summary.json").string(), outcome.summary);
+  write_json(output.stage("summary.json"), outcome.summary);
+  add_figures(output, names);
+  output.commit();
   if (!summary.succeeded()) {
     if (smoothed.status != abstraction::SimulationStatus::completed)
       std::cerr << "des: the team's closed loop stopped at t = " << smoothed.stop_time

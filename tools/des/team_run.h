@@ -27,9 +27,10 @@ struct TeamRunOutcome {
   nlohmann::ordered_json summary;  // null when nothing was flown
 };
 
-/// Writes into args.out: summary.json (the team's), team.json (the trace, the waits and
-/// the modules), supervisors/<module>.json (modular) or guards.json (monolithic), and
-/// per follower <name>/ with what a single des run writes.
+/// Writes into args.out, all or nothing, under the run's manifest (kRunManifest):
+/// summary.json (the team's), team.json (the trace, the waits and the modules),
+/// supervisors/<module>.json (modular) or guards.json (monolithic), and per follower
+/// <name>/ with what a single des run writes.
 TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args);
 
 }  // namespace des::cli
