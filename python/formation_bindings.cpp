@@ -18,6 +18,7 @@
 #include "abstraction/model/formation_model.h"
 #include "abstraction/model/scenario.h"
 #include "abstraction/simulation/flight_request.h"
+#include "abstraction/simulation/formation_run.h"
 #include "abstraction/simulation/run_summary.h"
 #include "abstraction/simulation/simulation.h"
 #include "abstraction/team/team_model.h"
@@ -94,32 +95,18 @@ py::dict trajectory(const ab::SimulationResult& run) {
 // smoothing, and the summary.json object with the keys des run adds to the library's.
 py::tuple run_scenario(const ab::Scenario& scenario, bool fig3, bool assume_certified) {
   std::optional<ab::FormationModel> model;
-  ab::FormationSupervisor design;
-  ab::SimulationResult smoothed, unsmoothed;
+  ab::FormationRun run;
   nlohmann::ordered_json summary;
   {
     const LongCall call;
     model.emplace(scenario, model_options(assume_certified));
-    design = ab::design_supervisor(
-        *model, fig3 ? ab::SupervisorSource::fig3 : ab::SupervisorSource::synthesis);
-    if (design.supervisor.num_states() == 0)
-      throw des::ModelError(
-          "the supervisor is empty: from some start region the formation cannot be forced "
-          "while avoiding the leader");
-    ab::Controller controller(model->plant(), design.supervisor);
-    ab::SimulationOptions options = ab::simulation_options(scenario);
-    smoothed = ab::simulate(*model, controller, scenario.follower_start, options);
-    options.smoothing = false;
-    unsmoothed = ab::simulate(*model, controller, scenario.follower_start, options);
-    summary = ab::to_json(ab::summarize_run(*model, smoothed, unsmoothed));
-    summary["scenario"] = scenario.name;
-    summary["supervisor"] = fig3 ? "fig3" : "synthesis";
-    summary["supervisor_states"] = design.supervisor.num_states();
-    summary["supervisor_transitions"] = design.supervisor.num_transitions();
-    summary["plant_states"] = model->plant().num_states();
-    summary["plant_transitions"] = model->plant().num_transitions();
+    ab::FormationRunOptions options;
+    options.source = fig3 ? ab::SupervisorSource::fig3 : ab::SupervisorSource::synthesis;
+    run = ab::run_formation(*model, options);
+    if (run.supervisor_empty()) throw des::ModelError(ab::empty_supervisor_reason());
+    summary = ab::to_json(*model, run);
   }
-  return py::make_tuple(to_python(summary), trajectory(smoothed));
+  return py::make_tuple(to_python(summary), trajectory(run.smoothed));
 }
 
 // None or one automaton, kept alive while the library runs without the GIL.

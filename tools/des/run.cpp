@@ -6,9 +6,7 @@
 #include <memory>
 
 #include "abstraction/certification/certification_report.h"
-#include "abstraction/control/controller.h"
-#include "abstraction/model/formation_design.h"
-#include "abstraction/simulation/run_summary.h"
+#include "abstraction/simulation/formation_run.h"
 #include "command.h"
 #include "des/support/json_input.h"
 #include "des/support/output_directory.h"
@@ -30,66 +28,37 @@ struct RunOutcome {
   nlohmann::ordered_json summary;
 };
 
-RunOutcome run_formation(abstraction::Scenario scenario_read, const RunArgs& args) {
+RunOutcome run_single(abstraction::Scenario scenario_read, const RunArgs& args) {
   OutputDirectory output(args.out, run_ownership({}));
   abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model(std::move(scenario_read), options);
-  abstraction::SimulationOptions simulation = abstraction::simulation_options(model.scenario());
-  const abstraction::Vec2 start = abstraction::flight_start(flight_request(args.flight), model, simulation);
-  const abstraction::FormationSupervisor design = abstraction::design_supervisor(
-      model, args.fig3 ? abstraction::SupervisorSource::fig3
-                       : abstraction::SupervisorSource::synthesis);
-  if (design.supervisor.num_states() == 0) {
-    std::cerr << "des: error: the supervisor is empty: from some start region the formation "
-                 "cannot be forced while avoiding the leader\n";
+  abstraction::FormationRunOptions run_options;
+  run_options.source = args.fig3 ? abstraction::SupervisorSource::fig3 : abstraction::SupervisorSource::synthesis;
+  run_options.flight = flight_request(args.flight);
+  const abstraction::FormationRun run = abstraction::run_formation(model, run_options);
+  if (run.supervisor_empty()) {
+    std::cerr << "des: error: " << abstraction::empty_supervisor_reason() << '\n';
     return {kPropertyFails, nullptr};
   }
-  abstraction::Controller controller(model.plant(), design.supervisor);
-  const auto labels = abstraction::entry_labels(model, controller);
-
-  const abstraction::Scenario& scenario = model.scenario();
-  const abstraction::SimulationResult smoothed =
-      abstraction::simulate(model, controller, start, simulation);
-  simulation.smoothing = false;
-  const abstraction::SimulationResult unsmoothed =
-      abstraction::simulate(model, controller, start, simulation);
-  const abstraction::RunSummary summary = abstraction::summarize_run(model, smoothed, unsmoothed);
-
   write_result(output.stage("plant.json"), model.plant());
   write_result(output.stage("spec.json"), model.abstraction().spec);
-  write_result(output.stage("supervisor.json"), design.supervisor);
-  write_supervisor_dot(output.stage("supervisor.dot"), model.plant(), design.supervisor);
+  write_result(output.stage("supervisor.json"), run.design.supervisor);
+  write_supervisor_dot(output.stage("supervisor.dot"), model.plant(), run.design.supervisor);
   write_json(output.stage("certification.json"),
              abstraction::certification_report(model.partition(), model.certification()));
-  write_json(output.stage("regions.json"), region_map(model, labels));
-  write_simulation(output.stage("run.csv"), model, smoothed);
-  write_simulation(output.stage("run.json"), model, smoothed);
-  write_simulation(output.stage("run_unsmoothed.csv"), model, unsmoothed);
-
-  RunOutcome outcome;
-  nlohmann::ordered_json& summary_json = outcome.summary = abstraction::to_json(summary);
-  summary_json["scenario"] = scenario.name;
-  summary_json["supervisor"] = args.fig3 ? "fig3" : "synthesis";
-  summary_json["supervisor_states"] = design.supervisor.num_states();
-  summary_json["supervisor_transitions"] = design.supervisor.num_transitions();
-  summary_json["plant_states"] = model.plant().num_states();
-  summary_json["plant_transitions"] = model.plant().num_transitions();
-  write_json(output.stage("summary.json"), summary_json);
+  write_json(output.stage("regions.json"), region_map(model, run.entry_labels));
+  write_simulation(output.stage("run.csv"), model, run.smoothed);
+  write_simulation(output.stage("run.json"), model, run.smoothed);
+  write_simulation(output.stage("run_unsmoothed.csv"), model, run.unsmoothed);
+  RunOutcome outcome{run.failure.empty() ? kSuccess : kPropertyFails, abstraction::to_json(model, run)};
+  write_json(output.stage("summary.json"), outcome.summary);
   add_figures(output, {});
   output.commit();
-
-  if (smoothed.status != abstraction::SimulationStatus::completed) {
-    std::cerr << "des: the closed loop stopped at t = " << smoothed.stop_time
-              << " s: " << smoothed.stop_reason << '\n';
-    outcome.code = kPropertyFails;
-  } else if (!summary.reach_time || !summary.formation_kept || summary.entered_forbidden) {
-    std::cerr << "des: the follower did not reach and keep the formation while avoiding the "
-                 "leader\n";
-    outcome.code = kPropertyFails;
-  }
+  if (!run.failure.empty()) std::cerr << "des: " << run.failure << '\n';
   return outcome;
 }
+
 int run_team_command(const nlohmann::json& document, const RunArgs& args) {
   const FlightArgs& flight = args.flight;
   const char* single = args.fig3                  ? "--fig3"
@@ -132,7 +101,7 @@ Subcommand add_run(CLI::App& parent) {
   return {app, [args] {
             const nlohmann::json document = read_json_file(args->scenario);
             if (abstraction::is_team_scenario(document)) return run_team_command(document, *args);
-            const RunOutcome outcome = run_formation(abstraction::read_scenario(document, args->scenario), *args);
+            const RunOutcome outcome = run_single(abstraction::read_scenario(document, args->scenario), *args);
             if (outcome.summary.is_null()) return outcome.code;
             if (!args->no_figures) plot_formation(args->out);
             std::cout << outcome.summary.dump() << '\n';
