@@ -22,6 +22,7 @@
 #include "abstraction/simulation/run_summary.h"
 #include "abstraction/simulation/simulation.h"
 #include "abstraction/team/team_model.h"
+#include "abstraction/team/team_run.h"
 #include "abstraction/team/team_verification.h"
 #include "abstraction/verification/verification.h"
 #include "bindings.h"
@@ -184,6 +185,24 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
   return to_python(report);
 }
 
+py::tuple run_team_scenario(const ab::TeamScenario& team, bool assume_certified,
+                            const std::string& synthesis, std::optional<double> duration) {
+  nlohmann::ordered_json summary, record;
+  {
+    const LongCall call;
+    ab::TeamRunOptions options;
+    options.route = ab::team_route(synthesis, "synthesis");
+    options.duration = duration;
+    ab::require_nominal_team(team, "flown");
+    const ab::TeamModel model(team, model_options(assume_certified));
+    const ab::TeamRun run = ab::run_team_formation(model, options);
+    if (run.supervisor_empty()) throw des::ModelError(ab::empty_team_supervisor_reason());
+    summary = ab::to_json(model, run);
+    record = ab::team_record(model, run);
+  }
+  return py::make_tuple(to_python(summary), to_python(record));
+}
+
 py::object verify_team_scenario(const ab::TeamScenario& team, std::size_t samples, std::uint64_t seed,
                                 unsigned threads, bool assume_certified, std::size_t wind_directions,
                                 std::size_t air_samples, const std::string& synthesis) {
@@ -315,6 +334,13 @@ void bind_formation(py::module_& m) {
         "des run without its files: the summary.json dict and the smoothed run's "
         "trajectory as a dict of NumPy arrays t, leader, follower, relative, r, theta, "
         "region, label, u, follower_velocity.");
+
+  m.def("run", &run_team_scenario, py::arg("scenario"), py::kw_only(),
+        py::arg("assume_certified") = false, py::arg("synthesis") = "automatic",
+        py::arg("duration") = py::none(),
+        "des run on a team (a TeamScenario) without its files: the team's summary.json "
+        "dict and its team.json dict; synthesis and duration as --synthesis and "
+        "--duration. Raises ModelError when the team's supervisor is empty.");
 
   m.def("simulate", &simulate_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("supervisor"), py::arg("plant") = py::none(), py::arg("smoothing") = true,

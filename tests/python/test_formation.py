@@ -279,3 +279,20 @@ def test_team_verify_matches_des_verify(tmp_path):
     assert got["followers"][0]["violations"] > 0
     with pytest.raises(des.InputError, match="synthesis"):
         des.verify(des.TeamScenario.load(TEAM), synthesis="fastest")
+
+
+def test_team_run_matches_des_run(tmp_path):
+    out = tmp_path / "team"
+    line = json.loads(run_des("run", TEAM, "--out", out, "--no-figures"))
+    summary, record = des.run(des.TeamScenario.load(TEAM))
+    assert summary == line == json.loads((out / "summary.json").read_text())
+    written = json.loads((out / "team.json").read_text())
+    # The stages' wall-clock seconds differ from run to run; all else is the same.
+    assert record.pop("seconds").keys() == written.pop("seconds").keys()
+    assert record == written
+    assert record["plan"]["waves"]
+    # Too short a flight for the plan: the same failing summary through both.
+    short = json.loads(run_des("run", TEAM, "--out", tmp_path / "short", "--no-figures",
+                               "--duration", 40, expect=1))
+    assert des.run(des.TeamScenario.load(TEAM), duration=40)[0] == short
+    assert short["formation_kept"] is False

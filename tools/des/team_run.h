@@ -12,9 +12,6 @@
 
 namespace des::cli {
 
-/// --synthesis: automatic, modular or monolithic; InputError naming the option otherwise.
-abstraction::TeamRoute parse_team_route(const std::string& name);
-
 struct TeamRunArgs {
   std::string out;
   std::string synthesis = "automatic";  // automatic, modular or monolithic

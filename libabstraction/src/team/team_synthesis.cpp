@@ -96,6 +96,11 @@ TeamRoute team_route(const std::string& name, const std::string& source) {
                         "expected automatic, modular, monolithic or prioritised, not \"" + name + "\"");
 }
 
+std::string empty_team_supervisor_reason() {
+  return "the team's supervisor is empty: the followers cannot be forced into formation apart "
+         "from each other and from the leader";
+}
+
 TeamSupervision synthesise_team(const TeamModel& model, const TeamSynthesisOptions& options) {
   TeamSupervision result;
   const TeamRoute route = options.route != TeamRoute::automatic ? options.route

@@ -19,11 +19,6 @@ bool TeamVerification::passed() const {
   return true;
 }
 
-std::string empty_team_supervisor_reason() {
-  return "the team's supervisor is empty: the followers cannot be forced into formation apart "
-         "from each other and from the leader";
-}
-
 TeamVerification verify_team_formation(const TeamModel& model, const TeamVerificationOptions& options) {
   require_nominal_team(model.scenario(), "verified");
   const auto start = std::chrono::steady_clock::now();

@@ -88,6 +88,9 @@ struct TeamSupervision {
   } seconds;
 };
 
+/// The refusal of a run or a verification whose team supervisor is empty.
+std::string empty_team_supervisor_reason();
+
 /// An empty local supervisor gives an empty result (the conjunction, which holds the
 /// monolithic supervisor, is empty). Throws what the engines throw (des::ResourceLimit
 /// for a full node table).

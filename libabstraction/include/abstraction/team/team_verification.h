@@ -47,9 +47,6 @@ struct TeamVerification {
 /// and what synthesise_team, verify and verify_team throw.
 TeamVerification verify_team_formation(const TeamModel& model, const TeamVerificationOptions& options);
 
-/// The empty supervisor's refusal: "the team's supervisor is empty: ...".
-std::string empty_team_supervisor_reason();
-
 /// {"followers": [verify_report() with "name" and "shared_with"], "team":
 /// team_verify_report(), "synthesis", "supervisor_states" (null when prioritised),
 /// "assume_certified", "threads", "seconds"}.
