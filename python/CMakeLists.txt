@@ -55,6 +55,14 @@ if(DES_BUILD_TESTS AND TARGET des_cli)
   set_tests_properties(python_bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DES_BINARY=$<TARGET_FILE:des_cli>;DES_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+# pip install . (setup.py) into a fresh venv, reusing this build tree for the module
+# (DES_CMAKE_BUILD_DIR) rather than compiling the libraries again.
+if(DES_BUILD_TESTS)
+  add_test(NAME python_pip_install
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/python/pip_install_test.sh
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
+                   ${PROJECT_VERSION})
+endif()
 
 # Installed where Python looks for the modules of a prefix, lib/pythonX.Y/site-packages
 # (Python's own layout, not CMAKE_INSTALL_LIBDIR, which may be multiarch): then
