@@ -6,7 +6,8 @@
 set -euo pipefail
 packages=(g++ cmake ninja-build libeigen3-dev libboost-graph-dev nlohmann-json3-dev catch2
           libcli11-dev libbdd-dev python3 python3-matplotlib graphviz time
-          pybind11-dev python3-dev python3-numpy python3-pytest libopenmpi-dev openmpi-bin)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip
+          python3-venv libopenmpi-dev openmpi-bin)
 [ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
