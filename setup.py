@@ -34,10 +34,11 @@ def run(command):
     try:
         subprocess.run([str(word) for word in command], check=True)
     except FileNotFoundError:
-        raise ExecError(f"{command[0]} not found (scripts/install-deps.sh installs it)")
+        raise ExecError(f"{command[0]} not found (scripts/install-deps.sh installs "
+                        "it)") from None
     except subprocess.CalledProcessError as error:
         raise ExecError(f"{' '.join(map(str, command))} failed with exit code "
-                        f"{error.returncode}")
+                        f"{error.returncode}") from None
 
 
 class CMakeExtension(Extension):

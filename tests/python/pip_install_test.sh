@@ -17,16 +17,20 @@ fail() { echo "pip install test: $*" >&2; exit 1; }
 
 # Nothing but the repository and Debian's packages: no pip configuration or index, no
 # user site, and not the build tree's module that PYTHONPATH may name.
-unset PYTHONPATH $(compgen -e | grep '^PIP_' || true)
+unset PYTHONPATH
+for variable in $(compgen -e); do
+  case $variable in PIP_*) unset "$variable" ;; esac
+done
 export PIP_CONFIG_FILE=/dev/null PYTHONNOUSERSITE=1
 
-# NumPy, setuptools and pytest come from Debian, through the system site-packages.
+# NumPy through the system site-packages; the venv's pip and setuptools are Debian's
+# wheels (python3-pip-whl, python3-setuptools-whl).
 "$python" -m venv --system-site-packages "$scratch/venv"
 venv_python=$scratch/venv/bin/python
 
 listing=$(ls -A "$source_dir")
-DES_CMAKE_BUILD_DIR=$build_dir "$venv_python" -m pip install --quiet --no-build-isolation \
-  --no-deps --no-index --no-cache-dir "$source_dir"
+DES_CMAKE_BUILD_DIR=$build_dir "$venv_python" -m pip install --quiet \
+  --no-build-isolation --no-deps --no-index --no-cache-dir "$source_dir"
 # setuptools writes at the top of the tree when it writes there at all (build/,
 # des.egg-info); setup.py keeps both in a scratch folder.
 if [ "$(ls -A "$source_dir")" != "$listing" ]; then
@@ -43,11 +47,12 @@ import sys
 
 import des
 
-venv, source, version = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]), sys.argv[3]
+venv = pathlib.Path(sys.argv[1]).resolve()
+source, version = pathlib.Path(sys.argv[2]), sys.argv[3]
 module = pathlib.Path(des.__file__).resolve()
 assert venv in module.parents, f"des was imported from {module}, outside {venv}"
 installed = importlib.metadata.version("des")
-assert installed == version, f"installed version {installed}, CMakeLists.txt says {version}"
+assert installed == version, f"{installed} installed, CMakeLists.txt says {version}"
 factory = source / "specs" / "des" / "small_factory"
 machines = [des.read(factory / "machine1.json"), des.read(factory / "machine2.json")]
 supervisor, stats = des.synth(machines, [des.read(factory / "buffer.json")])
