@@ -159,6 +159,18 @@ py::tuple simulate_scenario(const ab::Scenario& scenario, const py::object& supe
   return py::make_tuple(to_python(line), trajectory(result));
 }
 
+// The checks' options of des.verify's keywords, named as des verify's flags.
+ab::VerifyOptions verify_checks(std::size_t samples, std::uint64_t seed, unsigned threads,
+                                std::size_t wind_directions, std::size_t air_samples) {
+  ab::VerifyOptions checks;
+  checks.samples = samples;
+  checks.seed = seed;
+  checks.threads = threads;
+  checks.wind_directions = wind_directions;
+  checks.air_samples = air_samples;
+  return checks;
+}
+
 py::object verify_scenario(const ab::Scenario& scenario, const py::object& supervisor,
                            const py::object& plant, std::size_t samples, std::uint64_t seed,
                            unsigned threads, bool assume_certified, std::size_t wind_directions,
@@ -173,11 +185,7 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
     const ab::FormationModel model = formation_model(scenario, given, assume_certified, true);
     ab::VerificationOptions options;
     options.assume_certified = assume_certified;
-    options.checks.samples = samples;
-    options.checks.threads = threads;
-    options.checks.seed = seed;
-    options.checks.wind_directions = wind_directions;
-    options.checks.air_samples = air_samples;
+    options.checks = verify_checks(samples, seed, threads, wind_directions, air_samples);
     const des::Automaton used = ab::supervisor_to_verify(
         model, chosen.pointers.empty() ? nullptr : chosen.pointers[0], "supervisor");
     report = ab::to_json(model, ab::verify_formation(model, used, options));
@@ -212,11 +220,7 @@ py::object verify_team_scenario(const ab::TeamScenario& team, std::size_t sample
     ab::TeamVerificationOptions options;
     options.route = ab::team_route(synthesis, "synthesis");
     options.assume_certified = assume_certified;
-    options.checks.samples = samples;
-    options.checks.threads = threads;
-    options.checks.seed = seed;
-    options.checks.wind_directions = wind_directions;
-    options.checks.air_samples = air_samples;
+    options.checks = verify_checks(samples, seed, threads, wind_directions, air_samples);
     ab::require_nominal_team(team, "verified");
     const ab::TeamModel model(team, model_options(assume_certified));
     const ab::TeamVerification verification = ab::verify_team_formation(model, options);
@@ -224,6 +228,29 @@ py::object verify_team_scenario(const ab::TeamScenario& team, std::size_t sample
     report = ab::to_json(model, verification);
   }
   return to_python(report);
+}
+
+// load(path) and from_dict(d) of a scenario class, by the library's readers of a file
+// and of a parsed document.
+template <typename Class, typename Value>
+void def_readers(Class& cls, Value (*from_file)(const std::string&),
+                 Value (*from_document)(const nlohmann::json&, const std::string&), const char* load_doc,
+                 const char* dict_doc) {
+  cls.def_static(
+      "load",
+      [from_file](const py::object& path) {
+        const std::string file = path_string(path);
+        const LongCall call;
+        return from_file(file);
+      },
+      py::arg("path"), load_doc);
+  cls.def_static(
+      "from_dict",
+      [from_document](const py::dict& d) {
+        const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+        return from_document(des::parse_json(text, "<dict>"), "<dict>");
+      },
+      py::arg("d"), dict_doc);
 }
 
 }  // namespace
@@ -234,25 +261,12 @@ void bind_formation(py::module_& m) {
     labels[static_cast<std::size_t>(i)] = std::string(ab::label_name(ab::kLabels[static_cast<std::size_t>(i)]));
   m.attr("LABELS") = labels;
 
-  py::class_<ab::Scenario>(m, "Scenario",
-                           "A leader-follower formation scenario (docs/formats.md), read and "
-                           "validated in full.")
-      .def_static(
-          "load",
-          [](const py::object& path) {
-            const std::string file = path_string(path);
-            const LongCall call;
-            return ab::read_scenario_file(file);
-          },
-          py::arg("path"), "Reads a scenario file (.json).")
-      .def_static(
-          "from_dict",
-          [](const py::dict& d) {
-            const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
-            return ab::read_scenario(des::parse_json(text, "<dict>"), "<dict>");
-          },
-          py::arg("d"), "A scenario from a dict of the file's form.")
-      .def_readonly("name", &ab::Scenario::name)
+  py::class_<ab::Scenario> scenario(m, "Scenario",
+                                    "A leader-follower formation scenario (docs/formats.md), "
+                                    "read and validated in full.");
+  def_readers(scenario, ab::read_scenario_file, ab::read_scenario, "Reads a scenario file (.json).",
+              "A scenario from a dict of the file's form.");
+  scenario.def_readonly("name", &ab::Scenario::name)
       .def_property_readonly(
           "region_names",
           [](const ab::Scenario& s) {
@@ -268,25 +282,12 @@ void bind_formation(py::module_& m) {
                std::to_string(s.partition.num_regions()) + " regions>";
       });
 
-  py::class_<ab::TeamScenario>(m, "TeamScenario",
-                               "A team of followers around one leader (docs/formats.md, "
-                               "\"Teams\"), read and validated in full.")
-      .def_static(
-          "load",
-          [](const py::object& path) {
-            const std::string file = path_string(path);
-            const LongCall call;
-            return ab::read_team_scenario_file(file);
-          },
-          py::arg("path"), "Reads a team scenario file (.json).")
-      .def_static(
-          "from_dict",
-          [](const py::dict& d) {
-            const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
-            return ab::read_team_scenario(des::parse_json(text, "<dict>"), "<dict>");
-          },
-          py::arg("d"), "A team scenario from a dict of the file's form.")
-      .def_readonly("name", &ab::TeamScenario::name)
+  py::class_<ab::TeamScenario> team(m, "TeamScenario",
+                                    "A team of followers around one leader (docs/formats.md, "
+                                    "\"Teams\"), read and validated in full.");
+  def_readers(team, ab::read_team_scenario_file, ab::read_team_scenario,
+              "Reads a team scenario file (.json).", "A team scenario from a dict of the file's form.");
+  team.def_readonly("name", &ab::TeamScenario::name)
       .def_property_readonly(
           "followers",
           [](const ab::TeamScenario& team) {

@@ -51,19 +51,25 @@ int write_outputs(const VerifyArgs& args, const abstraction::FormationModel& mod
   return verification.passed() ? kSuccess : kPropertyFails;
 }
 
+// The checks' options of the command's flags.
+abstraction::VerifyOptions checks_of(const VerifyArgs& args) {
+  abstraction::VerifyOptions checks;
+  checks.samples = static_cast<std::size_t>(args.samples);
+  checks.threads = static_cast<unsigned>(args.threads);
+  checks.seed = args.seed;
+  checks.wind_directions = static_cast<std::size_t>(args.wind_directions);
+  checks.air_samples = static_cast<std::size_t>(args.air_samples);
+  return checks;
+}
+
 int run_team_verify(const nlohmann::json& document, const VerifyArgs& args) {
   if (!args.supervisor.empty()) throw InputError("--supervisor", "", "verifies one follower; the scenario is a team");
   if (!args.plant.empty()) throw InputError("--plant", "", "verifies one follower; the scenario is a team");
-  TeamVerifyArgs team;
-  team.report = args.report;
-  team.synthesis = args.synthesis;
-  team.samples = static_cast<std::size_t>(args.samples);
-  team.wind_directions = static_cast<std::size_t>(args.wind_directions);
-  team.air_samples = static_cast<std::size_t>(args.air_samples);
-  team.threads = static_cast<unsigned>(args.threads);
-  team.seed = args.seed;
-  team.assume_certified = args.assume_certified;
-  return verify_team_command(abstraction::read_team_scenario(document, args.scenario), team);
+  abstraction::TeamVerificationOptions options;
+  options.route = abstraction::team_route(args.synthesis, "--synthesis");
+  options.assume_certified = args.assume_certified;
+  options.checks = checks_of(args);
+  return verify_team_command(abstraction::read_team_scenario(document, args.scenario), options, args.report);
 }
 
 int run_verify(const VerifyArgs& args) {
@@ -81,11 +87,7 @@ int run_verify(const VerifyArgs& args) {
       abstraction::supervisor_to_verify(model, given ? &*given : nullptr, args.supervisor);
   abstraction::VerificationOptions options;
   options.assume_certified = args.assume_certified;
-  options.checks.samples = static_cast<std::size_t>(args.samples);
-  options.checks.threads = static_cast<unsigned>(args.threads);
-  options.checks.seed = args.seed;
-  options.checks.wind_directions = static_cast<std::size_t>(args.wind_directions);
-  options.checks.air_samples = static_cast<std::size_t>(args.air_samples);
+  options.checks = checks_of(args);
   // Every process has read the same files and built the same model by now, so an input
   // error has ended them all alike, before any joined MPI.
   const ProcessWorld world;
