@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/checks/bisimulation.h"
+#include "des/checks/bisimulation_report.h"
 
 namespace des::cli {
 
@@ -46,15 +46,7 @@ Subcommand add_bisim(CLI::App& parent) {
             const Automaton& a = inputs[0];
             const Automaton& b = inputs[1];
             const BisimulationVerdict verdict = bisimilar(a, b);
-            nlohmann::ordered_json line = {{"bisimilar", verdict.bisimilar}};
-            line["formula"] = verdict.formula ? nlohmann::json(to_string(*verdict.formula))
-                                              : nlohmann::json(nullptr);
-            line["witness"] = verdict.witness ? nlohmann::json(*verdict.witness)
-                                              : nlohmann::json(nullptr);
-            if (!verdict.bisimilar) line["explanation"] = verdict.explanation;
-            line["states_a"] = a.num_states();
-            line["states_b"] = b.num_states();
-            line["blocks"] = verdict.blocks;
+            const nlohmann::ordered_json line = to_json(verdict, a, b);
             if (args->json) {
               std::cout << line.dump() << '\n';
             } else {

@@ -6,14 +6,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/checks/control_equivalence.h"
-#include "des/checks/controllability.h"
-#include "des/checks/language.h"
-#include "des/checks/nonblocking.h"
-#include "des/checks/nonconflict.h"
-#include "des/checks/normality.h"
-#include "des/checks/observability.h"
-#include "des/symbolic/symbolic_checks.h"
+#include "des/checks/check_property.h"
 
 namespace des::cli {
 
@@ -25,65 +18,48 @@ struct CheckArgs {
   std::string supervisor, reduced, format;
   std::size_t max_states = 0;
   bool closed_only = false;  // check observable: the closed-language condition alone
-  EngineArgs engine;
+  EngineSettings engine;
 };
 
-int report(const std::string& property, const Verdict& verdict) {
-  nlohmann::json line = {{"property", property}, {"holds", verdict.holds}};
-  if (!verdict.holds) {
-    line["witness"] = verdict.witness;
-    line["explanation"] = verdict.explanation;
-    if (property == "normal" || property == "observable")
-      line["look_alike"] = verdict.look_alike;
-    std::cerr << "des: " << property << ": does not hold: " << verdict.explanation << '\n';
-  }
-  std::cout << line.dump() << '\n';
-  return verdict.holds ? kSuccess : kPropertyFails;
-}
-
-// Nonconflicting adds what decided it and, on a conflict, the smallest conflicting subset
-// of the inputs found; undecided within --max-states is a resource limit.
-int report_nonconflict(const std::vector<std::string>& paths, const NonconflictResult& result) {
-  if (result.verdict == ConflictVerdict::unknown) {
-    std::cerr << "des: stopped: nonconflicting: " << result.detail.explanation << '\n';
-    return kResourceLimit;
-  }
-  nlohmann::json line = {{"property", "nonconflicting"},
-                         {"holds", result.verdict == ConflictVerdict::nonconflicting},
-                         {"method", result.method}};
-  if (result.verdict == ConflictVerdict::conflicting) {
-    line["witness"] = result.witness_known ? nlohmann::json(result.detail.witness) : nlohmann::json();
-    line["explanation"] = result.detail.explanation;
-    std::vector<std::string> subset;
-    for (std::size_t i : result.subset) subset.push_back(paths[i] == kStdio ? kStdinName : paths[i]);
-    line["conflicting_subset"] = subset;
-    line["subset_witness"] = result.subset_detail.witness;
-    std::cerr << "des: nonconflicting: does not hold: " << result.detail.explanation;
-    if (!subset.empty()) {
-      std::cerr << "; these conflict by themselves:";
-      for (const std::string& path : subset) std::cerr << ' ' << path;
-    }
-    std::cerr << '\n';
-  }
-  std::cout << line.dump() << '\n';
-  return result.verdict == ConflictVerdict::nonconflicting ? kSuccess : kPropertyFails;
-}
-
-// The normality and observability checks: plants and supervisor read, events' attributes
-// overridden by --controllable and --observable.
-Verdict check_observation(const CheckArgs& args, bool normality) {
-  Supervision read = read_supervision(args.plants, args.supervisor, args.controllable, args.format);
-  require_plant_events(read.plants, read.supervisor, args.supervisor);
+// Reads what the property takes, names the inputs by their paths, and prints the
+// library's report: the JSON line on stdout, the engine note and a failure on stderr.
+int run_check(const CheckArgs& args, Property property) {
+  CheckRequest request;
+  request.property = property;
+  request.max_states = args.max_states;
+  request.closed_only = args.closed_only;
+  request.engine = engine_choice(args.engine);
+  request.names.supervisor = input_name(args.supervisor);
+  request.names.reduced = input_name(args.reduced);
   bool observable_given = false;
   for (const CLI::Option* option : args.observable_options)
     observable_given = observable_given || option->count() > 0;
-  if (observable_given) set_observable(read.alphabet, args.observable);
-  ObservationOptions options;
-  options.max_states = args.max_states;
-  options.alphabet = &read.alphabet;
-  options.closed_only = args.closed_only;
-  return normality ? is_normal(pointers(read.plants), read.supervisor, options)
-                   : is_observable(pointers(read.plants), read.supervisor, options);
+  request.events = event_overrides(args.controllable, observable_given ? &args.observable : nullptr);
+  std::vector<std::string> paths = args.inputs;
+  if (!args.supervisor.empty()) {
+    paths = args.plants;
+    paths.push_back(args.supervisor);
+    if (!args.reduced.empty()) paths.push_back(args.reduced);
+  }
+  const std::vector<Automaton> automata = read_automata(paths, args.format);
+  if (args.supervisor.empty()) {
+    request.inputs = pointers(automata);
+    for (const std::string& path : paths) request.names.inputs.push_back(input_name(path));
+  } else {
+    request.plants = pointers(automata);
+    if (!args.reduced.empty()) {
+      request.reduced = request.plants.back();
+      request.plants.pop_back();
+    }
+    request.supervisor = request.plants.back();
+    request.plants.pop_back();
+  }
+  const CheckResult result = check_property(request);
+  if (!result.engine_note.empty())
+    std::cerr << "des: check " << property_name(property) << ": " << result.engine_note << '\n';
+  if (!result.verdict.holds) std::cerr << "des: " << failure_message(result) << '\n';
+  std::cout << to_json(result).dump() << '\n';
+  return result.verdict.holds ? kSuccess : kPropertyFails;
 }
 
 void add_observation_options(CLI::App& app, CheckArgs& args) {
@@ -153,56 +129,9 @@ Subcommand add_check(CLI::App& parent) {
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
 
   return {app, [=] {
-            if (controllable->parsed()) {
-              const Supervision read =
-                  read_supervision(args->plants, args->supervisor, args->controllable, args->format);
-              ControllabilityOptions options;
-              options.max_states = args->max_states;
-              options.alphabet = &read.alphabet;
-              std::vector<const Automaton*> components = pointers(read.plants);
-              components.push_back(&read.supervisor);
-              if (use_symbolic(args->engine, components, "check controllable"))
-                return report("controllable",
-                              symbolic_is_controllable(pointers(read.plants), read.supervisor, options,
-                                                       symbolic_options(args->engine)));
-              return report("controllable",
-                            is_controllable(pointers(read.plants), read.supervisor, options));
-            }
-            if (normal->parsed()) return report("normal", check_observation(*args, true));
-            if (observable->parsed()) return report("observable", check_observation(*args, false));
-            if (control_equivalent_app->parsed()) {
-              std::vector<std::string> paths = args->plants;
-              paths.push_back(args->supervisor);
-              paths.push_back(args->reduced);
-              std::vector<Automaton> plants = read_automata(paths, args->format);
-              const Automaton reduced = std::move(plants.back());
-              plants.pop_back();
-              const Automaton supervisor = std::move(plants.back());
-              plants.pop_back();
-              require_plant_events(plants, supervisor, args->supervisor);
-              require_plant_events(plants, reduced, args->reduced);
-              return report("control-equivalent",
-                            control_equivalent(pointers(plants), supervisor, reduced, args->max_states));
-            }
-            const std::vector<Automaton> inputs = read_automata(args->inputs, args->format);
-            const bool symbolic = use_symbolic(args->engine, pointers(inputs), "check");
-            if (nonblocking->parsed())
-              return report("nonblocking", symbolic ? symbolic_is_nonconflicting(pointers(inputs),
-                                                                                 symbolic_options(args->engine))
-                                                    : is_nonblocking(inputs.front()));
-            if (nonconflicting->parsed()) {
-              // With the symbolic engine the BDDs decide first; the subset search and what
-              // they cannot do (a full node table) fall to the explicit and compositional
-              // checks, and the other way round without it.
-              NonconflictOptions options;
-              options.max_states = args->max_states;
-              options.symbolic = symbolic_options(args->engine);
-              if (symbolic) options.engines = NonconflictEngines::symbolic_first;
-              return report_nonconflict(args->inputs, check_nonconflict(pointers(inputs), options));
-            }
-            LanguageOptions options;
-            options.max_states = args->max_states;
-            return report("equivalent", languages_equal(inputs[0], inputs[1], options));
+            // require_subcommand(1): exactly one property was named.
+            return run_check(*args, parse_property(app->get_subcommands().front()->get_name(),
+                                                   "des check"));
           }};
 }
 

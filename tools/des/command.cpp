@@ -106,26 +106,31 @@ void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
 }
 
 Supervision read_supervision(const std::vector<std::string>& plants,
-                             const std::string& supervisor,
-                             const std::vector<std::string>& controllable,
-                             const std::string& format) {
+                             const std::string& supervisor, const std::string& format) {
   std::vector<std::string> paths = plants;
   paths.push_back(supervisor);
   Supervision read;
   read.plants = read_automata(paths, format);
   read.supervisor = std::move(read.plants.back());
   read.plants.pop_back();
-  std::vector<const Automaton*> all = pointers(read.plants);
-  all.push_back(&read.supervisor);
-  read.alphabet = union_alphabet(all);
-  if (!controllable.empty()) set_controllable(read.alphabet, controllable);
   return read;
 }
 
-void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
-                          const std::string& path) {
-  des::require_plant_events(pointers(plants), automaton, path == kStdio ? kStdinName : path);
+EventOverrides event_overrides(const std::vector<std::string>& controllable,
+                               const std::vector<std::string>* observable) {
+  EventOverrides overrides;
+  overrides.controllable_source = "--controllable";
+  overrides.observable_source = "--observable";
+  if (!controllable.empty()) overrides.controllable = controllable;
+  if (observable) {
+    overrides.observable.emplace();
+    for (const std::string& name : *observable)
+      if (!name.empty()) overrides.observable->push_back(name);
+  }
+  return overrides;
 }
+
+std::string input_name(const std::string& path) { return path == kStdio ? kStdinName : path; }
 
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
                                      const std::string& format) {
@@ -178,7 +183,7 @@ void add_max_states_option(CLI::App& app, std::size_t& value, const std::string&
   app.add_option("--max-states", value, description)->check(CLI::NonNegativeNumber);
 }
 
-void add_engine_options(CLI::App& app, EngineArgs& args) {
+void add_engine_options(CLI::App& app, EngineSettings& args) {
   app.add_option("--engine", args.engine,
                  "explicit (states), symbolic (BDDs), or auto: synth explores explicitly up to "
                  "4096 product states, then starts over symbolically; check goes symbolic when "
@@ -199,28 +204,6 @@ void add_engine_options(CLI::App& app, EngineArgs& args) {
                  "Symbolic engine: most BDD nodes (0: 2^25, under 1 GiB); beyond it exit 3")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-}
-
-SymbolicOptions symbolic_options(const EngineArgs& args) {
-  SymbolicOptions options;
-  options.order = args.order == "given" ? VariableOrder::given : VariableOrder::force;
-  options.schedule =
-      args.schedule == "breadth-first" ? ImageSchedule::breadth_first : ImageSchedule::chaining;
-  options.reorder = args.reorder;
-  options.max_nodes = args.max_nodes;
-  return options;
-}
-
-bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
-                  const std::string& command) {
-  if (args.engine != "auto") return args.engine == "symbolic";
-  double tuples = 1;
-  for (const Automaton* a : components) tuples *= static_cast<double>(a->num_states());
-  const bool symbolic = tuples > 67108864.0;  // 2^26
-  if (symbolic)
-    std::cerr << "des: " << command << ": the symbolic engine runs: the components' state counts "
-              << "multiply to " << tuples << " > 2^26\n";
-  return symbolic;
 }
 
 nlohmann::json count_json(const std::string& decimal) {

@@ -10,12 +10,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "des/checks/supervision.h"
 #include "des/core/automaton.h"
 #include "des/io/automaton_io.h"
 #include "des/io/automaton_json.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/atomic_write.h"
-#include "des/symbolic/symbolic_options.h"
+#include "des/symbolic/engine_choice.h"
 
 namespace des::cli {
 
@@ -83,22 +84,22 @@ CLI::Option* add_list_option(CLI::App& app, const std::string& name,
 void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
                              std::string& supervisor, std::vector<std::string>& controllable);
 
-/// What those options name, read: the plant components, the supervisor, and the union
-/// of their alphabets with --controllable applied (an empty list keeps the files').
+/// What those options name, read: the plant components and the supervisor.
 struct Supervision {
   std::vector<Automaton> plants;
   Automaton supervisor;
-  Alphabet alphabet;
 };
 Supervision read_supervision(const std::vector<std::string>& plants,
-                             const std::string& supervisor,
-                             const std::vector<std::string>& controllable,
-                             const std::string& format);
+                             const std::string& supervisor, const std::string& format);
 
-/// Throws InputError naming `path` ("-": standard input) when `automaton` has an event
-/// that no plant component has: a supervisor of those plants cannot.
-void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
-                          const std::string& path);
+/// --controllable and --observable as the library takes them: an empty --controllable
+/// keeps the files' attributes; `observable` (when the option was given) names exactly
+/// the observable events, empty names skipped, so that "--observable ''" means none.
+EventOverrides event_overrides(const std::vector<std::string>& controllable,
+                               const std::vector<std::string>* observable = nullptr);
+
+/// How messages name an input: its path, or kStdinName for "-".
+std::string input_name(const std::string& path);
 
 /// Reads each path by extension, "-" from standard input in format `format` (--format;
 /// sniffed when empty), warning on stderr about automata without initial state. Throws
@@ -130,19 +131,7 @@ void set_observable(Alphabet& alphabet, const std::vector<std::string>& events);
 
 /// --engine explicit|symbolic|auto and the symbolic engine's settings (--bdd-order,
 /// --bdd-schedule, --bdd-reorder, --bdd-nodes), shared by des synth and des check.
-struct EngineArgs {
-  std::string engine = "explicit";
-  std::string order = "force", schedule = "chaining";
-  bool reorder = false;
-  std::size_t max_nodes = 0;
-};
-void add_engine_options(CLI::App& app, EngineArgs& args);
-SymbolicOptions symbolic_options(const EngineArgs& args);
-/// Whether a check's symbolic engine runs: as --engine says, or with auto when the
-/// product of the components' state counts exceeds 2^26 (said on stderr, naming
-/// `command`). synth decides auto itself, by a bounded explicit trial.
-bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
-                  const std::string& command);
+void add_engine_options(CLI::App& app, EngineSettings& settings);
 /// An exact count given in decimal, as JSON: a number below 2^53, else the string.
 nlohmann::json count_json(const std::string& decimal);
 

@@ -4,8 +4,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/operations/strongly_connected.h"
-#include "des/operations/trim.h"
+#include "des/operations/automaton_info.h"
 
 namespace des::cli {
 
@@ -24,20 +23,7 @@ Subcommand add_info(CLI::App& parent) {
   app->add_flag("--json", args->json, "One JSON object on stdout");
   return {app, [args] {
             const Automaton a = read_automata({args->input}, args->format).front();
-            std::size_t controllable = 0, accessible = 0;
-            for (const Event& e : a.alphabet()) controllable += e.controllable();
-            for (std::uint8_t r : accessible_states(a)) accessible += r;
-            const nlohmann::ordered_json info = {{"name", a.name()},
-                                         {"states", a.num_states()},
-                                         {"transitions", a.num_transitions()},
-                                         {"initial", a.initial_states().size()},
-                                         {"marked", a.num_marked()},
-                                         {"events", a.alphabet().size()},
-                                         {"controllable_events", controllable},
-                                         {"accessible_states", accessible},
-                                         {"deterministic", a.is_deterministic()},
-                                         {"strongly_connected_components",
-                                          strongly_connected_components(a).count}};
+            const nlohmann::ordered_json info = to_json(automaton_info(a));
             if (args->json) {
               std::cout << info.dump() << '\n';
             } else {

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.h"
-#include "des/synthesis/supervisor_reduction.h"
+#include "des/synthesis/reduction_report.h"
 
 namespace des::cli {
 
@@ -19,29 +19,21 @@ struct ReduceArgs {
 
 int run_reduce(const ReduceArgs& args) {
   const Stopwatch clock;
-  const Supervision read =
-      read_supervision(args.plants, args.supervisor, args.controllable, args.format);
-  require_plant_events(read.plants, read.supervisor, args.supervisor);
-
-  ReductionOptions options;
-  options.max_states = args.max_states;
-  options.alphabet = &read.alphabet;
-  const ReductionResult result = reduce_supervisor(pointers(read.plants), read.supervisor, options);
+  const Supervision read = read_supervision(args.plants, args.supervisor, args.format);
+  ReductionRequest request;
+  request.plants = pointers(read.plants);
+  request.supervisor = &read.supervisor;
+  request.events = event_overrides(args.controllable);
+  request.max_states = args.max_states;
+  request.supervisor_name = input_name(args.supervisor);
+  const ReductionResult result = reduce_supervisor(request);
   const double reduction_ms = clock.elapsed_ms();
   if (!args.output.empty()) write_result(args.output, result.supervisor, {}, args.format);
   if (args.stats) {
-    const nlohmann::json stats = {{"supervisor_states", result.stats.supervisor_states},
-                                  {"live_states", result.stats.live_states},
-                                  {"product_states", result.stats.product_states},
-                                  {"states", result.supervisor.num_states()},
-                                  {"transitions", result.supervisor.num_transitions()},
-                                  {"marked", result.supervisor.num_marked()},
-                                  {"merge_tests", result.stats.merge_tests},
-                                  {"merges", result.stats.merges},
-                                  {"merge_order", result.stats.order},
-                                  {"reduction_ms", reduction_ms},
-                                  {"time_ms", clock.elapsed_ms()},
-                                  {"peak_rss_mib", peak_rss_mib()}};
+    nlohmann::json stats = to_json(result);
+    stats["reduction_ms"] = reduction_ms;
+    stats["time_ms"] = clock.elapsed_ms();
+    stats["peak_rss_mib"] = peak_rss_mib();
     std::cout << stats.dump() << '\n';
   } else if (args.output.empty()) {
     write_result(kStdio, result.supervisor, {}, args.format);

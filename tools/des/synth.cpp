@@ -33,7 +33,7 @@ struct SynthArgs {
   std::string output, dot, names = "auto", format, guards, guards_dot, observation;
   std::vector<std::string> observable;
   CLI::Option* observable_option = nullptr;
-  EngineArgs engine;
+  EngineSettings engine;
   bool stats = false, closed = false, minimize = false, reduce = false, modular = false;
   unsigned threads = 1;
   std::size_t max_states = 0;
@@ -152,9 +152,12 @@ int run_modular(const SynthArgs& args, Problem& problem, const Stopwatch& clock)
   // --engine picks the check's engine only: the local supervisors are explicit ones.
   // Symbolic (or auto on a large product) decides on BDDs first; otherwise the symbolic
   // step still decides what the explicit and compositional checks leave open.
-  if (use_symbolic(args.engine, closed_loop, "synth --modular"))
+  const EngineChoice engine = engine_choice(args.engine);
+  std::string note;
+  if (use_symbolic(engine.engine, closed_loop, &note))
     check.engines = NonconflictEngines::symbolic_first;
-  check.symbolic = symbolic_options(args.engine);
+  if (!note.empty()) std::cerr << "des: synth --modular: " << note << '\n';
+  check.symbolic = engine.symbolic;
   const NonconflictResult verdict = check_nonconflict(closed_loop, check);
   const auto component_name = [&](std::size_t i) {
     return i < problem.plants.size()
@@ -307,7 +310,7 @@ int run_synth(const SynthArgs& args) {
     options.prefix_closed = closed;
     options.alphabet = &alphabet;
     options.forbidden = std::move(problem.forbidden);
-    options.engine = symbolic_options(args.engine);
+    options.engine = engine_choice(args.engine).symbolic;
     options.naming = parse_naming(args.names);
     const std::size_t limit = max_states != 0 ? max_states : kDefaultExplicitStates;
     options.explicit_states = needs_automaton ? limit : 0;
@@ -360,7 +363,7 @@ int run_synth(const SynthArgs& args) {
   if (args.stats) {
     if (symbolic) {
       const SymbolicSupconStats& s = symbolic_result->stats;
-      const SymbolicProductSize plant_size = symbolic_product_size(plant_ptrs, symbolic_options(args.engine));
+      const SymbolicProductSize plant_size = symbolic_product_size(plant_ptrs, engine_choice(args.engine).symbolic);
       stats = {{"plant_states", count_json(plant_size.states)},
                {"plant_transitions", count_json(plant_size.transitions)},
                {"product_states", count_json(s.product_states)},

@@ -1,5 +1,6 @@
 #include "des/checks/supervision.h"
 
+#include "des/core/composition.h"
 #include "des/support/error.h"
 
 namespace des {
@@ -28,6 +29,18 @@ void set_observable(Alphabet& alphabet, const std::vector<std::string>& events,
   require_events(alphabet, events, source);
   for (EventId e = 0; e < alphabet.size(); ++e) alphabet[e].observable = false;
   for (const std::string& name : events) alphabet[alphabet.find(name)].observable = true;
+}
+
+Alphabet supervision_alphabet(const std::vector<const Automaton*>& plants,
+                              const Automaton& supervisor, const EventOverrides& overrides) {
+  std::vector<const Automaton*> all = plants;
+  all.push_back(&supervisor);
+  Alphabet alphabet = union_alphabet(all);
+  if (overrides.controllable)
+    set_controllable(alphabet, *overrides.controllable, overrides.controllable_source);
+  if (overrides.observable)
+    set_observable(alphabet, *overrides.observable, overrides.observable_source);
+  return alphabet;
 }
 
 void require_plant_events(const std::vector<const Automaton*>& plants, const Automaton& automaton,

@@ -3,6 +3,7 @@
 // front end (the des command, the Python module): the events' attributes overridden by
 // the caller's lists, and the rule that a supervisor has only plant events. O(events).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,19 @@ void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events
 /// Makes exactly `events` observable, as set_controllable does controllable.
 void set_observable(Alphabet& alphabet, const std::vector<std::string>& events,
                     const std::string& source);
+
+/// The caller's lists of controllable and observable events (nullopt keeps the files'
+/// attributes), and how messages name each list: a flag of the des command, an argument
+/// of the Python module.
+struct EventOverrides {
+  std::optional<std::vector<std::string>> controllable, observable;
+  std::string controllable_source = "controllable", observable_source = "observable";
+};
+
+/// The alphabet a supervisor is checked in: the union of the plants' and the
+/// supervisor's, with `overrides` applied.
+Alphabet supervision_alphabet(const std::vector<const Automaton*>& plants,
+                              const Automaton& supervisor, const EventOverrides& overrides);
 
 /// Throws InputError(source, "", ...) naming the first event of `automaton` that no
 /// plant component has: a supervisor of those plants cannot have it.
