@@ -54,6 +54,7 @@ AutomatonList automaton_list(const py::object& automata, const char* argument);
 /// The JSON value as the Python value json.loads gives for its text: the libraries'
 /// reports become dicts with the keys and values the des command prints.
 py::object to_python(const nlohmann::ordered_json& value);
+py::object to_python(const nlohmann::json& value);
 
 /// The formation half (formation_bindings.cpp): Scenario, LABELS, certify, abstract, run,
 /// simulate, verify.

@@ -15,28 +15,23 @@
 #include <vector>
 
 #include "bindings.h"
-#include "des/checks/bisimulation.h"
-#include "des/checks/control_equivalence.h"
-#include "des/checks/controllability.h"
-#include "des/checks/language.h"
-#include "des/checks/nonblocking.h"
-#include "des/checks/nonconflict.h"
-#include "des/checks/normality.h"
-#include "des/checks/observability.h"
+#include "des/checks/bisimulation_report.h"
+#include "des/checks/check_property.h"
 #include "des/checks/supervision.h"
 #include "des/core/automaton.h"
 #include "des/io/automaton_io.h"
 #include "des/io/dot_format.h"
+#include "des/operations/automaton_info.h"
 #include "des/operations/determinize.h"
 #include "des/operations/minimize.h"
 #include "des/operations/projection.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
 #include "des/symbolic/symbolic_supcon.h"
-#include "des/synthesis/control_data.h"
+#include "des/synthesis/condat_report.h"
 #include "des/synthesis/observation_synthesis.h"
+#include "des/synthesis/reduction_report.h"
 #include "des/synthesis/supcon.h"
-#include "des/synthesis/supervisor_reduction.h"
 
 namespace py = pybind11;
 using des::python::automaton_list;
@@ -104,6 +99,10 @@ py::object to_python(const nlohmann::ordered_json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
 }
 
+py::object to_python(const nlohmann::json& value) {
+  return py::module_::import("json").attr("loads")(value.dump());
+}
+
 }  // namespace des::python
 
 namespace {
@@ -151,17 +150,8 @@ std::string automaton_repr(const des::Automaton& automaton) {
   return out.str();
 }
 
-// The plant components, the supervisor and the alphabet they are checked in: the union
-// of theirs, with the caller's lists of controllable and observable events applied (None
-// keeps the files' attributes), as the des command's --controllable and --observable do.
-struct Supervision {
-  AutomatonList plants;
-  py::object supervisor_owner;
-  const des::Automaton* supervisor = nullptr;
-  des::Alphabet alphabet;
-};
-
 using EventList = std::optional<std::vector<std::string>>;
+using des::python::to_python;
 
 // The plant components, of which there must be one at least, as --plant requires.
 AutomatonList plant_list(const py::object& plant) {
@@ -170,49 +160,11 @@ AutomatonList plant_list(const py::object& plant) {
   return plants;
 }
 
-Supervision supervision(const py::object& plant, const py::object& supervisor,
-                        const EventList& controllable, const EventList& observable = {}) {
-  Supervision read;
-  read.plants = plant_list(plant);
-  if (!py::isinstance<des::Automaton>(supervisor))
-    throw py::type_error("supervisor: expected a des.Automaton");
-  read.supervisor_owner = supervisor;
-  read.supervisor = &supervisor.cast<const des::Automaton&>();
-  std::vector<const des::Automaton*> all = read.plants.pointers;
-  all.push_back(read.supervisor);
-  read.alphabet = des::union_alphabet(all);
-  if (controllable) des::set_controllable(read.alphabet, *controllable, "controllable");
-  if (observable) des::set_observable(read.alphabet, *observable, "observable");
-  return read;
-}
-
-// The dict of des check's JSON line for a verdict.
-py::dict verdict_dict(const std::string& property, const des::Verdict& verdict) {
-  py::dict line(py::arg("property") = property, py::arg("holds") = verdict.holds);
-  if (!verdict.holds) {
-    line["witness"] = verdict.witness;
-    line["explanation"] = verdict.explanation;
-    if (property == "normal" || property == "observable") line["look_alike"] = verdict.look_alike;
-  }
-  return line;
-}
-
-// The nonconflict line: what decided it and, on a conflict, the smallest conflicting
-// subset found, as positions in the inputs; undecided within max_states is a resource
-// limit, as for the command (exit 3).
-py::dict nonconflict_dict(const des::NonconflictResult& result) {
-  if (result.verdict == des::ConflictVerdict::unknown)
-    throw des::ResourceLimit("nonconflicting: " + result.detail.explanation);
-  py::dict line(py::arg("property") = "nonconflicting",
-                py::arg("holds") = result.verdict == des::ConflictVerdict::nonconflicting,
-                py::arg("method") = result.method);
-  if (result.verdict == des::ConflictVerdict::conflicting) {
-    line["witness"] = result.witness_known ? py::cast(result.detail.witness) : py::none();
-    line["explanation"] = result.detail.explanation;
-    line["conflicting_subset"] = result.subset;
-    line["subset_witness"] = result.subset_detail.witness;
-  }
-  return line;
+// A supervisor argument: one des.Automaton, kept alive by the caller's reference.
+const des::Automaton& one_automaton(const py::object& automaton, const char* argument) {
+  if (!py::isinstance<des::Automaton>(automaton))
+    throw py::type_error(std::string(argument) + ": expected a des.Automaton");
+  return automaton.cast<const des::Automaton&>();
 }
 
 // The arguments of des.check, of which each property takes its own.
@@ -221,37 +173,36 @@ struct CheckArgs {
   py::object plant, supervisor, reduced;
   EventList controllable, observable;
   std::size_t max_states = 0;
+  bool closed_only = false;
+  des::EngineSettings engine;
 };
 
 // What a property takes, as the options of its des check subcommand.
 struct CheckShape {
-  const char* property;
+  des::Property property;
   std::size_t min_inputs, max_inputs;
-  bool supervision, reduced, controllable, observable, bounded;
+  bool supervision, reduced, controllable, observable, bounded, engine, closed_only;
 };
 
 constexpr std::size_t kAnyNumber = static_cast<std::size_t>(-1);
 constexpr CheckShape kCheckShapes[] = {
-    {"controllable", 0, 0, true, false, true, false, true},
-    {"normal", 0, 0, true, false, true, true, true},
-    {"observable", 0, 0, true, false, true, true, true},
-    {"nonblocking", 1, 1, false, false, false, false, false},
-    {"nonconflicting", 1, kAnyNumber, false, false, false, false, true},
-    {"equivalent", 2, 2, false, false, false, false, true},
-    {"control-equivalent", 0, 0, true, true, false, false, true},
+    {des::Property::controllable, 0, 0, true, false, true, false, true, true, false},
+    {des::Property::normal, 0, 0, true, false, true, true, true, false, false},
+    {des::Property::observable, 0, 0, true, false, true, true, true, false, true},
+    {des::Property::nonblocking, 1, 1, false, false, false, false, false, true, false},
+    {des::Property::nonconflicting, 1, kAnyNumber, false, false, false, false, true, true, false},
+    {des::Property::equivalent, 2, 2, false, false, false, false, true, false, false},
+    {des::Property::control_equivalent, 0, 0, true, true, false, false, true, false, false},
 };
 
 // Refuses, with TypeError, the arguments the property does not take and the missing ones.
-void require_shape(const std::string& property, const CheckArgs& args) {
+void require_shape(des::Property property, const CheckArgs& args) {
   const CheckShape* shape = nullptr;
   for (const CheckShape& s : kCheckShapes)
     if (property == s.property) shape = &s;
-  if (!shape)
-    throw py::value_error("check: unknown property '" + property +
-                          "' (expected controllable, normal, observable, nonblocking, "
-                          "nonconflicting, equivalent or control-equivalent)");
+  const std::string name = des::property_name(property);
   const auto refuse = [&](bool wrong, const std::string& what) {
-    if (wrong) throw py::type_error("check('" + property + "'): " + what);
+    if (wrong) throw py::type_error("check('" + name + "'): " + what);
   };
   const std::size_t n = args.inputs.size();
   refuse(n < shape->min_inputs || n > shape->max_inputs,
@@ -268,70 +219,41 @@ void require_shape(const std::string& property, const CheckArgs& args) {
   refuse(!shape->controllable && args.controllable, "takes no controllable=");
   refuse(!shape->observable && args.observable, "takes no observable=");
   refuse(!shape->bounded && args.max_states != 0, "takes no max_states=");
+  refuse(!shape->closed_only && args.closed_only, "takes no closed_only=");
+  const des::EngineSettings defaults;
+  refuse(!shape->engine && (args.engine.engine != defaults.engine ||
+                            args.engine.order != defaults.order ||
+                            args.engine.schedule != defaults.schedule ||
+                            args.engine.reorder || args.engine.max_nodes != 0),
+         "takes no engine= or bdd_*=");
 }
 
-py::dict run_check(const std::string& property, const CheckArgs& args) {
+py::object run_check(const std::string& property_name, const CheckArgs& args) {
+  const des::Property property = des::parse_property(property_name, "check");
   require_shape(property, args);
-  if (property == "controllable" || property == "normal" || property == "observable") {
-    const Supervision read =
-        supervision(args.plant, args.supervisor, args.controllable, args.observable);
-    des::Verdict verdict;
-    {
-      const des::python::LongCall call;
-      if (property == "controllable") {
-        des::ControllabilityOptions options;
-        options.max_states = args.max_states;
-        options.alphabet = &read.alphabet;
-        verdict = des::is_controllable(read.plants.pointers, *read.supervisor, options);
-      } else {
-        des::require_plant_events(read.plants.pointers, *read.supervisor, "supervisor");
-        des::ObservationOptions options;
-        options.max_states = args.max_states;
-        options.alphabet = &read.alphabet;
-        verdict = property == "normal"
-                      ? des::is_normal(read.plants.pointers, *read.supervisor, options)
-                      : des::is_observable(read.plants.pointers, *read.supervisor, options);
-      }
-    }
-    return verdict_dict(property, verdict);
+  des::CheckRequest request;
+  request.property = property;
+  request.events.controllable = args.controllable;
+  request.events.observable = args.observable;
+  request.max_states = args.max_states;
+  request.closed_only = args.closed_only;
+  request.engine = des::engine_choice(args.engine);
+  AutomatonList plants, inputs;
+  if (!args.plant.is_none()) {
+    plants = plant_list(args.plant);
+    request.plants = plants.pointers;
+    request.supervisor = &one_automaton(args.supervisor, "supervisor");
+    if (!args.reduced.is_none()) request.reduced = &one_automaton(args.reduced, "reduced");
+  } else {
+    inputs = automaton_list(args.inputs, "check");
+    request.inputs = inputs.pointers;
   }
-  if (property == "control-equivalent") {
-    const AutomatonList plants = plant_list(args.plant);
-    const AutomatonList pair =
-        automaton_list(py::make_tuple(args.supervisor, args.reduced), "supervisor and reduced");
-    des::Verdict verdict;
-    {
-      const des::python::LongCall call;
-      des::require_plant_events(plants.pointers, *pair.pointers[0], "supervisor");
-      des::require_plant_events(plants.pointers, *pair.pointers[1], "reduced");
-      verdict = des::control_equivalent(plants.pointers, *pair.pointers[0], *pair.pointers[1],
-                                        args.max_states);
-    }
-    return verdict_dict(property, verdict);
-  }
-  const AutomatonList inputs = automaton_list(args.inputs, "check");
-  if (property == "nonconflicting") {
-    des::NonconflictOptions options;
-    options.max_states = args.max_states;
-    des::NonconflictResult result;
-    {
-      const des::python::LongCall call;
-      result = des::check_nonconflict(inputs.pointers, options);
-    }
-    return nonconflict_dict(result);
-  }
-  des::Verdict verdict;
+  des::CheckResult result;
   {
     const des::python::LongCall call;
-    if (property == "nonblocking") {
-      verdict = des::is_nonblocking(*inputs.pointers[0]);
-    } else {
-      des::LanguageOptions options;
-      options.max_states = args.max_states;
-      verdict = des::languages_equal(*inputs.pointers[0], *inputs.pointers[1], options);
-    }
+    result = des::check_property(request);
   }
-  return verdict_dict(property, verdict);
+  return to_python(des::to_json(result));
 }
 
 // Graphviz is a program, not a library of ours: it runs as a child process, its absence
@@ -562,20 +484,28 @@ PYBIND11_MODULE(des, m) {
       "check",
       [](const std::string& property, const py::args& inputs, const py::object& plant,
          const py::object& supervisor, const py::object& reduced, const EventList& controllable,
-         const EventList& observable, std::size_t max_states) {
+         const EventList& observable, std::size_t max_states, bool closed_only,
+         const std::string& engine, const std::string& bdd_order, const std::string& bdd_schedule,
+         bool bdd_reorder, std::size_t bdd_nodes) {
         return run_check(property, {inputs, plant, supervisor, reduced, controllable, observable,
-                                    max_states});
+                                    max_states, closed_only,
+                                    {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes}});
       },
       py::arg("property"), py::arg("plant") = py::none(),
       py::arg("supervisor") = py::none(), py::arg("reduced") = py::none(),
       py::arg("controllable") = py::none(), py::arg("observable") = py::none(),
-      py::arg("max_states") = 0,
+      py::arg("max_states") = 0, py::arg("closed_only") = false,
+      py::arg("engine") = "explicit", py::arg("bdd_order") = "force",
+      py::arg("bdd_schedule") = "chaining", py::arg("bdd_reorder") = false,
+      py::arg("bdd_nodes") = 0,
       "des check PROPERTY: a dict of its JSON line (property, holds and, when it fails, "
       "witness and explanation; look_alike for normal and observable; method, "
       "conflicting_subset and subset_witness for nonconflicting). controllable, normal, "
-      "observable: plant=, supervisor=, controllable=, observable= (normal, observable); "
-      "nonblocking: one automaton; nonconflicting: one or more; equivalent: two; "
-      "control-equivalent: plant=, supervisor=, reduced=.");
+      "observable: plant=, supervisor=, controllable=, observable= (normal, observable), "
+      "closed_only= (observable); nonblocking: one automaton; nonconflicting: one or more; "
+      "equivalent: two; control-equivalent: plant=, supervisor=, reduced=. controllable, "
+      "nonblocking and nonconflicting take engine='explicit', 'symbolic' or 'auto' and "
+      "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*).");
 
   m.def(
       "minimize",
@@ -609,14 +539,7 @@ PYBIND11_MODULE(des, m) {
           const des::python::LongCall call;
           verdict = des::bisimilar(a, b);
         }
-        py::dict line(py::arg("bisimilar") = verdict.bisimilar);
-        line["formula"] = verdict.formula ? py::cast(des::to_string(*verdict.formula)) : py::none();
-        line["witness"] = verdict.witness ? py::cast(*verdict.witness) : py::none();
-        if (!verdict.bisimilar) line["explanation"] = verdict.explanation;
-        line["states_a"] = a.num_states();
-        line["states_b"] = b.num_states();
-        line["blocks"] = verdict.blocks;
-        return line;
+        return to_python(des::to_json(verdict, a, b));
       },
       py::arg("a"), py::arg("b"),
       "des bisim --json: a dict of bisimilar, formula, witness, explanation (when not "
@@ -625,60 +548,59 @@ PYBIND11_MODULE(des, m) {
   m.def(
       "condat",
       [](const py::object& plant, const py::object& supervisor, const EventList& controllable,
-         std::size_t max_states) {
-        const Supervision read = supervision(plant, supervisor, controllable);
-        // The supervisor's own events take the controllability of the union alphabet.
-        des::Automaton controlled = *read.supervisor;
-        for (des::EventId e = 0; e < controlled.alphabet().size(); ++e)
-          controlled.alphabet()[e].control =
-              read.alphabet[read.alphabet.find(controlled.alphabet()[e].name)].control;
-        des::ControlData data;
+         std::size_t max_states, bool observer, const EventList& observable) {
+        if (observable && !observer) throw py::value_error("observable= applies to observer=True");
+        const AutomatonList plants = plant_list(plant);
+        des::CondatRequest request;
+        request.plants = plants.pointers;
+        request.supervisor = &one_automaton(supervisor, "supervisor");
+        request.events.controllable = controllable;
+        request.events.observable = observable;
+        request.max_states = max_states;
+        request.observer = observer;
+        des::CondatResult result;
         {
           const des::python::LongCall call;
-          data = des::control_data(read.plants.pointers, controlled, max_states);
+          result = des::condat(request);
         }
-        py::dict disabled;
-        for (des::StateId s = 0; s < controlled.num_states(); ++s) {
-          if (data.disabled[s].empty()) continue;
-          py::list events;
-          for (des::EventId e : data.disabled[s]) events.append(controlled.alphabet()[e].name);
-          disabled[py::str(controlled.state_label(s))] = events;
-        }
-        return py::dict(py::arg("supervisor") = controlled.name(), py::arg("disabled") = disabled);
+        return to_python(des::to_json(result));
       },
       py::arg("plant"), py::arg("supervisor"), py::kw_only(), py::arg("controllable") = py::none(),
-      py::arg("max_states") = 0,
+      py::arg("max_states") = 0, py::arg("observer") = false, py::arg("observable") = py::none(),
       "des condat: {'supervisor': name, 'disabled': {state: [controllable events it "
-      "disables]}} for the states that disable any.");
+      "disables]}} for the states that disable any; observer=True adds the controller "
+      "that runs on observations, as des condat --observer does, with exactly the events "
+      "in observable= observable when given.");
 
   m.def(
       "reduce",
       [](const py::object& plant, const py::object& supervisor, const EventList& controllable,
          std::size_t max_states) {
-        const Supervision read = supervision(plant, supervisor, controllable);
+        const AutomatonList plants = plant_list(plant);
+        des::ReductionRequest request;
+        request.plants = plants.pointers;
+        request.supervisor = &one_automaton(supervisor, "supervisor");
+        request.events.controllable = controllable;
+        request.max_states = max_states;
         des::ReductionResult result;
         {
           const des::python::LongCall call;
-          des::require_plant_events(read.plants.pointers, *read.supervisor, "supervisor");
-          des::ReductionOptions options;
-          options.max_states = max_states;
-          options.alphabet = &read.alphabet;
-          result = des::reduce_supervisor(read.plants.pointers, *read.supervisor, options);
+          result = des::reduce_supervisor(request);
         }
-        py::dict stats(py::arg("supervisor_states") = result.stats.supervisor_states,
-                       py::arg("live_states") = result.stats.live_states,
-                       py::arg("product_states") = result.stats.product_states,
-                       py::arg("states") = result.supervisor.num_states(),
-                       py::arg("transitions") = result.supervisor.num_transitions(),
-                       py::arg("marked") = result.supervisor.num_marked(),
-                       py::arg("merge_tests") = result.stats.merge_tests,
-                       py::arg("merges") = result.stats.merges);
+        py::object stats = to_python(des::to_json(result));
         return py::make_tuple(std::move(result.supervisor), std::move(stats));
       },
       py::arg("plant"), py::arg("supervisor"), py::kw_only(), py::arg("controllable") = py::none(),
       py::arg("max_states") = 0,
       "des reduce: a control-equivalent supervisor with fewer states and the --stats dict "
       "(without its times and memory).");
+
+  m.def(
+      "info",
+      [](const des::Automaton& automaton) { return to_python(des::to_json(des::automaton_info(automaton))); },
+      py::arg("automaton"),
+      "des info --json: name, states, transitions, initial, marked, events, "
+      "controllable_events, accessible_states, deterministic, strongly_connected_components.");
 
   des::python::bind_formation(m);
 }
