@@ -9,7 +9,6 @@
 #include <string>
 #include <system_error>
 
-#include "des/checks/supervision.h"
 #include "des/support/error.h"
 
 namespace des::cli {
@@ -206,30 +205,11 @@ void add_engine_options(CLI::App& app, EngineSettings& args) {
       ->capture_default_str();
 }
 
-nlohmann::json count_json(const std::string& decimal) {
-  // 2^53 = 9007199254740992 has 16 digits.
-  if (decimal.size() < 16 || (decimal.size() == 16 && decimal <= "9007199254740992"))
-    return std::stoull(decimal);
-  return decimal;
-}
-
 void add_naming_option(CLI::App& app, std::string& value) {
   app.add_option("--names", value,
                  "State names of the result: auto (names up to 100000 states), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->capture_default_str();
-}
-
-void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  des::set_controllable(alphabet, events, "--controllable");
-}
-
-void set_observable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  // "--observable ''" makes every event unobservable.
-  std::vector<std::string> names;
-  for (const std::string& name : events)
-    if (!name.empty()) names.push_back(name);
-  des::set_observable(alphabet, names, "--observable");
 }
 
 double peak_rss_mib() {

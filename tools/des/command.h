@@ -122,19 +122,9 @@ void add_max_states_option(CLI::App& app, std::size_t& value, const std::string&
 StateNaming parse_naming(const std::string& value);
 void add_naming_option(CLI::App& app, std::string& value);
 
-/// Makes exactly `events` controllable; throws InputError naming an unknown event.
-void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events);
-
-/// Makes exactly `events` observable (empty names skipped, so that "--observable ''"
-/// means none); throws InputError naming an unknown event.
-void set_observable(Alphabet& alphabet, const std::vector<std::string>& events);
-
 /// --engine explicit|symbolic|auto and the symbolic engine's settings (--bdd-order,
 /// --bdd-schedule, --bdd-reorder, --bdd-nodes), shared by des synth and des check.
 void add_engine_options(CLI::App& app, EngineSettings& settings);
-/// An exact count given in decimal, as JSON: a number below 2^53, else the string.
-nlohmann::json count_json(const std::string& decimal);
-
 /// Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 
