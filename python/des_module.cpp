@@ -27,11 +27,9 @@
 #include "des/operations/projection.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
-#include "des/symbolic/symbolic_supcon.h"
 #include "des/synthesis/condat_report.h"
-#include "des/synthesis/observation_synthesis.h"
 #include "des/synthesis/reduction_report.h"
-#include "des/synthesis/supcon.h"
+#include "des/synthesis/synthesis_request.h"
 
 namespace py = pybind11;
 using des::python::automaton_list;
@@ -402,83 +400,67 @@ PYBIND11_MODULE(des, m) {
       "synth",
       [](const py::sequence& plants, const py::sequence& specs, bool closed,
          std::size_t max_states, const std::string& engine, const std::optional<std::string>& observation,
-         const EventList& observable) {
+         const EventList& observable, const EventList& controllable, bool minimize, bool reduce,
+         bool modular, unsigned threads, const std::string& bdd_order,
+         const std::string& bdd_schedule, bool bdd_reorder, std::size_t bdd_nodes) {
         const AutomatonList plant_automata = automaton_list(plants, "synth plants");
         const AutomatonList spec_automata = automaton_list(specs, "synth specs");
         if (observable && !observation) throw py::value_error("observable= applies to observation='normal' or 'relative'");
+        des::SynthesisRequest request;
+        request.plants = plant_automata.pointers;
+        request.specs = spec_automata.pointers;
+        request.events.controllable = controllable;
+        request.events.observable = observable;
+        request.closed = closed;
+        request.max_states = max_states;
+        request.engine = des::engine_choice({engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes});
         if (observation) {
           if (*observation != "normal" && *observation != "relative")
             throw py::value_error("observation must be 'normal' or 'relative', not '" + *observation + "'");
-          if (engine != "explicit") throw py::value_error("observation= runs on the explicit engine");
-          std::vector<const des::Automaton*> all = plant_automata.pointers;
-          all.insert(all.end(), spec_automata.pointers.begin(), spec_automata.pointers.end());
-          des::Alphabet alphabet = des::union_alphabet(all);
-          if (observable) des::set_observable(alphabet, *observable, "observable");
-          des::ObservationSynthesisOptions options;
-          options.observation = *observation == "normal" ? des::Observation::normal : des::Observation::relative;
-          options.prefix_closed = closed;
-          options.max_states = max_states;
-          options.alphabet = &alphabet;
-          des::ObservationSynthesisResult result;
-          {
-            const des::python::LongCall call;
-            result = des::supcon_observed(plant_automata.pointers, spec_automata.pointers, options);
-          }
-          py::dict stats(py::arg("plant_states") = result.stats.plant_states,
-                         py::arg("product_states") = result.stats.product_states,
-                         py::arg("observer_states") = result.stats.observer_states,
-                         py::arg("estimate_states") = result.stats.estimate_states,
-                         py::arg("rounds") = result.stats.rounds, py::arg("engine") = "explicit",
-                         py::arg("observation") = *observation);
-          return py::make_tuple(std::move(result.supervisor), std::move(stats));
+          if (engine != "explicit" || modular)
+            throw py::value_error("observation= runs on the explicit engine, monolithic");
+          request.observation = *observation == "normal" ? des::Observation::normal : des::Observation::relative;
         }
-        if (engine == "symbolic") {
-          des::SymbolicSupconOptions options;
-          options.prefix_closed = closed;
-          options.explicit_states = max_states != 0 ? max_states : 10000000;
-          des::SymbolicSupconResult result;
-          {
-            const des::python::LongCall call;
-            result = des::symbolic_supcon(plant_automata.pointers, spec_automata.pointers, options);
-          }
-          if (!result.explicit_supervisor)
-            throw des::ResourceLimit("the supervisor has " + result.stats.states +
-                                     " states, more than max_states allows as an automaton");
-          // Exact counts become Python integers, whatever their size.
-          const py::object to_int = py::module_::import("builtins").attr("int");
-          py::dict stats(py::arg("product_states") = to_int(result.stats.product_states),
-                         py::arg("product_transitions") = to_int(result.stats.product_transitions),
-                         py::arg("bad_states") = to_int(result.stats.bad_states),
-                         py::arg("rounds") = result.stats.rounds, py::arg("engine") = "symbolic",
-                         py::arg("bdd_nodes_peak") = result.stats.bdd_nodes_peak,
-                         py::arg("bdd_vars") = result.stats.bdd_vars);
-          return py::make_tuple(std::move(*result.explicit_supervisor), std::move(stats));
-        }
-        if (engine != "explicit")
-          throw py::value_error("engine must be 'explicit' or 'symbolic', not '" + engine + "'");
-        des::SupconOptions options;
-        options.prefix_closed = closed;
-        options.max_states = max_states;
-        des::SupconResult result;
+        if (modular && (closed || reduce))
+          throw py::value_error("modular=True makes nonblocking local supervisors: not with closed= or reduce=");
+        request.modular = modular;
+        request.threads = threads;
+        request.minimize = minimize;
+        request.reduce = reduce;
+        des::SynthesisResult result;
         {
           const des::python::LongCall call;
-          result = des::supcon(plant_automata.pointers, spec_automata.pointers, options);
+          result = des::synthesize(request);
         }
-        py::dict stats(py::arg("product_states") = result.stats.product_states,
-                       py::arg("product_transitions") = result.stats.product_transitions,
-                       py::arg("bad_states") = result.stats.bad_states,
-                       py::arg("rounds") = result.stats.rounds, py::arg("engine") = "explicit");
-        return py::make_tuple(std::move(result.supervisor), std::move(stats));
+        py::dict stats = to_python(des::to_json(result, request));
+        // Exact counts become Python integers, whatever their size.
+        const py::object to_int = py::module_::import("builtins").attr("int");
+        for (const auto& item : stats)
+          if (py::isinstance<py::str>(item.second) && item.second.cast<std::string>().find_first_not_of("0123456789") == std::string::npos)
+            stats[item.first] = to_int(item.second);
+        if (modular) {
+          py::list supervisors;
+          for (des::LocalSupervisor& local : result.locals) supervisors.append(std::move(local.supervisor));
+          return py::make_tuple(std::move(supervisors), std::move(stats));
+        }
+        return py::make_tuple(std::move(*result.supervisor), std::move(stats));
       },
       py::arg("plants"), py::arg("specs"), py::arg("closed") = false, py::arg("max_states") = 0,
       py::arg("engine") = "explicit", py::kw_only(), py::arg("observation") = py::none(),
-      py::arg("observable") = py::none(),
+      py::arg("observable") = py::none(), py::arg("controllable") = py::none(),
+      py::arg("minimize") = false, py::arg("reduce") = false, py::arg("modular") = false,
+      py::arg("threads") = 1, py::arg("bdd_order") = "force", py::arg("bdd_schedule") = "chaining",
+      py::arg("bdd_reorder") = false, py::arg("bdd_nodes") = 0,
       "The maximally permissive (nonblocking unless closed) supervisor of the composed "
-      "plants under the composed specs, and statistics of the synthesis. engine='symbolic' "
-      "computes it on BDDs (des synth --engine symbolic); max_states then bounds the "
-      "supervisor returned as an automaton (10^7 when 0). observation='normal' or "
-      "'relative' synthesises under partial observation (des synth --observation), with "
-      "exactly the events in observable= observable when given.");
+      "plants under the composed specs, and the statistics of des synth --stats (without "
+      "its times and memory). engine='symbolic' computes it on BDDs (des synth --engine "
+      "symbolic; max_states then bounds the supervisor returned as an automaton, 10^7 "
+      "when 0), engine='auto' as the command decides; bdd_* are its --bdd-* settings. "
+      "observation='normal' or 'relative' synthesises under partial observation (des "
+      "synth --observation), with exactly the events in observable= observable when "
+      "given; controllable= makes exactly those events controllable. minimize= and "
+      "reduce= as --minimize and --reduce. modular=True is des synth --modular: a list of "
+      "the local supervisors and the stats with their nonconflict verdict.");
 
   m.def(
       "check",
