@@ -272,3 +272,64 @@ def test_info_gives_one_report(files, name):
     got = des.info(des.read(files[name]))
     line = json.loads(run_des("info", "--json", files[name]))
     assert got == line and list(got) == list(line)
+
+
+# (id, command arguments after the inputs, Python keywords): des synth --stats on the
+# small factory and the transfer line, every engine and variant.
+SEEN = ["a1", "b1", "l1", "a2", "b2", "l2", "m2"]  # m1, the end of machine 1's repair, hidden
+SYNTH_CASES = [
+    ("explicit", [], {}),
+    ("symbolic", ["--engine", "symbolic"], {"engine": "symbolic"}),
+    ("auto", ["--engine", "auto"], {"engine": "auto"}),
+    ("symbolic-settings", ["--engine", "symbolic", "--bdd-order", "given", "--bdd-schedule",
+                           "breadth-first", "--bdd-reorder"],
+     {"engine": "symbolic", "bdd_order": "given", "bdd_schedule": "breadth-first",
+      "bdd_reorder": True}),
+    ("closed", ["--closed"], {"closed": True}),
+    ("closed-symbolic", ["--closed", "--engine", "symbolic"], {"closed": True, "engine": "symbolic"}),
+    ("minimize", ["--minimize"], {"minimize": True}),
+    ("reduce", ["--reduce"], {"reduce": True}),
+    ("minimize-reduce-symbolic", ["--minimize", "--reduce", "--engine", "symbolic"],
+     {"minimize": True, "reduce": True, "engine": "symbolic"}),
+    ("controllable", ["--controllable", "a1,a2,m1,m2"], {"controllable": ["a1", "a2", "m1", "m2"]}),
+    ("observation-normal", ["--observation", "normal", "--observable", ",".join(SEEN)],
+     {"observation": "normal", "observable": SEEN}),
+    ("observation-relative", ["--observation", "relative", "--observable", ",".join(SEEN)],
+     {"observation": "relative", "observable": SEEN}),
+    ("bounded", ["--max-states", "100"], {"max_states": 100}),
+]
+PROBLEMS = {"factory": (MACHINES, [BUFFER]), "line": (LINE_PLANTS, LINE_SPECS)}
+# The events the variants name are the factory's.
+SYNTH_RUNS = [(problem, case) for case in SYNTH_CASES for problem in PROBLEMS
+              if problem == "factory" or not {"observable", "controllable"} & set(case[2])]
+
+
+@pytest.mark.parametrize("problem,case", SYNTH_RUNS, ids=[f"{c[0]}-{p}" for p, c in SYNTH_RUNS])
+def test_synth_stats_are_one_report(tmp_path, problem, case):
+    _, args, kwargs = case
+    plants, specs = PROBLEMS[problem]
+    out = tmp_path / "sup.json"
+    line = json.loads(run_des("synth", "--plant", listed(plants), "--spec", listed(specs),
+                              *args, "--stats", "-o", out))
+    supervisor, stats = des.synth(read(plants), read(specs), **kwargs)
+    assert stats == without_process_fields(line)
+    assert set(line) - set(stats) == set(PROCESS_FIELDS) - {"reduction_ms"}
+    assert supervisor.to_dict() == json.loads(out.read_text())
+
+
+@pytest.mark.parametrize("problem", PROBLEMS)
+@pytest.mark.parametrize("engine", ["explicit", "symbolic"])
+def test_modular_synth_stats_are_one_report(tmp_path, problem, engine):
+    # The factory's local supervisors are nonconflicting, the transfer line's conflict.
+    plants, specs = PROBLEMS[problem]
+    out = tmp_path / "modular"
+    done = run_des_any("synth", "--plant", listed(plants), "--spec", listed(specs), "--modular",
+                       "--engine", engine, "--stats", "-o", out)
+    line = json.loads(done.stdout)
+    supervisors, stats = des.synth(read(plants), read(specs), modular=True, engine=engine)
+    assert stats == without_process_fields(line)
+    assert done.returncode == (0 if stats["nonconflict"] == "nonconflicting" else 1)
+    assert stats["nonconflict"] == ("nonconflicting" if problem == "factory" else "conflicting")
+    manifest = json.loads((out / "modular.json").read_text())
+    assert [s.to_dict() for s in supervisors] == \
+        [json.loads((out / entry["file"]).read_text()) for entry in manifest["supervisors"]]
