@@ -9,6 +9,7 @@ import pytest
 
 import des
 from des_command import SOURCE_DIR, run_des
+from small_automata import CONFLICTING, OBSERVED_PLANT, OBSERVED_SUPERVISOR
 
 SPECS = SOURCE_DIR / "specs" / "des"
 FACTORY = SPECS / "small_factory"
@@ -31,30 +32,6 @@ def fixture_supervisor_file(tmp_path):
 
 def machines():
     return [des.read(p) for p in MACHINES]
-
-
-# An observation problem small enough to read: G does a then b; K (the supervisor)
-# allows b only after a, which an observer of b alone cannot tell.
-OBSERVED_PLANT = {"name": "G", "events": [{"name": "a", "controllable": False},
-                                          {"name": "b", "controllable": True}],
-                  "states": ["0", "1", "2"], "initial": "0", "marked": ["0", "1", "2"],
-                  "transitions": [["0", "a", "1"], ["0", "b", "2"], ["1", "b", "2"]]}
-OBSERVED_SUPERVISOR = {"name": "K", "events": [{"name": "a", "controllable": False},
-                                               {"name": "b", "controllable": True,
-                                                "observable": True}],
-                       "states": ["0", "1", "2"], "initial": "0", "marked": ["0", "1", "2"],
-                       "transitions": [["0", "a", "1"], ["1", "b", "2"]]}
-
-
-def sequence(name, first, second):
-    return {"name": name, "events": [first, second], "states": ["0", "1", "2"],
-            "initial": "0", "marked": ["2"],
-            "transitions": [["0", first, "1"], ["1", second, "2"]]}
-
-
-CONFLICTING = [sequence("A", "a", "b"), sequence("B", "b", "a"),
-               {"name": "C", "events": ["c"], "states": ["0"], "initial": "0",
-                "marked": ["0"], "transitions": [["0", "c", "0"]]}]
 
 
 def observation_files(tmp_path):

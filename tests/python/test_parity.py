@@ -15,6 +15,7 @@ import pytest
 
 import des
 from des_command import DES_BINARY, SOURCE_DIR, run_des
+from small_automata import CONFLICTING, OBSERVED_PLANT, OBSERVED_SUPERVISOR
 
 SPECS = SOURCE_DIR / "specs" / "des"
 FACTORY = SPECS / "small_factory"
@@ -27,28 +28,8 @@ LINE_SPECS = [LINE / "B1.json", LINE / "B2.json"]
 # The command measures its own process; Python returns no times.
 PROCESS_FIELDS = ("time_ms", "peak_rss_mib", "synthesis_ms", "reduction_ms")
 
-OBSERVED_PLANT = {"name": "G", "events": [{"name": "a", "controllable": False},
-                                          {"name": "b", "controllable": True}],
-                  "states": ["0", "1", "2"], "initial": "0", "marked": ["0", "1", "2"],
-                  "transitions": [["0", "a", "1"], ["0", "b", "2"], ["1", "b", "2"]]}
-OBSERVED_SUPERVISOR = {"name": "K", "events": [{"name": "a", "controllable": False},
-                                               {"name": "b", "controllable": True}],
-                       "states": ["0", "1", "2"], "initial": "0", "marked": ["0", "1", "2"],
-                       "transitions": [["0", "a", "1"], ["1", "b", "2"]]}
 # Closed loop G || K with a marked in G but not in K's marking: the marking condition.
 UNMARKED_SUPERVISOR = dict(OBSERVED_SUPERVISOR, marked=["0", "2"])
-
-
-def sequence(name, first, second):
-    return {"name": name, "events": [first, second], "states": ["0", "1", "2"],
-            "initial": "0", "marked": ["2"],
-            "transitions": [["0", first, "1"], ["1", second, "2"]]}
-
-
-# A does a then b, B b then a: together they block at once; C is innocent.
-CONFLICTING = [sequence("A", "a", "b"), sequence("B", "b", "a"),
-               {"name": "C", "events": ["c"], "states": ["0"], "initial": "0",
-                "marked": ["0"], "transitions": [["0", "c", "0"]]}]
 NONDETERMINISTIC = {"name": "N", "events": ["a", "b", "c"], "states": ["0", "1", "2"],
                     "initial": "0", "marked": ["0"],
                     "transitions": [["0", "a", "1"], ["0", "a", "2"], ["1", "b", "0"],
