@@ -125,6 +125,7 @@ void add_naming_option(CLI::App& app, std::string& value);
 /// --engine explicit|symbolic|auto and the symbolic engine's settings (--bdd-order,
 /// --bdd-schedule, --bdd-reorder, --bdd-nodes), shared by des synth and des check.
 void add_engine_options(CLI::App& app, EngineSettings& settings);
+
 /// Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 
