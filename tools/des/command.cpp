@@ -9,7 +9,6 @@
 #include <string>
 #include <system_error>
 
-#include "des/checks/supervision.h"
 #include "des/support/error.h"
 
 namespace des::cli {
@@ -106,26 +105,31 @@ void add_supervision_options(CLI::App& app, std::vector<std::string>& plants,
 }
 
 Supervision read_supervision(const std::vector<std::string>& plants,
-                             const std::string& supervisor,
-                             const std::vector<std::string>& controllable,
-                             const std::string& format) {
+                             const std::string& supervisor, const std::string& format) {
   std::vector<std::string> paths = plants;
   paths.push_back(supervisor);
   Supervision read;
   read.plants = read_automata(paths, format);
   read.supervisor = std::move(read.plants.back());
   read.plants.pop_back();
-  std::vector<const Automaton*> all = pointers(read.plants);
-  all.push_back(&read.supervisor);
-  read.alphabet = union_alphabet(all);
-  if (!controllable.empty()) set_controllable(read.alphabet, controllable);
   return read;
 }
 
-void require_plant_events(const std::vector<Automaton>& plants, const Automaton& automaton,
-                          const std::string& path) {
-  des::require_plant_events(pointers(plants), automaton, path == kStdio ? kStdinName : path);
+EventOverrides event_overrides(const std::vector<std::string>& controllable,
+                               const std::vector<std::string>* observable) {
+  EventOverrides overrides;
+  overrides.controllable_source = "--controllable";
+  overrides.observable_source = "--observable";
+  if (!controllable.empty()) overrides.controllable = controllable;
+  if (observable) {
+    overrides.observable.emplace();
+    for (const std::string& name : *observable)
+      if (!name.empty()) overrides.observable->push_back(name);
+  }
+  return overrides;
 }
+
+std::string input_name(const std::string& path) { return path == kStdio ? kStdinName : path; }
 
 std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
                                      const std::string& format) {
@@ -178,7 +182,7 @@ void add_max_states_option(CLI::App& app, std::size_t& value, const std::string&
   app.add_option("--max-states", value, description)->check(CLI::NonNegativeNumber);
 }
 
-void add_engine_options(CLI::App& app, EngineArgs& args) {
+void add_engine_options(CLI::App& app, EngineSettings& args) {
   app.add_option("--engine", args.engine,
                  "explicit (states), symbolic (BDDs), or auto: synth explores explicitly up to "
                  "4096 product states, then starts over symbolically; check goes symbolic when "
@@ -201,52 +205,11 @@ void add_engine_options(CLI::App& app, EngineArgs& args) {
       ->capture_default_str();
 }
 
-SymbolicOptions symbolic_options(const EngineArgs& args) {
-  SymbolicOptions options;
-  options.order = args.order == "given" ? VariableOrder::given : VariableOrder::force;
-  options.schedule =
-      args.schedule == "breadth-first" ? ImageSchedule::breadth_first : ImageSchedule::chaining;
-  options.reorder = args.reorder;
-  options.max_nodes = args.max_nodes;
-  return options;
-}
-
-bool use_symbolic(const EngineArgs& args, const std::vector<const Automaton*>& components,
-                  const std::string& command) {
-  if (args.engine != "auto") return args.engine == "symbolic";
-  double tuples = 1;
-  for (const Automaton* a : components) tuples *= static_cast<double>(a->num_states());
-  const bool symbolic = tuples > 67108864.0;  // 2^26
-  if (symbolic)
-    std::cerr << "des: " << command << ": the symbolic engine runs: the components' state counts "
-              << "multiply to " << tuples << " > 2^26\n";
-  return symbolic;
-}
-
-nlohmann::json count_json(const std::string& decimal) {
-  // 2^53 = 9007199254740992 has 16 digits.
-  if (decimal.size() < 16 || (decimal.size() == 16 && decimal <= "9007199254740992"))
-    return std::stoull(decimal);
-  return decimal;
-}
-
 void add_naming_option(CLI::App& app, std::string& value) {
   app.add_option("--names", value,
                  "State names of the result: auto (names up to 100000 states), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->capture_default_str();
-}
-
-void set_controllable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  des::set_controllable(alphabet, events, "--controllable");
-}
-
-void set_observable(Alphabet& alphabet, const std::vector<std::string>& events) {
-  // "--observable ''" makes every event unobservable.
-  std::vector<std::string> names;
-  for (const std::string& name : events)
-    if (!name.empty()) names.push_back(name);
-  des::set_observable(alphabet, names, "--observable");
 }
 
 double peak_rss_mib() {
