@@ -23,11 +23,6 @@ namespace {
 
 constexpr int kUsageError = 2;
 
-std::vector<const des::Automaton*> pointers(const std::vector<des::Automaton>& automata) {
-  std::vector<const des::Automaton*> out;
-  for (const des::Automaton& a : automata) out.push_back(&a);
-  return out;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -32,11 +32,6 @@ std::vector<Automaton> cycles() {
   return result;
 }
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> result;
-  for (const Automaton& a : automata) result.push_back(&a);
-  return result;
-}
 
 }  // namespace
 

@@ -24,11 +24,6 @@ namespace {
 
 const std::string kSpecs = std::string(DES_SOURCE_DIR) + "/specs/des/";
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> out;
-  for (const Automaton& a : automata) out.push_back(&a);
-  return out;
-}
 
 Automaton cycle(const std::string& name, const std::vector<std::pair<std::string, bool>>& events) {
   AutomatonBuilder b(name);

@@ -51,11 +51,6 @@ std::vector<Automaton> random_instance(std::mt19937_64& rng, bool deterministic,
   return components;
 }
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> out;
-  for (const Automaton& a : automata) out.push_back(&a);
-  return out;
-}
 
 // The witness must lead the product into a state that reaches no marked one.
 bool witness_blocks(const std::vector<const Automaton*>& components, const Word& witness) {

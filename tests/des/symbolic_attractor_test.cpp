@@ -27,11 +27,6 @@ using namespace des;
 
 namespace {
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> out;
-  for (const Automaton& a : automata) out.push_back(&a);
-  return out;
-}
 
 // A closed loop and the local states of each of its states.
 struct TupleLoop {

@@ -24,11 +24,6 @@ using namespace des;
 
 namespace {
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> out;
-  for (const Automaton& a : automata) out.push_back(&a);
-  return out;
-}
 
 SymbolicSupconOptions engine(VariableOrder order, ImageSchedule schedule) {
   SymbolicSupconOptions options;

@@ -139,6 +139,9 @@ def test_simulate_in_real_air_matches_des_simulate(tmp_path):
         des.simulate(scenario, supervisor=des.read(run_dir / "supervisor.json"),
                      relative_start=(1000, 0))
     assert caught.value.file == "relative_start"
+    with pytest.raises(des.InputError, match="positive and finite") as caught:
+        des.simulate(scenario, supervisor=des.read(run_dir / "supervisor.json"), duration=-1)
+    assert caught.value.file == "duration"
     with pytest.raises(des.InputError, match="not in real air"):
         des.simulate(des.Scenario.load(PAPER), supervisor=des.read(run_dir / "supervisor.json"),
                      noise_seed=1)

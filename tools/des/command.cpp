@@ -152,11 +152,6 @@ void warn_if_no_initial_state(const Automaton& automaton, const std::string& whe
     std::cerr << "des: warning: " << where << ": no initial state, so its languages are empty\n";
 }
 
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
-  std::vector<const Automaton*> result;
-  for (const Automaton& a : automata) result.push_back(&a);
-  return result;
-}
 
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options, const std::string& format) {

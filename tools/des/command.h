@@ -108,7 +108,6 @@ std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
                                      const std::string& format = {});
 /// The warning of read_automata, for automata read otherwise; `where` names the source.
 void warn_if_no_initial_state(const Automaton& automaton, const std::string& where);
-std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
 
 /// Writes to `path` by extension (atomically), or to stdout when `path` is "-": JSON, or
 /// .gen when `format` (--format) is "gen".

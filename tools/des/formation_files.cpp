@@ -52,7 +52,7 @@ abstraction::FlightRequest flight_request(const FlightArgs& args) {
   if (!args.relative_start.empty())
     request.relative_start = abstraction::Vec2(args.relative_start[0], args.relative_start[1]);
   request.duration = args.duration;
-  request.names = {"--realisation-seed", "--noise-seed", "--relative-start"};
+  request.names = {"--realisation-seed", "--noise-seed", "--relative-start", "--duration"};
   return request;
 }
 

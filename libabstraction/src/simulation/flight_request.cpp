@@ -2,6 +2,7 @@
 
 #include "abstraction/simulation/flight_request.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "des/support/error.h"
@@ -20,7 +21,11 @@ Vec2 flight_start(const FlightRequest& request, const FormationModel& model, Sim
   if (request.noise_seed) require_real_air(request.names.noise_seed);
   options.realisation_seed = request.realisation_seed;
   options.noise_seed = request.noise_seed;
-  if (request.duration) options.duration = *request.duration;
+  if (request.duration) {
+    if (!(std::isfinite(*request.duration) && *request.duration > 0))
+      throw des::InputError(request.names.duration, "", "the duration must be positive and finite");
+    options.duration = *request.duration;
+  }
   if (!request.relative_start) return scenario.follower_start;
   const Vec2 start = *request.relative_start;
   if (!start.allFinite()) throw des::InputError(request.names.relative_start, "", "the start must be finite");

@@ -7,6 +7,13 @@
 
 namespace des {
 
+std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata) {
+  std::vector<const Automaton*> result;
+  result.reserve(automata.size());
+  for (const Automaton& a : automata) result.push_back(&a);
+  return result;
+}
+
 Alphabet union_alphabet(const std::vector<const Automaton*>& components) {
   Alphabet result;
   std::vector<const Automaton*> declared_by;  // who fixed each event's control

@@ -19,14 +19,14 @@ struct FlightRequest {
   /// How the front end calls each of the above, for its error messages.
   struct Names {
     std::string realisation_seed = "realisation_seed", noise_seed = "noise_seed",
-                relative_start = "relative_start";
+                relative_start = "relative_start", duration = "duration";
   } names;
 };
 
 /// Where the flight starts (the scenario's follower_start unless relative_start), with
 /// `options` given the seeds and duration asked. Throws des::InputError naming the
-/// argument for a seed when the scenario is not in real air, and for a start that is not
-/// finite or lies beyond the horizon.
+/// argument for a seed when the scenario is not in real air, for a start that is not
+/// finite or lies beyond the horizon, and for a duration that is not positive and finite.
 Vec2 flight_start(const FlightRequest& request, const FormationModel& model, SimulationOptions& options);
 
 }  // namespace abstraction

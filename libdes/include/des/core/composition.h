@@ -17,6 +17,9 @@ namespace des {
 /// than the automaton.
 enum class StateNaming { automatic, always, never };
 
+/// The components as the pointers every product, synthesis and check takes.
+std::vector<const Automaton*> pointers(const std::vector<Automaton>& automata);
+
 /// The union of the components' alphabets, matched by name. An event's controllability
 /// is the one any component declares; declarations that contradict each other throw
 /// ModelError naming the event and both components. An event is unobservable when any
