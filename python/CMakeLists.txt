@@ -39,7 +39,8 @@ message(STATUS "Python module: built for ${Python3_EXECUTABLE} (${Python3_VERSIO
 
 # NO_EXTRAS: no link-time optimisation, which gains a thin layer nothing (libdes is not
 # built for it) and costs a serial LTO pass at every link.
-pybind11_add_module(des_python NO_EXTRAS des_module.cpp formation_bindings.cpp)
+pybind11_add_module(des_python NO_EXTRAS des_module.cpp bindings.cpp automaton_bindings.cpp
+                    operation_bindings.cpp formation_bindings.cpp)
 set_target_properties(des_python PROPERTIES
   OUTPUT_NAME des
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)

@@ -1,7 +1,7 @@
 #pragma once
-// What the two halves of the Python module des share: the scope of a long call,
-// argument conversion, the JSON of the libraries as Python values, and the registration
-// of the formation half.
+// What the parts of the Python module des share: the scope of a long call, argument
+// conversion, the JSON of the libraries as Python values, and the registration of each
+// part.
 
 #include <pybind11/pybind11.h>
 
@@ -56,8 +56,16 @@ AutomatonList automaton_list(const py::object& automata, const char* argument);
 py::object to_python(const nlohmann::ordered_json& value);
 py::object to_python(const nlohmann::json& value);
 
-/// The formation half (formation_bindings.cpp): Scenario, LABELS, certify, abstract, run,
-/// simulate, verify.
+/// Takes the interpreter's main thread, the one whose long calls catch Ctrl-C; at import.
+void remember_main_thread();
+
+/// The automaton half (automaton_bindings.cpp): Automaton, read, write.
+void bind_automaton(py::module_& m);
+/// The operations (operation_bindings.cpp): compose, synth, check, minimize, project,
+/// bisimilar, condat, reduce, info.
+void bind_operations(py::module_& m);
+/// The formation half (formation_bindings.cpp): Scenario, TeamScenario, LABELS, certify,
+/// abstract, run, simulate, verify, campaign.
 void bind_formation(py::module_& m);
 
 }  // namespace des::python

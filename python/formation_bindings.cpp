@@ -24,6 +24,7 @@
 #include "abstraction/team/team_model.h"
 #include "abstraction/team/team_run.h"
 #include "abstraction/team/team_verification.h"
+#include "abstraction/verification/campaign.h"
 #include "abstraction/verification/verification.h"
 #include "bindings.h"
 #include "des/checks/supervision.h"
@@ -193,6 +194,23 @@ py::object verify_scenario(const ab::Scenario& scenario, const py::object& super
   return to_python(report);
 }
 
+py::object campaign_scenario(const ab::Scenario& scenario, std::size_t flights, std::size_t first,
+                             std::uint64_t seed, unsigned threads, bool assume_certified) {
+  nlohmann::ordered_json report;
+  {
+    const LongCall call;
+    const ab::FormationModel model(scenario, model_options(assume_certified));
+    const des::Automaton supervisor = ab::design_supervisor(model).supervisor;
+    ab::CampaignOptions options;
+    options.flights = flights;
+    options.first = first;
+    options.seed = seed;
+    options.threads = threads;
+    report = ab::campaign_report(model, options, ab::run_campaign(model, supervisor, options));
+  }
+  return to_python(report);
+}
+
 py::tuple run_team_scenario(const ab::TeamScenario& team, bool assume_certified,
                             const std::string& synthesis, std::optional<double> duration) {
   nlohmann::ordered_json summary, record;
@@ -335,6 +353,14 @@ void bind_formation(py::module_& m) {
         "des run without its files: the summary.json dict and the smoothed run's "
         "trajectory as a dict of NumPy arrays t, leader, follower, relative, r, theta, "
         "region, label, u, follower_velocity.");
+
+  m.def("campaign", &campaign_scenario, py::arg("scenario"), py::kw_only(),
+        py::arg("flights") = 1000, py::arg("first") = 0, py::arg("seed") = 1,
+        py::arg("threads") = 1, py::arg("assume_certified") = false,
+        "The Monte-Carlo campaign of des_bench_campaign (docs/theory.md, \"Flying in real "
+        "air\"): flights [first, first + flights) from keyed admissible starts under the "
+        "synthesised supervisor, each with its own gusts and noise; the campaign report "
+        "dict (its records, summary distributions and failures).");
 
   m.def("run", &run_team_scenario, py::arg("scenario"), py::kw_only(),
         py::arg("assume_certified") = false, py::arg("synthesis") = "automatic",

@@ -299,3 +299,16 @@ def test_team_run_matches_des_run(tmp_path):
                                "--duration", 40, expect=1))
     assert des.run(des.TeamScenario.load(TEAM), duration=40)[0] == short
     assert short["formation_kept"] is False
+
+
+def test_campaign_is_the_same_over_threads_and_index_ranges():
+    windy = des.Scenario.load(WINDY)
+    one = des.campaign(windy, flights=4, seed=3)
+    two = des.campaign(windy, flights=4, seed=3, threads=2)
+    assert one == two
+    assert one["flights"] == 4 and len(one["records"]) == 4
+    # Flights [2, 4) alone are the last two records of the whole campaign.
+    tail = des.campaign(windy, flights=2, first=2, seed=3)
+    assert tail["records"] == one["records"][2:]
+    with pytest.raises(ValueError):
+        des.campaign(windy, flights=2, threads=0)
