@@ -88,31 +88,6 @@ void write_simulation(const std::string& path, const abstraction::FormationModel
   }
 }
 
-nlohmann::ordered_json region_map(const abstraction::FormationModel& model,
-                                  const std::vector<std::optional<abstraction::Label>>& labels) {
-  const abstraction::PolarPartition& partition = model.partition();
-  nlohmann::ordered_json regions = nlohmann::ordered_json::array();
-  for (abstraction::RegionId id = 0; id < partition.num_regions(); ++id) {
-    const abstraction::RegionIndex index = partition.index(id);
-    regions.push_back({{"name", partition.region_name(id)},
-                       {"ring", index.ring + 1},
-                       {"sector", index.sector + 1},
-                       {"forbidden", model.forbidden(id)},
-                       {"obstacle", model.obstacle(id)},
-                       {"label", labels[id] ? nlohmann::ordered_json(abstraction::label_name(*labels[id]))
-                                            : nlohmann::ordered_json(nullptr)}});
-  }
-  nlohmann::ordered_json map;
-  map["Rm"] = partition.horizon();
-  map["nr"] = partition.nr();
-  map["ntheta"] = partition.ntheta();
-  map["target_ring"] = model.scenario().target_ring + 1;
-  map["leader"] = {model.scenario().leader.x(), model.scenario().leader.y()};
-  map["safety_radius_m"] = model.scenario().safety_radius;
-  map["regions"] = std::move(regions);
-  return map;
-}
-
 void write_json(const std::string& path, const nlohmann::ordered_json& json) {
   if (path == "-") {
     std::cout << json.dump() << '\n';

@@ -50,11 +50,6 @@ abstraction::FormationModel read_formation_model(const std::string& scenario_pat
 void write_simulation(const std::string& path, const abstraction::FormationModel& model,
                       const abstraction::SimulationResult& result);
 
-/// The regions.json of a run: the partition, the leader and, per region, its ring,
-/// sector, roles and the label the controller issues on entering it (null for none).
-nlohmann::ordered_json region_map(const abstraction::FormationModel& model,
-                                  const std::vector<std::optional<abstraction::Label>>& labels);
-
 /// Writes `json` (indented) atomically, or to stdout when `path` is "-".
 void write_json(const std::string& path, const nlohmann::ordered_json& json);
 

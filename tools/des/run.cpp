@@ -47,7 +47,7 @@ RunOutcome run_single(abstraction::Scenario scenario_read, const RunArgs& args) 
   write_supervisor_dot(output.stage("supervisor.dot"), model.plant(), run.design.supervisor);
   write_json(output.stage("certification.json"),
              abstraction::certification_report(model.partition(), model.certification()));
-  write_json(output.stage("regions.json"), region_map(model, run.entry_labels));
+  write_json(output.stage("regions.json"), abstraction::region_map(model, run.entry_labels));
   write_simulation(output.stage("run.csv"), model, run.smoothed);
   write_simulation(output.stage("run.json"), model, run.smoothed);
   write_simulation(output.stage("run_unsmoothed.csv"), model, run.unsmoothed);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "abstraction/certification/certification_report.h"
+#include "abstraction/simulation/formation_run.h"
 #include "abstraction/team/team_model.h"
 #include "abstraction/team/team_run.h"
 #include "command.h"
@@ -41,7 +42,7 @@ TeamRunOutcome run_team(abstraction::TeamScenario team, const TeamRunArgs& args)
                abstraction::certification_report(f.model.partition(), f.model.certification()));
     // Entry labels are the joint state's, not a region's: none are drawn.
     write_json(in("regions.json"),
-               region_map(f.model, std::vector<std::optional<abstraction::Label>>(f.model.partition().num_regions())));
+               abstraction::region_map(f.model, std::vector<std::optional<abstraction::Label>>(f.model.partition().num_regions())));
     write_simulation(in("run.csv"), f.model, run.smoothed.followers[i]);
     write_simulation(in("run.json"), f.model, run.smoothed.followers[i]);
     write_simulation(in("run_unsmoothed.csv"), f.model, run.unsmoothed.followers[i]);

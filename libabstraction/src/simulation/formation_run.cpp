@@ -46,4 +46,28 @@ nlohmann::ordered_json to_json(const FormationModel& model, const FormationRun& 
   return summary;
 }
 
+nlohmann::ordered_json region_map(const FormationModel& model, const std::vector<std::optional<Label>>& labels) {
+  const PolarPartition& partition = model.partition();
+  nlohmann::ordered_json regions = nlohmann::ordered_json::array();
+  for (RegionId id = 0; id < partition.num_regions(); ++id) {
+    const RegionIndex index = partition.index(id);
+    regions.push_back({{"name", partition.region_name(id)},
+                       {"ring", index.ring + 1},
+                       {"sector", index.sector + 1},
+                       {"forbidden", model.forbidden(id)},
+                       {"obstacle", model.obstacle(id)},
+                       {"label", labels[id] ? nlohmann::ordered_json(label_name(*labels[id]))
+                                            : nlohmann::ordered_json(nullptr)}});
+  }
+  nlohmann::ordered_json map;
+  map["Rm"] = partition.horizon();
+  map["nr"] = partition.nr();
+  map["ntheta"] = partition.ntheta();
+  map["target_ring"] = model.scenario().target_ring + 1;
+  map["leader"] = {model.scenario().leader.x(), model.scenario().leader.y()};
+  map["safety_radius_m"] = model.scenario().safety_radius;
+  map["regions"] = std::move(regions);
+  return map;
+}
+
 }  // namespace abstraction

@@ -47,4 +47,8 @@ std::string empty_supervisor_reason();
 /// "plant_states" and "plant_transitions".
 nlohmann::ordered_json to_json(const FormationModel& model, const FormationRun& run);
 
+/// The regions.json of a run: the partition, the leader and, per region, its ring,
+/// sector, roles and the label the controller issues on entering it (null for none).
+nlohmann::ordered_json region_map(const FormationModel& model, const std::vector<std::optional<Label>>& labels);
+
 }  // namespace abstraction
