@@ -200,7 +200,7 @@ TEST_CASE("spread over processes, every rank ends with the records of one proces
 TEST_CASE("a campaign without an admissible start, or without threads, is refused",
           "[campaign]") {
   const Designed d = design(load("paper_flight_test.json"));
-  CHECK_THROWS_AS(run_campaign(d.model, d.supervisor, flights(1, 0)), std::invalid_argument);
+  CHECK_THROWS_AS(run_campaign(d.model, d.supervisor, flights(1, 0)), des::InputError);
   // A supervisor without states admits no start.
   des::AutomatonBuilder empty("empty");
   CHECK_THROWS_AS(run_campaign(d.model, std::move(empty).build(), flights(1, 1)),

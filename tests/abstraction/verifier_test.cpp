@@ -8,6 +8,7 @@
 #include "abstraction/model/scenario.h"
 #include "abstraction/verification/verifier.h"
 #include "des/support/constants.h"
+#include "des/support/error.h"
 
 using namespace abstraction;
 
@@ -137,10 +138,10 @@ TEST_CASE("bad options are refused", "[verifier]") {
   const FormationModel model(load("paper_flight_test.json"));
   VerifyOptions options;
   options.samples = 0;
-  CHECK_THROWS_AS(verify(model, nullptr, options), std::invalid_argument);
+  CHECK_THROWS_AS(verify(model, nullptr, options), des::InputError);
   options.samples = 1;
   options.threads = 0;
-  CHECK_THROWS_AS(verify(model, nullptr, options), std::invalid_argument);
+  CHECK_THROWS_AS(verify(model, nullptr, options), des::InputError);
 }
 
 TEST_CASE("in real air, the constant winds of the bound find no counterexample", "[verifier]") {

@@ -228,8 +228,9 @@ def test_bad_verify_arguments_raise():
     with pytest.raises(des.InputError, match='event "zz" is not an event of the abstraction') as caught:
         des.verify(scenario, supervisor=foreign, samples=1)
     assert (caught.value.file, caught.value.place) == ("supervisor", "/events")
-    with pytest.raises(ValueError):
+    with pytest.raises(des.InputError) as caught:
         des.verify(scenario, samples=0)
+    assert (caught.value.file, caught.value.reason) == ("samples", "must be positive")
     other = des.abstract(des.Scenario.load(ON_PATH))[0]
     with pytest.raises(des.InputError, match="plant"):
         des.verify(scenario, plant=other, supervisor=foreign)
@@ -310,5 +311,5 @@ def test_campaign_is_the_same_over_threads_and_index_ranges():
     # Flights [2, 4) alone are the last two records of the whole campaign.
     tail = des.campaign(windy, flights=2, first=2, seed=3)
     assert tail["records"] == one["records"][2:]
-    with pytest.raises(ValueError):
+    with pytest.raises(des.InputError, match="threads"):
         des.campaign(windy, flights=2, threads=0)

@@ -13,6 +13,7 @@
 #include "abstraction/simulation/closed_loop_starts.h"
 #include "abstraction/simulation/run_summary.h"
 #include "abstraction/verification/sample_key.h"
+#include "des/support/error.h"
 #include "des/support/parallel_for.h"
 #include "des/support/splitmix64.h"
 
@@ -91,8 +92,8 @@ Flight fly(const TeamModel& model, const TeamSupervision& supervision, const Tea
 
 TeamVerifyResult verify_team(const TeamModel& model, const TeamSupervision& supervision,
                              const TeamVerifyOptions& options) {
-  if (options.runs == 0) throw std::invalid_argument("verify_team: at least one run is needed");
-  if (options.threads == 0) throw std::invalid_argument("verify_team: at least one thread is needed");
+  if (options.runs == 0) throw des::InputError("samples", "", "at least one team flight is needed");
+  if (options.threads == 0) throw des::InputError("threads", "", "must be positive");
   const SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
   std::vector<Flight> flights(options.runs);
   des::parallel_for(options.runs, options.threads, [&](unsigned, std::size_t k) {

@@ -150,7 +150,7 @@ nlohmann::ordered_json to_json(const Distribution& d) {
 std::vector<FlightRecord> run_campaign(const FormationModel& model,
                                        const des::Automaton& supervisor,
                                        const CampaignOptions& options) {
-  if (options.threads == 0) throw std::invalid_argument("run_campaign: threads must be positive");
+  if (options.threads == 0) throw des::InputError("threads", "", "must be positive");
   const auto policy = std::make_shared<const ControlPolicy>(model.plant(), supervisor);
   Controller planner(policy);
   const std::vector<double> bounds = reach_bounds(model, planner);

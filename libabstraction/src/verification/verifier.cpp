@@ -29,6 +29,7 @@
 #include "des/checks/bisimulation.h"
 #include "des/support/byte_codec.h"
 #include "des/support/constants.h"
+#include "des/support/error.h"
 #include "des/support/parallel_for.h"
 #include "des/support/number_text.h"
 #include "verification/sampling.h"
@@ -768,8 +769,8 @@ class Verifier {
 
 VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options) {
-  if (options.samples == 0) throw std::invalid_argument("verify: samples must be positive");
-  if (options.threads == 0) throw std::invalid_argument("verify: threads must be positive");
+  if (options.samples == 0) throw des::InputError("samples", "", "must be positive");
+  if (options.threads == 0) throw des::InputError("threads", "", "must be positive");
   if (!options.processes) throw std::invalid_argument("verify: no process group");
   return Verifier(model, options).run(supervisor);
 }

@@ -47,8 +47,8 @@ struct TeamVerifyResult {
   bool clean() const { return failures == 0 && unadmitted == 0; }
 };
 
-/// Deterministic for a seed whatever the thread count. Throws std::invalid_argument for
-/// zero runs or threads.
+/// Deterministic for a seed whatever the thread count. Throws des::InputError naming
+/// "samples" (the runs) or "threads" when it is 0.
 TeamVerifyResult verify_team(const TeamModel& model, const TeamSupervision& supervision,
                              const TeamVerifyOptions& options);
 

@@ -59,7 +59,7 @@ struct FlightRecord {
 /// closed loop keeps), so exactly `flights` flights fly; in real air it flies with
 /// realisation_seed = key(seed, k, realisation) and noise_seed = key(seed, k, noise).
 /// Every flight lasts run_duration() of its bound. Deterministic whatever the thread
-/// count. Throws std::invalid_argument when threads is 0, std::logic_error when the model
+/// count. Throws des::InputError naming "threads" when it is 0, std::logic_error when the model
 /// holds no certificates, des::ModelError when no region is admissible.
 std::vector<FlightRecord> run_campaign(const FormationModel& model,
                                        const des::Automaton& supervisor,

@@ -130,8 +130,9 @@ struct VerifyResult {
 
 /// Runs the checks on a certified model. `supervisor` may be null (no closed loop);
 /// otherwise it must use only the plant's events (the caller checks). Deterministic for
-/// a seed whatever the thread and process counts. Throws std::invalid_argument when samples or
-/// threads is 0, std::logic_error when the model holds no certificates.
+/// a seed whatever the thread and process counts. Throws des::InputError naming
+/// "samples" or "threads" when it is 0, std::invalid_argument without a process group,
+/// std::logic_error when the model holds no certificates.
 VerifyResult verify(const FormationModel& model, const des::Automaton* supervisor,
                     const VerifyOptions& options);
 
