@@ -1,12 +1,11 @@
+#include "formation_files.h"
+
 #include <iostream>
 #include <optional>
 #include <ostream>
 
 #include "command.h"
-#include "des/io/dot_format.h"
 #include "des/support/error.h"
-#include "des/synthesis/control_data.h"
-#include "formation_files.h"
 
 namespace des::cli {
 
@@ -69,39 +68,12 @@ abstraction::FormationModel read_formation_model(const std::string& scenario_pat
                                      std::move(certification));
 }
 
-void write_simulation(const std::string& path, const abstraction::FormationModel& model,
-                      const abstraction::SimulationResult& result) {
-  const auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() &&
-           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".csv")) {
-    write_file_atomically(path, [&](std::ostream& out) {
-      abstraction::write_simulation_csv(out, model.partition(), result);
-    });
-  } else if (ends_with(".json")) {
-    write_file_atomically(path, [&](std::ostream& out) {
-      abstraction::write_simulation_json(out, model, result);
-    });
-  } else {
-    throw InputError(path, "", "unknown file extension (expected .csv or .json)");
-  }
-}
-
 void write_json(const std::string& path, const nlohmann::ordered_json& json) {
   if (path == "-") {
     std::cout << json.dump() << '\n';
     return;
   }
   write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
-}
-
-void write_supervisor_dot(const std::string& path, const Automaton& plant,
-                          const Automaton& supervisor) {
-  const ControlData data = control_data({&plant}, supervisor);
-  DotOptions options;
-  options.disabled = &data.disabled;
-  write_file_atomically(path, [&](std::ostream& out) { write_dot(out, supervisor, options); });
 }
 
 }  // namespace des::cli

@@ -1,7 +1,6 @@
 #pragma once
-// What the formation subcommands share: reading a scenario (and a given plant) into the
-// formation model, writing the artefacts of a design, drawing the figures and naming
-// them in the run's manifest.
+// What the formation subcommands share: their common options, reading a scenario (and a
+// given plant) into the formation model, writing a report, drawing the figures.
 
 #include <cstdint>
 #include <optional>
@@ -13,7 +12,6 @@
 #include "abstraction/simulation/flight_request.h"
 #include "abstraction/simulation/simulation.h"
 #include "des/core/automaton.h"
-#include "des/support/output_directory.h"
 
 namespace des::cli {
 
@@ -46,31 +44,11 @@ abstraction::FormationModel read_formation_model(const std::string& scenario_pat
                                                  const abstraction::ModelOptions& options,
                                                  bool certify_given = false);
 
-/// Writes a simulation as CSV (.csv) or JSON (.json), by extension, atomically.
-void write_simulation(const std::string& path, const abstraction::FormationModel& model,
-                      const abstraction::SimulationResult& result);
-
 /// Writes `json` (indented) atomically, or to stdout when `path` is "-".
 void write_json(const std::string& path, const nlohmann::ordered_json& json);
-
-/// The supervisor as DOT, with the labels it disables in each state (condat).
-void write_supervisor_dot(const std::string& path, const Automaton& plant,
-                          const Automaton& supervisor);
 
 /// Runs the plotting script (python/plot_formation.py) on the artefacts in `dir`, its
 /// output sent to stderr; false, with a warning, when the script is missing or fails.
 bool plot_formation(const std::string& dir);
-
-/// The manifest by which des run (single or team) owns its output directory.
-inline const std::string kRunManifest = "run_manifest.json";
-
-/// How des run owns its directory: by kRunManifest or, in a directory written before
-/// des run wrote one, by the names it wrote then for these followers (none: one
-/// follower), figures included, so that such a directory is replaced too.
-OutputOwnership run_ownership(const std::vector<std::string>& followers);
-
-/// Declares in `output`'s manifest the figures plot_formation.py draws after the commit:
-/// a single run's, or with `followers`, each follower's in its folder and the team's.
-void add_figures(OutputDirectory& output, const std::vector<std::string>& followers);
 
 }  // namespace des::cli

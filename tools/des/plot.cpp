@@ -1,6 +1,6 @@
 // des plot: the figures of a formation run's directory, drawn by python/plot_formation.py
-// (the last step of des run, or run again on its own); their names for the run's
-// manifest, and the names by which des run owns its directory.
+// (the last step of des run, or run again on its own; the run's manifest names them,
+// abstraction/simulation/run_directory.h).
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -27,52 +27,7 @@ std::string plot_script() {
   return {};
 }
 
-// What plot_formation.py writes (its docstring lists them); a change there must be made
-// here too, or a second des run into the directory refuses the figures it does not know.
-const char* const kFigures[] = {"paths.png", "follower_states.png", "control.png", "distance.png",
-                                "label_map.png"};
-const char* const kTeamFigures[] = {"team_paths.png", "team_separation.png", "team_labels.png"};
-
 }  // namespace
-
-OutputOwnership run_ownership(const std::vector<std::string>& followers) {
-  // What des run wrote before its manifest; fixed, as those directories are.
-  const char* const single[] = {"plant.json", "spec.json", "supervisor.json", "supervisor.dot",
-                                "certification.json", "regions.json", "run.csv", "run.json",
-                                "run_unsmoothed.csv", "summary.json"};
-  const char* const member[] = {"plant.json", "spec.json", "certification.json", "regions.json",
-                                "run.csv", "run.json", "run_unsmoothed.csv", "summary.json"};
-  std::vector<std::string> names;
-  const auto add = [&](const std::string& folder, const auto& files) {
-    for (const char* file : files) names.push_back(folder + file);
-  };
-  if (followers.empty()) {
-    add("", single);
-    add("", kFigures);
-  }
-  for (std::size_t i = 0; i < followers.size(); ++i) {
-    add(followers[i] + "/", member);
-    add(followers[i] + "/", kFigures);
-    names.push_back("supervisors/" + followers[i] + ".json");
-    for (std::size_t j = i + 1; j < followers.size(); ++j)
-      names.push_back("supervisors/" + followers[i] + "|" + followers[j] + ".json");
-  }
-  if (!followers.empty()) {
-    add("", kTeamFigures);
-    for (const char* file : {"guards.json", "team.json", "summary.json"}) names.push_back(file);
-  }
-  return OutputOwnership::manifest(kRunManifest, std::move(names));
-}
-
-void add_figures(OutputDirectory& output, const std::vector<std::string>& followers) {
-  if (followers.empty()) {
-    for (const char* figure : kFigures) output.add_later(figure);
-    return;
-  }
-  for (const std::string& follower : followers)
-    for (const char* figure : kFigures) output.add_later(follower + "/" + figure);
-  for (const char* figure : kTeamFigures) output.add_later(figure);
-}
 
 bool plot_formation(const std::string& dir) {
   const std::string script = plot_script();

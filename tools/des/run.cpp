@@ -5,8 +5,8 @@
 #include <iostream>
 #include <memory>
 
-#include "abstraction/certification/certification_report.h"
 #include "abstraction/simulation/formation_run.h"
+#include "abstraction/simulation/run_directory.h"
 #include "command.h"
 #include "des/support/json_input.h"
 #include "des/support/output_directory.h"
@@ -29,7 +29,7 @@ struct RunOutcome {
 };
 
 RunOutcome run_single(abstraction::Scenario scenario_read, const RunArgs& args) {
-  OutputDirectory output(args.out, run_ownership({}));
+  OutputDirectory output(args.out, abstraction::run_ownership({}));
   abstraction::ModelOptions options;
   options.assume_certified = args.assume_certified;
   const abstraction::FormationModel model(std::move(scenario_read), options);
@@ -41,19 +41,8 @@ RunOutcome run_single(abstraction::Scenario scenario_read, const RunArgs& args) 
     std::cerr << "des: error: " << abstraction::empty_supervisor_reason() << '\n';
     return {kPropertyFails, nullptr};
   }
-  write_result(output.stage("plant.json"), model.plant());
-  write_result(output.stage("spec.json"), model.abstraction().spec);
-  write_result(output.stage("supervisor.json"), run.design.supervisor);
-  write_supervisor_dot(output.stage("supervisor.dot"), model.plant(), run.design.supervisor);
-  write_json(output.stage("certification.json"),
-             abstraction::certification_report(model.partition(), model.certification()));
-  write_json(output.stage("regions.json"), abstraction::region_map(model, run.entry_labels));
-  write_simulation(output.stage("run.csv"), model, run.smoothed);
-  write_simulation(output.stage("run.json"), model, run.smoothed);
-  write_simulation(output.stage("run_unsmoothed.csv"), model, run.unsmoothed);
   RunOutcome outcome{run.failure.empty() ? kSuccess : kPropertyFails, abstraction::to_json(model, run)};
-  write_json(output.stage("summary.json"), outcome.summary);
-  add_figures(output, {});
+  abstraction::stage_run(output, model, run);
   output.commit();
   if (!run.failure.empty()) std::cerr << "des: " << run.failure << '\n';
   return outcome;

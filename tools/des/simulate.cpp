@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "abstraction/control/controller.h"
+#include "abstraction/simulation/run_directory.h"
 #include "abstraction/simulation/run_summary.h"
 #include "command.h"
 #include "formation_files.h"
@@ -29,7 +30,7 @@ int run_simulate(const SimulateArgs& args) {
   abstraction::Controller controller(model.plant(), supervisor);
   const abstraction::SimulationResult result =
       abstraction::simulate(model, controller, start, options);
-  write_simulation(args.output, model, result);
+  abstraction::write_simulation_file(args.output, model, result);
 
   std::cout << abstraction::simulation_line(model, result).dump() << '\n';
   if (result.status != abstraction::SimulationStatus::completed) {

@@ -7,7 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "abstraction/simulation/run_directory.h"
 #include "abstraction/simulation/run_summary.h"
+#include "des/io/automaton_io.h"
+#include "des/io/guards_format.h"
 #include "des/support/number_text.h"
 
 namespace abstraction {
@@ -113,6 +116,31 @@ nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& team_r
                        ? json(nullptr)
                        : json({{"t", run.stop_time}, {"reason", run.stop_reason}});
   return record;
+}
+
+void stage_team_run(des::OutputDirectory& output, const TeamModel& model, const TeamRun& run) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const TeamFollower& f = model.follower(i);
+    names.push_back(f.name);
+    // Entry labels are the joint state's, not a region's: none are drawn.
+    stage_follower_files(output, f.name + "/", f.model, f.plant, f.spec, nullptr,
+                         std::vector<std::optional<Label>>(f.model.partition().num_regions()),
+                         run.smoothed.followers[i], run.unsmoothed.followers[i]);
+    stage_json(output, f.name + "/summary.json", follower_summary(model, run, i));
+  }
+  const TeamSupervision& supervision = run.supervision;
+  if (supervision.route == TeamRoute::modular) {
+    for (const TeamModule& module : supervision.modules)
+      des::write_automaton_file(output.stage("supervisors/" + module.name + ".json"), module.supervisor);
+  } else if (supervision.route == TeamRoute::monolithic) {
+    output.write("guards.json", [&](std::ostream& stream) {
+      des::write_guards_json(stream, supervision.supervisor, supervision.components);
+    });
+  }
+  stage_json(output, "team.json", team_record(model, run));
+  stage_json(output, "summary.json", to_json(model, run));
+  add_figures(output, names);
 }
 
 }  // namespace abstraction

@@ -15,6 +15,7 @@
 #include "abstraction/team/team_simulation.h"
 #include "abstraction/team/team_summary.h"
 #include "abstraction/team/team_synthesis.h"
+#include "des/support/output_directory.h"
 
 namespace abstraction {
 
@@ -53,5 +54,9 @@ nlohmann::ordered_json follower_summary(const TeamModel& model, const TeamRun& r
 /// (modular), "interacting_pairs", "trace" ({"t", "event"}), "waits" ({"t", "follower",
 /// "region"}) and "stop" (null, or {"t", "reason"}).
 nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& run);
+
+/// Stages a team's run (abstraction/simulation/run_directory.h) and declares its
+/// figures; the caller commits.
+void stage_team_run(des::OutputDirectory& output, const TeamModel& model, const TeamRun& run);
 
 }  // namespace abstraction
