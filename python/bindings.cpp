@@ -1,4 +1,4 @@
-// What the two halves of the Python module share (see bindings.h): the scope of a long
+// What the parts of the Python module share (see bindings.h): the scope of a long
 // call with its SIGINT handling, argument conversion and the JSON of the libraries as
 // Python values.
 

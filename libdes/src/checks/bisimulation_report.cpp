@@ -1,3 +1,5 @@
+// The report of a bisimulation check, see des/checks/bisimulation_report.h.
+
 #include "des/checks/bisimulation_report.h"
 
 namespace des {

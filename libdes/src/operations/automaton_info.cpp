@@ -1,3 +1,5 @@
+// The sizes and properties of one automaton (des info), see des/operations/automaton_info.h.
+
 #include "des/operations/automaton_info.h"
 
 #include <cstdint>

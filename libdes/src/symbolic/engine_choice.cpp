@@ -1,3 +1,5 @@
+// The engine a workflow runs and the auto policy of the checks, see des/symbolic/engine_choice.h.
+
 #include "des/symbolic/engine_choice.h"
 
 #include <sstream>

@@ -1,3 +1,5 @@
+// des reduce's workflow and report, see des/synthesis/reduction_report.h.
+
 #include "des/synthesis/reduction_report.h"
 
 #include "des/support/error.h"
