@@ -147,6 +147,15 @@ TEST_CASE("des plot draws a run's figures, and names what it cannot draw") {
   CHECK(failing.code == 2);
   CHECK_THAT(failing.err, Catch::Contains("no figures"));
   CHECK(fs::exists(dir / "out/summary.json"));
+  // A directory des run does not own gets no figures: refused, left as it was.
+  const std::string foreign = dir / "foreign";
+  fs::create_directories(foreign);
+  write_text(foreign + "/notes.txt", "mine\n");
+  const Run refused = run_des({"plot", foreign});
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("notes.txt"));
+  CHECK_FALSE(fs::exists(foreign + "/paths.png"));
+  CHECK(read_text(foreign + "/notes.txt") == "mine\n");
 }
 
 TEST_CASE("des run replaces its own directory, figures included, and refuses another's") {

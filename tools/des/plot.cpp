@@ -11,7 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "abstraction/simulation/run_directory.h"
 #include "command.h"
+#include "des/support/output_directory.h"
 #include "formation_files.h"
 
 extern char** environ;
@@ -66,7 +68,11 @@ Subcommand add_plot(CLI::App& parent) {
   app->add_option("dir", *dir, "Directory written by des run")
       ->required()
       ->check(CLI::ExistingDirectory);
-  return {app, [dir] { return plot_formation(*dir) ? kSuccess : kInputError; }};
+  return {app, [dir] {
+            // Figures go only into a directory des run owns: its manifest's, nothing foreign.
+            const OutputDirectory owned(*dir, abstraction::run_ownership({}));
+            return plot_formation(*dir) ? kSuccess : kInputError;
+          }};
 }
 
 }  // namespace des::cli
