@@ -1,6 +1,5 @@
 // des abstract: certification report, plant and formation specification of a scenario.
 
-#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -31,28 +30,7 @@ int run_abstract(const AbstractArgs& args) {
   if (!args.report.empty())
     write_json(args.report,
                abstraction::certification_report(formation.partition(), formation.certification()));
-  const abstraction::CertificationSummary certified =
-      abstraction::summarize_certification(formation.certification());
-  const auto number_or_null = [](double value) {
-    return std::isnan(value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
-  };
-
-  std::size_t forbidden = 0, obstacle = 0;
-  for (std::uint8_t f : model.forbidden) forbidden += f;
-  for (std::uint8_t o : model.obstacle) obstacle += o;
-  nlohmann::ordered_json line;
-  line["regions"] = formation.partition().num_regions();
-  line["labels_available"] = certified.available;
-  line["labels_failed"] = certified.failed;
-  line["worst_margin"] = number_or_null(certified.worst_margin);
-  if (formation.certification().robust())
-    line["max_disturbance_mps"] = number_or_null(certified.max_disturbance);
-  line["forbidden_regions"] = forbidden;
-  line["obstacle_regions"] = obstacle;
-  line["plant_states"] = model.plant.num_states();
-  line["plant_transitions"] = model.plant.num_transitions();
-  line["spec_states"] = model.spec.num_states();
-  std::cout << line.dump() << '\n';
+  std::cout << abstraction::abstraction_line(formation).dump() << '\n';
   return kSuccess;
 }
 }  // namespace

@@ -163,27 +163,17 @@ int run_modular(const SynthArgs& args, const Problem& problem, const Stopwatch& 
   const NonconflictResult& verdict = result.nonconflict;
   const char* verdict_name = conflict_verdict_name(verdict.verdict);
 
-  nlohmann::json manifest = {{"supervisors", nlohmann::json::array()},
-                             {"nonconflict", verdict_name}};
-  std::vector<std::string> used{kManifest};
+  std::vector<std::string> used{kManifest}, files;
   const std::string extension = args.format == "gen" ? ".gen" : ".json";
   for (std::size_t s = 0; s < locals.size(); ++s) {
-    const LocalSupervisor& local = locals[s];
-    const std::string file = file_stem(problem.specs[s].name(), s, used) + extension;
-    nlohmann::json plants = nlohmann::json::array();
-    for (std::size_t p : local.plants) plants.push_back(problem.plants[p].name());
-    manifest["supervisors"].push_back({{"spec", problem.specs[s].name()},
-                                       {"file", file},
-                                       {"plants", plants},
-                                       {"states", local.supervisor.num_states()},
-                                       {"transitions", local.supervisor.num_transitions()},
-                                       {"product_states", local.stats.product_states}});
-    write_result(output.stage(file), local.supervisor, {}, args.format);
-    if (local.supervisor.num_states() == 0)
+    files.push_back(file_stem(problem.specs[s].name(), s, used) + extension);
+    write_result(output.stage(files.back()), locals[s].supervisor, {}, args.format);
+    if (locals[s].supervisor.num_states() == 0)
       std::cerr << "des: warning: the local supervisor of '" << problem.specs[s].name()
                 << "' is empty\n";
   }
-  output.commit(manifest);  // adds "files"
+  output.commit({{"supervisors", local_supervisors_json(result, request, files)},
+                 {"nonconflict", verdict_name}});  // adds "files"
 
   const nlohmann::json stats = to_json(result, request);
   if (args.stats) print_stats(stats, synthesis_ms, clock);

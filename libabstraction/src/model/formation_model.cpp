@@ -4,9 +4,14 @@
 
 #include "abstraction/model/formation_model.h"
 
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
+#include "abstraction/certification/certification_report.h"
 #include "abstraction/model/leader_geometry.h"
 #include "des/support/error.h"
 
@@ -169,6 +174,29 @@ const Certification& FormationModel::certification() const {
   if (!certification_)
     throw std::logic_error("formation model: a given plant's model holds no certificates");
   return *certification_;
+}
+
+nlohmann::ordered_json abstraction_line(const FormationModel& model) {
+  const CertificationSummary certified = summarize_certification(model.certification());
+  const auto number_or_null = [](double value) {
+    return std::isnan(value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
+  };
+  const Abstraction& abstraction = model.abstraction();
+  std::size_t forbidden = 0, obstacle = 0;
+  for (std::uint8_t f : abstraction.forbidden) forbidden += f;
+  for (std::uint8_t o : abstraction.obstacle) obstacle += o;
+  nlohmann::ordered_json line;
+  line["regions"] = model.partition().num_regions();
+  line["labels_available"] = certified.available;
+  line["labels_failed"] = certified.failed;
+  line["worst_margin"] = number_or_null(certified.worst_margin);
+  if (model.certification().robust()) line["max_disturbance_mps"] = number_or_null(certified.max_disturbance);
+  line["forbidden_regions"] = forbidden;
+  line["obstacle_regions"] = obstacle;
+  line["plant_states"] = abstraction.plant.num_states();
+  line["plant_transitions"] = abstraction.plant.num_transitions();
+  line["spec_states"] = abstraction.spec.num_states();
+  return line;
 }
 
 }  // namespace abstraction

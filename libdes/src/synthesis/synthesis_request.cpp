@@ -246,4 +246,21 @@ nlohmann::json to_json(const SynthesisResult& result, const SynthesisRequest& re
   return stats;
 }
 
+nlohmann::json local_supervisors_json(const SynthesisResult& result, const SynthesisRequest& request,
+                                      const std::vector<std::string>& files) {
+  nlohmann::json entries = nlohmann::json::array();
+  for (std::size_t s = 0; s < result.locals.size(); ++s) {
+    const LocalSupervisor& local = result.locals[s];
+    nlohmann::json plants = nlohmann::json::array();
+    for (std::size_t p : local.plants) plants.push_back(request.plants[p]->name());
+    entries.push_back({{"spec", request.specs[local.spec]->name()},
+                       {"file", files.at(s)},
+                       {"plants", std::move(plants)},
+                       {"states", local.supervisor.num_states()},
+                       {"transitions", local.supervisor.num_transitions()},
+                       {"product_states", local.stats.product_states}});
+  }
+  return entries;
+}
+
 }  // namespace des

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "abstraction/certification/certification.h"
 #include "abstraction/model/event_naming.h"
 #include "abstraction/model/plant_builder.h"
@@ -63,5 +65,11 @@ class FormationModel {
   Abstraction abstraction_;
   FormationEvents events_;
 };
+
+/// The line des abstract prints: "regions", "labels_available", "labels_failed",
+/// "worst_margin" (null when no label is certified), "max_disturbance_mps" (robust
+/// certification only), "forbidden_regions", "obstacle_regions", "plant_states",
+/// "plant_transitions", "spec_states".
+nlohmann::ordered_json abstraction_line(const FormationModel& model);
 
 }  // namespace abstraction

@@ -106,4 +106,10 @@ const char* conflict_verdict_name(ConflictVerdict verdict);
 /// engine are numbers below 2^53 and decimal strings beyond.
 nlohmann::json to_json(const SynthesisResult& result, const SynthesisRequest& request);
 
+/// Modular: one entry per local supervisor for the manifest of des synth --modular, in
+/// spec order, each {"spec", "file" (files[s], as the caller named it), "plants" (its
+/// local plant's component names), "states", "transitions", "product_states"}.
+nlohmann::json local_supervisors_json(const SynthesisResult& result, const SynthesisRequest& request,
+                                      const std::vector<std::string>& files);
+
 }  // namespace des
