@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <optional>
+#include <ostream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "des/checks/check_property.h"
 #include "des/checks/supervision.h"
 #include "des/core/automaton.h"
+#include "des/io/synthesis_problem.h"
 #include "des/operations/automaton_info.h"
 #include "des/operations/determinize.h"
 #include "des/operations/minimize.h"
@@ -34,6 +37,26 @@ namespace {
 using EventList = std::optional<std::vector<std::string>>;
 
 // The plant components, of which there must be one at least, as --plant requires.
+// Copies of the automata of a Python argument, for a problem that owns its components.
+std::vector<des::Automaton> copies(const py::sequence& automata, const char* argument) {
+  std::vector<des::Automaton> out;
+  for (const des::Automaton* automaton : automaton_list(automata, argument).pointers) out.push_back(*automaton);
+  return out;
+}
+
+// A Python value (dicts, lists, strings, numbers) as the JSON json.dumps gives for it.
+nlohmann::json json_value(const py::object& value) {
+  return nlohmann::json::parse(py::module_::import("json").attr("dumps")(value).cast<std::string>());
+}
+
+// What a writer writes, as text.
+template <typename Write>
+std::string written(Write write) {
+  std::ostringstream out;
+  write(out);
+  return out.str();
+}
+
 AutomatonList plant_list(const py::object& plant) {
   AutomatonList plants = automaton_list(plant, "plant");
   if (plants.pointers.empty()) throw py::value_error("plant: expected at least one automaton");
@@ -157,31 +180,41 @@ void bind_operations(py::module_& m) {
          std::size_t max_states, const std::string& engine, const std::optional<std::string>& observation,
          const EventList& observable, const EventList& controllable, bool minimize, bool reduce,
          bool modular, unsigned threads, const std::string& bdd_order,
-         const std::string& bdd_schedule, bool bdd_reorder, std::size_t bdd_nodes) {
-        const AutomatonList plant_automata = automaton_list(plants, "synth plants");
-        const AutomatonList spec_automata = automaton_list(specs, "synth specs");
-        if (observable && !observation) throw py::value_error("observable= applies to observation='normal' or 'relative'");
-        des::SynthesisRequest request;
-        request.plants = plant_automata.pointers;
-        request.specs = spec_automata.pointers;
-        request.events.controllable = controllable;
+         const std::string& bdd_schedule, bool bdd_reorder, std::size_t bdd_nodes,
+         const py::object& problem_path, const py::object& forbidden, bool dot, bool guards) {
+        des::SynthesisProblem problem;
+        if (!problem_path.is_none()) {
+          const std::string file = path_string(problem_path);
+          const LongCall call;
+          problem = des::read_synthesis_problem_file(file);
+        }
+        des::add_components(problem, copies(plants, "synth plants"), copies(specs, "synth specs"),
+                            "problem");
+        if (problem.plants.empty()) throw py::value_error("synth: no plant: give plants= or problem=");
+        if (!forbidden.is_none()) {
+          const std::vector<des::ForbiddenStates> more =
+              des::read_forbidden_states(json_value(forbidden), problem.plants, "forbidden");
+          problem.forbidden.insert(problem.forbidden.end(), more.begin(), more.end());
+        }
+        if (controllable) problem.controllable = controllable;
+        problem.closed |= closed;
+        problem.minimize |= minimize;
+        if (max_states != 0) problem.max_states = max_states;
+        des::SynthesisRequest request = des::synthesis_request(problem);
         request.events.observable = observable;
-        request.closed = closed;
-        request.max_states = max_states;
         request.engine = des::engine_choice({engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes});
         if (observation) {
           if (*observation != "normal" && *observation != "relative")
             throw py::value_error("observation must be 'normal' or 'relative', not '" + *observation + "'");
-          if (engine != "explicit" || modular)
-            throw py::value_error("observation= runs on the explicit engine, monolithic");
           request.observation = *observation == "normal" ? des::Observation::normal : des::Observation::relative;
         }
-        if (modular && (closed || reduce))
-          throw py::value_error("modular=True makes nonblocking local supervisors: not with closed= or reduce=");
+        if (modular && dot) throw py::value_error("dot=True draws one supervisor; not with modular=True");
         request.modular = modular;
         request.threads = threads;
-        request.minimize = minimize;
         request.reduce = reduce;
+        request.guards = guards;
+        request.names = {"observation=", "observable=", "guards=True", "modular=True", "closed=True",
+                         "reduce=True", "specs=", "engine=", "engine='symbolic'", "problem"};
         des::SynthesisResult result;
         {
           const LongCall call;
@@ -198,14 +231,24 @@ void bind_operations(py::module_& m) {
           for (des::LocalSupervisor& local : result.locals) supervisors.append(std::move(local.supervisor));
           return py::make_tuple(std::move(supervisors), std::move(stats));
         }
-        return py::make_tuple(std::move(*result.supervisor), std::move(stats));
+        if (!dot && !guards) return py::make_tuple(std::move(*result.supervisor), std::move(stats));
+        py::dict drawings;
+        if (dot) drawings["dot"] = written([&](std::ostream& out) { des::write_supervisor_dot(out, result, request); });
+        if (guards) {
+          drawings["guards"] = py::module_::import("json").attr("loads")(
+              written([&](std::ostream& out) { des::write_supervisor_guards(out, result, request); }));
+          drawings["guards_dot"] = written([&](std::ostream& out) { des::write_supervisor_guards_dot(out, result); });
+        }
+        return py::make_tuple(std::move(*result.supervisor), std::move(stats), std::move(drawings));
       },
-      py::arg("plants"), py::arg("specs"), py::arg("closed") = false, py::arg("max_states") = 0,
-      py::arg("engine") = "explicit", py::kw_only(), py::arg("observation") = py::none(),
-      py::arg("observable") = py::none(), py::arg("controllable") = py::none(),
-      py::arg("minimize") = false, py::arg("reduce") = false, py::arg("modular") = false,
-      py::arg("threads") = 1, py::arg("bdd_order") = "force", py::arg("bdd_schedule") = "chaining",
-      py::arg("bdd_reorder") = false, py::arg("bdd_nodes") = 0,
+      py::arg("plants") = py::list(), py::arg("specs") = py::list(), py::arg("closed") = false,
+      py::arg("max_states") = 0, py::arg("engine") = "explicit", py::kw_only(),
+      py::arg("observation") = py::none(), py::arg("observable") = py::none(),
+      py::arg("controllable") = py::none(), py::arg("minimize") = false, py::arg("reduce") = false,
+      py::arg("modular") = false, py::arg("threads") = 1, py::arg("bdd_order") = "force",
+      py::arg("bdd_schedule") = "chaining", py::arg("bdd_reorder") = false, py::arg("bdd_nodes") = 0,
+      py::arg("problem") = py::none(), py::arg("forbidden") = py::none(), py::arg("dot") = false,
+      py::arg("guards") = false,
       "The maximally permissive (nonblocking unless closed) supervisor of the composed "
       "plants under the composed specs, and the statistics of des synth --stats (without "
       "its times and memory). engine='symbolic' computes it on BDDs (des synth --engine "
@@ -215,7 +258,12 @@ void bind_operations(py::module_& m) {
       "synth --observation), with exactly the events in observable= observable when "
       "given; controllable= makes exactly those events controllable. minimize= and "
       "reduce= as --minimize and --reduce. modular=True is des synth --modular: a list of "
-      "the local supervisors and the stats with their nonconflict verdict.");
+      "the local supervisors and the stats with their nonconflict verdict. problem= reads "
+      "a problem file (des synth PROBLEM), whose components come before plants= and "
+      "specs=; forbidden= adds forbidden states as the file's \"forbidden\" key gives them "
+      "(a list of dicts mapping plant names to state names). dot=True and guards=True (the "
+      "symbolic engine) add a third element, a dict with 'dot' (des synth --dot's text), "
+      "'guards' (--guards' JSON) and 'guards_dot' (--guards-dot's text).");
 
   m.def(
       "check",

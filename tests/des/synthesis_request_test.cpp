@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "build_automaton.h"
+#include "des/support/error.h"
 #include "des/synthesis/synthesis_request.h"
 
 using namespace des;
@@ -81,4 +82,60 @@ TEST_CASE("modular synthesis reports its local supervisors and their nonconflict
   CHECK(stats["local_states"] == nlohmann::json::array({2, 2}));
   CHECK(stats["nonconflict"] == "nonconflicting");
   CHECK_FALSE(stats.contains("conflicting_subset"));
+}
+
+TEST_CASE("combinations no engine offers are refused, naming the setting at fault") {
+  const Automaton plant = cycle("G", 3), spec = cycle("E", 1);
+  const auto refusal = [&](auto change) {
+    SynthesisRequest request;
+    request.plants = {&plant};
+    request.specs = {&spec};
+    request.names.observation = "OBS";
+    request.names.modular = "MOD";
+    request.names.guards = "GUARDS";
+    request.names.observable = "SEEN";
+    request.names.forbidden = "FILE";
+    change(request);
+    try {
+      synthesize(request);
+    } catch (const InputError& error) {
+      return error.file() + "|" + error.place() + "|" + error.reason();
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refusal([](SynthesisRequest& r) {
+               r.observation = Observation::normal;
+               r.engine.engine = Engine::symbolic;
+             }),
+             Catch::StartsWith("OBS||synthesis under partial observation is explicit"));
+  CHECK_THAT(refusal([](SynthesisRequest& r) {
+               r.observation = Observation::relative;
+               r.forbidden = {{{0, 1}}};
+             }),
+             Catch::StartsWith("FILE|/forbidden|"));
+  CHECK_THAT(refusal([](SynthesisRequest& r) { r.events.observable = std::vector<std::string>{"a"}; }),
+             Catch::StartsWith("SEEN||applies to synthesis under partial observation"));
+  CHECK_THAT(refusal([](SynthesisRequest& r) { r.guards = true; }), Catch::StartsWith("GUARDS||"));
+  CHECK_THAT(refusal([](SynthesisRequest& r) {
+               r.guards = true;
+               r.modular = true;
+               r.engine.engine = Engine::symbolic;
+             }),
+             Catch::StartsWith("MOD||local supervisors come from the explicit engine"));
+  for (const auto& modular_with : {"closed", "reduce", "forbidden", "no spec"}) {
+    const std::string what = modular_with;
+    const std::string got = refusal([&](SynthesisRequest& r) {
+      r.modular = true;
+      if (what == "closed") r.closed = true;
+      if (what == "reduce") r.reduce = true;
+      if (what == "forbidden") r.forbidden = {{{0, 1}}};
+      if (what == "no spec") r.specs.clear();
+    });
+    CAPTURE(what);
+    CHECK_THAT(got, Catch::StartsWith(what == "forbidden" ? "FILE|/forbidden|" : "MOD||"));
+  }
+  CHECK(refusal([](SynthesisRequest& r) {
+          r.guards = true;
+          r.engine.engine = Engine::automatic;
+        }) == "accepted");
 }

@@ -314,3 +314,79 @@ def test_modular_synth_stats_are_one_report(tmp_path, problem, engine):
     manifest = json.loads((out / "modular.json").read_text())
     assert [s.to_dict() for s in supervisors] == \
         [json.loads((out / entry["file"]).read_text()) for entry in manifest["supervisors"]]
+
+
+# des synth PROBLEM and des.synth(problem=...): the problem file's components, forbidden
+# states and options, alone or with more components beside them.
+PROBLEM_CASES = [
+    ("problem", [FACTORY / "problem.json"], {"problem": FACTORY / "problem.json"}),
+    ("forbidden", [FACTORY / "forbid_both_down.json"],
+     {"problem": FACTORY / "forbid_both_down.json"}),
+    ("forbidden-symbolic", [FACTORY / "forbid_both_down.json", "--engine", "symbolic"],
+     {"problem": FACTORY / "forbid_both_down.json", "engine": "symbolic"}),
+    ("spec-beside", [FACTORY / "problem.json", "--spec", BUFFER], {"problem": FACTORY / "problem.json",
+                                                                   "specs": [des.read(BUFFER)]}),
+]
+
+
+@pytest.mark.parametrize("case", PROBLEM_CASES, ids=[c[0] for c in PROBLEM_CASES])
+def test_problem_files_are_one_synthesis(tmp_path, case):
+    _, args, kwargs = case
+    out = tmp_path / "sup.json"
+    line = json.loads(run_des("synth", *args, "--stats", "-o", out))
+    supervisor, stats = des.synth(**kwargs)
+    assert stats == without_process_fields(line)
+    assert supervisor.to_dict() == json.loads(out.read_text())
+
+
+def test_forbidden_keyword_is_the_problem_key():
+    # forbid_both_down.json forbids both machines down at once; the keyword says the same.
+    problem = json.loads((FACTORY / "forbid_both_down.json").read_text())
+    from_file, file_stats = des.synth(problem=FACTORY / "forbid_both_down.json")
+    given, given_stats = des.synth(read(MACHINES), read([BUFFER]), forbidden=problem["forbidden"])
+    assert given.to_dict() == from_file.to_dict() and given_stats == file_stats
+    unforbidden, _ = des.synth(read(MACHINES), read([BUFFER]))
+    assert given.num_states < unforbidden.num_states
+    with pytest.raises(des.InputError, match=r"forbidden: /0/M9: no plant component is named \"M9\""):
+        des.synth(read(MACHINES), read([BUFFER]), forbidden=[{"M9": "down"}])
+
+
+@pytest.mark.parametrize("reduce", [False, True])
+def test_dot_is_the_command_drawing(tmp_path, reduce):
+    dot = tmp_path / "sup.dot"
+    run_des("synth", FACTORY / "problem.json", "--dot", dot, "-o", tmp_path / "sup.json",
+            *(["--reduce"] if reduce else []))
+    _, _, drawings = des.synth(problem=FACTORY / "problem.json", dot=True, reduce=reduce)
+    assert drawings["dot"] == dot.read_text()
+    assert "forcelabels=true" in drawings["dot"]
+
+
+def test_guards_are_the_command_files(tmp_path):
+    guards, guards_dot = tmp_path / "guards.json", tmp_path / "guards.dot"
+    run_des("synth", FACTORY / "problem.json", "--engine", "symbolic", "--guards", guards,
+            "--guards-dot", guards_dot)
+    supervisor, _, drawings = des.synth(problem=FACTORY / "problem.json", engine="symbolic",
+                                        guards=True)
+    assert drawings["guards"] == json.loads(guards.read_text())
+    assert drawings["guards_dot"] == guards_dot.read_text()
+    assert supervisor.num_states > 0
+
+
+@pytest.mark.parametrize("kwargs,reason", [
+    ({"observation": "normal", "engine": "symbolic"}, "explicit and monolithic"),
+    ({"observable": ["a1"]}, "applies to synthesis under partial observation"),
+    ({"guards": True}, "guards come from the symbolic engine"),
+    ({"modular": True, "closed": True}, "the local supervisors are nonblocking ones"),
+])
+def test_refused_combinations_say_the_same(tmp_path, kwargs, reason):
+    # One rule in the library: the command and the module refuse for one reason, each
+    # naming its own flags or keywords.
+    flags = {"observation": ["--observation", "normal"], "engine": ["--engine", "symbolic"],
+             "observable": ["--observable", "a1"], "guards": ["--guards", tmp_path / "g.json"],
+             "modular": ["--modular", "-o", tmp_path / "dir"], "closed": ["--closed"]}
+    args = [a for key in kwargs for a in flags[key]]
+    done = run_des_any("synth", FACTORY / "problem.json", *args)
+    assert done.returncode == 2 and reason in done.stderr
+    with pytest.raises(des.InputError, match=reason):
+        des.synth(problem=FACTORY / "problem.json", **kwargs)
+    assert not (tmp_path / "g.json").exists() and not (tmp_path / "dir").exists()

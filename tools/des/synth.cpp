@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,7 +10,6 @@
 #include "command.h"
 #include "des/io/automaton_io.h"
 #include "des/io/dot_format.h"
-#include "des/io/guards_format.h"
 #include "des/io/synthesis_problem.h"
 #include "des/support/error.h"
 #include "des/support/output_directory.h"
@@ -33,56 +33,28 @@ struct SynthArgs {
 };
 
 // The synthesis problem as the arguments and the problem file give it together.
-struct Problem {
-  std::vector<Automaton> plants, specs;
-  std::vector<ForbiddenStates> forbidden;
-  bool closed = false, minimize = false;
-  std::size_t max_states = 0;
-  /// Exactly these events controllable, as --controllable or the problem file says.
-  std::optional<std::vector<std::string>> controllable;
-};
-
-Problem read_problem(const SynthArgs& args) {
-  Problem problem;
-  std::vector<Automaton>& plants = problem.plants;
-  std::vector<Automaton>& specs = problem.specs;
-  std::vector<ForbiddenStates>& forbidden = problem.forbidden;
-  std::optional<std::vector<std::string>>& controllable = problem.controllable;
-  problem.closed = args.closed;
-  problem.minimize = args.minimize;
-  problem.max_states = args.max_states;
+SynthesisProblem read_problem(const SynthArgs& args) {
+  SynthesisProblem problem;
   if (!args.problem.empty()) {
-    SynthesisProblem file = read_synthesis_problem_file(args.problem);
-    for (std::size_t i = 0; i < file.plants.size(); ++i)
-      warn_if_no_initial_state(file.plants[i], args.problem + ": /plant/" + std::to_string(i));
-    for (std::size_t i = 0; i < file.specs.size(); ++i)
-      warn_if_no_initial_state(file.specs[i], args.problem + ": /spec/" + std::to_string(i));
-    plants = std::move(file.plants);
-    specs = std::move(file.specs);
-    controllable = std::move(file.controllable);
-    forbidden = std::move(file.forbidden);
-    problem.closed |= file.closed;
-    problem.minimize |= file.minimize;
-    if (problem.max_states == 0) problem.max_states = file.max_states;
+    problem = read_synthesis_problem_file(args.problem);
+    for (std::size_t i = 0; i < problem.plants.size(); ++i)
+      warn_if_no_initial_state(problem.plants[i], args.problem + ": /plant/" + std::to_string(i));
+    for (std::size_t i = 0; i < problem.specs.size(); ++i)
+      warn_if_no_initial_state(problem.specs[i], args.problem + ": /spec/" + std::to_string(i));
   }
-  const std::size_t problem_plants = plants.size();
   std::vector<std::string> paths = args.plants;
   paths.insert(paths.end(), args.specs.begin(), args.specs.end());
   std::vector<Automaton> components = read_automata(paths, args.format);
-  for (std::size_t i = 0; i < components.size(); ++i)
-    (i < args.plants.size() ? plants : specs).push_back(std::move(components[i]));
-  if (plants.empty())
+  std::vector<Automaton> specs(std::make_move_iterator(components.begin() + args.plants.size()),
+                               std::make_move_iterator(components.end()));
+  components.resize(args.plants.size());
+  add_components(problem, std::move(components), std::move(specs), args.problem);
+  if (problem.plants.empty())
     throw InputError("des synth", "", "no plant: give --plant FILE,... or a problem file");
-  if (!args.controllable.empty()) controllable = args.controllable;
-
-  // The problem's patterns name its own components; a --plant component of one of those
-  // names would make the pattern ambiguous.
-  for (std::size_t i = 0; i < forbidden.size(); ++i)
-    for (const auto& component_state : forbidden[i])
-      for (std::size_t c = problem_plants; c < plants.size(); ++c)
-        if (plants[c].name() == plants[component_state.first].name())
-          throw InputError(args.problem, "/forbidden/" + std::to_string(i),
-                           "two plant components are named '" + plants[c].name() + "'");
+  if (!args.controllable.empty()) problem.controllable = args.controllable;
+  problem.closed |= args.closed;
+  problem.minimize |= args.minimize;
+  if (args.max_states != 0) problem.max_states = args.max_states;
   return problem;
 }
 
@@ -101,21 +73,15 @@ std::string file_stem(const std::string& name, std::size_t index, std::vector<st
 }
 
 // The request of the arguments and the problem file together.
-SynthesisRequest synthesis_request(const SynthArgs& args, const Problem& problem) {
-  SynthesisRequest request;
-  request.plants = pointers(problem.plants);
-  request.specs = pointers(problem.specs);
-  request.forbidden = problem.forbidden;
+SynthesisRequest synthesis_request(const SynthArgs& args, const SynthesisProblem& problem) {
+  SynthesisRequest request = des::synthesis_request(problem);
   request.events = event_overrides({}, args.observable_option->count() > 0 ? &args.observable : nullptr);
   request.events.controllable = problem.controllable;
-  request.closed = problem.closed;
   if (!args.observation.empty())
     request.observation = args.observation == "normal" ? Observation::normal : Observation::relative;
   request.modular = args.modular;
   request.threads = args.threads;
-  request.minimize = problem.minimize;
   request.reduce = args.reduce;
-  request.max_states = problem.max_states;
   request.engine = engine_choice(args.engine);
   request.guards = !args.guards.empty() || !args.guards_dot.empty();
   // The supervisor as an automaton is wanted unless only guards or statistics are.
@@ -123,6 +89,8 @@ SynthesisRequest synthesis_request(const SynthArgs& args, const Problem& problem
                       problem.minimize || (!args.stats && !request.guards);
   request.plant_size = args.stats;
   request.naming = parse_naming(args.names);
+  request.names = {"--observation", "--observable", "--guards", "--modular", "--closed", "--reduce",
+                   "--spec FILE,...", "--engine", "--engine symbolic", args.problem};
   return request;
 }
 
@@ -140,17 +108,11 @@ void say_engine_note(const std::string& command, const std::string& note) {
 
 const char* const kManifest = "modular.json";
 
-int run_modular(const SynthArgs& args, const Problem& problem, const Stopwatch& clock) {
+int run_modular(const SynthArgs& args, const SynthesisProblem& problem, const Stopwatch& clock) {
   if (args.output.empty() || args.output == kStdio)
     throw InputError("--modular", "", "needs -o DIR, the directory of the local supervisors");
-  if (args.reduce || !args.dot.empty())
-    throw InputError("--modular", "", "--reduce and --dot apply to one supervisor; not with --modular");
-  if (problem.closed)
-    throw InputError("--modular", "", "the local supervisors are nonblocking ones; not with --closed");
-  if (!problem.forbidden.empty())
-    throw InputError(args.problem, "/forbidden", "forbidden states need the monolithic des synth");
-  if (problem.specs.empty())
-    throw InputError("--modular", "", "no specification: give --spec FILE,... or a problem file");
+  if (!args.dot.empty())
+    throw InputError("--modular", "", "--dot draws one supervisor; not with --modular");
   // Checked now, written after the synthesis and the check: a run that stops creates nothing.
   OutputDirectory output(args.output, OutputOwnership::manifest(kManifest));
 
@@ -199,29 +161,12 @@ int run_modular(const SynthArgs& args, const Problem& problem, const Stopwatch& 
 
 int run_synth(const SynthArgs& args) {
   const Stopwatch clock;
-  const Problem problem = read_problem(args);
-  const bool wants_guards = !args.guards.empty() || !args.guards_dot.empty();
-  if (!args.observation.empty()) {
-    if (args.modular || wants_guards || args.engine.engine != "explicit")
-      throw InputError("--observation", "", "synthesis under partial observation is explicit and "
-                                             "monolithic; not with --modular, --engine or --guards");
-    if (!problem.forbidden.empty())
-      throw InputError(args.problem, "/forbidden", "forbidden states are not supported with --observation");
-  }
-  if (args.observable_option->count() > 0 && args.observation.empty())
-    throw InputError("--observable", "", "applies to --observation normal|relative");
-  if (args.modular) {
-    if (wants_guards)
-      throw InputError("--modular", "", "local supervisors come from the explicit engine; not with "
-                                        "--guards");
-    return run_modular(args, problem, clock);
-  }
-  if (wants_guards && args.engine.engine == "explicit")
-    throw InputError("--guards", "", "guards come from the symbolic engine: add --engine symbolic");
+  const SynthesisProblem problem = read_problem(args);
+  if (args.modular) return run_modular(args, problem, clock);
   const SynthesisRequest request = synthesis_request(args, problem);
   SynthesisResult result = synthesize(request);
   say_engine_note("synth", result.engine_note);
-  std::optional<Automaton>& supervisor = result.supervisor;
+  const std::optional<Automaton>& supervisor = result.supervisor;
   if (result.empty)
     std::cerr << "des: warning: the supervisor is empty: no controllable, nonblocking behaviour "
                  "satisfies the specification\n";
@@ -229,24 +174,7 @@ int run_synth(const SynthArgs& args) {
   // Everything that can fail is done before the first output, so that a failing command
   // writes nothing.
   std::optional<ControlData> disabled;
-  if (!args.dot.empty() && result.reduction) {
-    // A reduced supervisor executes strings the plant cannot, which condat refuses; the
-    // reduction knows what each of its states disables.
-    disabled.emplace();
-    for (const std::vector<EventId>& events : result.reduction->disabled) {
-      std::vector<EventId>& kept = disabled->disabled.emplace_back();
-      for (EventId e : events)
-        if (supervisor->alphabet()[e].controllable()) kept.push_back(e);
-    }
-  } else if (!args.dot.empty()) {
-    // Plant events the inputs declare controllable are what condat may report disabled.
-    const Alphabet& alphabet = result.alphabet;
-    std::vector<Automaton> controlled_plants(problem.plants);
-    for (Automaton& p : controlled_plants)
-      for (EventId e = 0; e < p.alphabet().size(); ++e)
-        p.alphabet()[e].control = alphabet[alphabet.find(p.alphabet()[e].name)].control;
-    disabled = control_data(pointers(controlled_plants), *supervisor, problem.max_states);
-  }
+  if (!args.dot.empty()) disabled = supervisor_control_data(result, request);
   nlohmann::json stats;
   double synthesis_ms = 0;
   if (args.stats) {
@@ -260,16 +188,11 @@ int run_synth(const SynthArgs& args) {
     dot.disabled = &disabled->disabled;
     write_file_atomically(args.dot, [&](std::ostream& out) { write_dot(out, *supervisor, dot); });
   }
-  std::vector<const Automaton*> components = request.plants;
-  components.insert(components.end(), request.specs.begin(), request.specs.end());
   if (!args.guards.empty())
-    write_file_atomically(args.guards, [&](std::ostream& out) {
-      write_guards_json(out, result.symbolic->supervisor, components);
-    });
+    write_file_atomically(args.guards, [&](std::ostream& out) { write_supervisor_guards(out, result, request); });
   if (!args.guards_dot.empty())
-    write_file_atomically(args.guards_dot, [&](std::ostream& out) {
-      write_guards_dot(out, result.symbolic->supervisor);
-    });
+    write_file_atomically(args.guards_dot,
+                          [&](std::ostream& out) { write_supervisor_guards_dot(out, result); });
   if (args.stats)
     print_stats(std::move(stats), synthesis_ms, clock);
   else if (args.output.empty() && supervisor)

@@ -20,6 +20,41 @@ namespace des {
 
 namespace {
 
+std::size_t plant_named(const std::vector<Automaton>& plants, const std::string& name,
+                        const JsonValue& where) {
+  std::size_t match = plants.size();
+  for (std::size_t c = 0; c < plants.size(); ++c) {
+    if (plants[c].name() != name) continue;
+    if (match != plants.size()) where.fail("more than one plant component is named \"" + name + "\"");
+    match = c;
+  }
+  if (match == plants.size()) where.fail("no plant component is named \"" + name + "\"");
+  return match;
+}
+
+// Components by automaton name, states by Automaton::state_label: a name, or the
+// decimal id of an anonymous state.
+std::vector<ForbiddenStates> forbidden_states(const JsonValue& list,
+                                              const std::vector<Automaton>& plants) {
+  std::vector<ForbiddenStates> out;
+  for (const JsonValue& item : list.array("expected an array of objects")) {
+    const JsonObject pattern = item.object("expected an object mapping plant names to states");
+    if (pattern.size() == 0) item.fail("expected at least one plant component");
+    ForbiddenStates states;
+    for (const auto& [component, value] : pattern.members()) {
+      const std::string state = value.string();
+      const std::size_t c = plant_named(plants, component, value);
+      StateId s = 0;
+      while (s < plants[c].num_states() && plants[c].state_label(s) != state) ++s;
+      if (s == plants[c].num_states())
+        value.fail("plant \"" + component + "\" has no state \"" + state + "\"");
+      states.emplace_back(c, s);
+    }
+    out.push_back(std::move(states));
+  }
+  return out;
+}
+
 class ProblemReader {
  public:
   explicit ProblemReader(std::string file)
@@ -91,41 +126,6 @@ class ProblemReader {
     return out;
   }
 
-  // Components by automaton name, states by Automaton::state_label: a name, or the
-  // decimal id of an anonymous state.
-  std::vector<ForbiddenStates> forbidden_states(const JsonValue& list,
-                                                const std::vector<Automaton>& plants) const {
-    std::vector<ForbiddenStates> out;
-    for (const JsonValue& item : list.array("expected an array of objects")) {
-      const JsonObject pattern = item.object("expected an object mapping plant names to states");
-      if (pattern.size() == 0) item.fail("expected at least one plant component");
-      ForbiddenStates states;
-      for (const auto& [component, value] : pattern.members()) {
-        const std::string state = value.string();
-        const std::size_t c = plant_named(plants, component, value);
-        StateId s = 0;
-        while (s < plants[c].num_states() && plants[c].state_label(s) != state) ++s;
-        if (s == plants[c].num_states())
-          value.fail("plant \"" + component + "\" has no state \"" + state + "\"");
-        states.emplace_back(c, s);
-      }
-      out.push_back(std::move(states));
-    }
-    return out;
-  }
-
-  std::size_t plant_named(const std::vector<Automaton>& plants, const std::string& name,
-                          const JsonValue& where) const {
-    std::size_t match = plants.size();
-    for (std::size_t c = 0; c < plants.size(); ++c) {
-      if (plants[c].name() != name) continue;
-      if (match != plants.size()) where.fail("more than one plant component is named \"" + name + "\"");
-      match = c;
-    }
-    if (match == plants.size()) where.fail("no plant component is named \"" + name + "\"");
-    return match;
-  }
-
   void read_options(const JsonValue& value, SynthesisProblem& problem) const {
     JsonObject options = value.object();
     const std::optional<JsonValue> closed = options.optional("closed");
@@ -145,6 +145,24 @@ class ProblemReader {
 
 SynthesisProblem read_synthesis_problem_file(const std::string& path) {
   return ProblemReader(path).read();
+}
+
+std::vector<ForbiddenStates> read_forbidden_states(const nlohmann::json& patterns,
+                                                   const std::vector<Automaton>& plants,
+                                                   const std::string& source) {
+  return forbidden_states(JsonValue(patterns, source), plants);
+}
+
+void add_components(SynthesisProblem& problem, std::vector<Automaton> plants,
+                    std::vector<Automaton> specs, const std::string& source) {
+  for (std::size_t i = 0; i < problem.forbidden.size(); ++i)
+    for (const auto& component_state : problem.forbidden[i])
+      for (const Automaton& added : plants)
+        if (added.name() == problem.plants[component_state.first].name())
+          throw InputError(source, "/forbidden/" + std::to_string(i),
+                           "two plant components are named '" + added.name() + "'");
+  for (Automaton& plant : plants) problem.plants.push_back(std::move(plant));
+  for (Automaton& spec : specs) problem.specs.push_back(std::move(spec));
 }
 
 }  // namespace des

@@ -6,6 +6,8 @@
 
 #include <utility>
 
+#include "des/io/dot_format.h"
+#include "des/io/guards_format.h"
 #include "des/operations/minimize.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
@@ -23,9 +25,7 @@ void minimize_named(Automaton& supervisor) {
 }
 
 Alphabet request_alphabet(const SynthesisRequest& request) {
-  std::vector<const Automaton*> all = request.plants;
-  all.insert(all.end(), request.specs.begin(), request.specs.end());
-  Alphabet alphabet = union_alphabet(all);
+  Alphabet alphabet = union_alphabet(synthesis_components(request));
   if (request.events.controllable)
     set_controllable(alphabet, *request.events.controllable, request.events.controllable_source);
   if (request.events.observable)
@@ -113,8 +113,7 @@ void synthesize_monolithic(const SynthesisRequest& request, const Alphabet& alph
                           "--guards FILE, without -o)");
     if (request.automaton) result.supervisor = std::move(*result.symbolic->explicit_supervisor);
     result.symbolic->explicit_supervisor.reset();
-    std::vector<const Automaton*> components = request.plants;
-    components.insert(components.end(), request.specs.begin(), request.specs.end());
+    const std::vector<const Automaton*> components = synthesis_components(request);
     for (std::size_t c : result.symbolic->stats.order) result.bdd_order.push_back(components[c]->name());
   }
   if (request.minimize && result.supervisor) minimize_named(*result.supervisor);
@@ -169,9 +168,99 @@ nlohmann::json modular_json(const SynthesisResult& result, const SynthesisReques
   return stats;
 }
 
+void check_request(const SynthesisRequest& request) {
+  const SynthesisNames& n = request.names;
+  if (request.observation) {
+    if (request.modular || request.guards || request.engine.engine != Engine::explicit_states)
+      throw InputError(n.observation, "", "synthesis under partial observation is explicit and "
+                       "monolithic; not with " + n.modular + ", " + n.engine + " or " + n.guards);
+    if (!request.forbidden.empty())
+      throw InputError(n.forbidden, "/forbidden",
+                       "forbidden states are not supported with " + n.observation);
+  } else if (request.events.observable) {
+    throw InputError(n.observable, "", "applies to synthesis under partial observation (" +
+                     n.observation + " normal|relative)");
+  }
+  if (request.modular) {
+    if (request.guards)
+      throw InputError(n.modular, "", "local supervisors come from the explicit engine; not with " + n.guards);
+    if (request.reduce)
+      throw InputError(n.modular, "", n.reduce + " applies to one supervisor; not with " + n.modular);
+    if (request.closed)
+      throw InputError(n.modular, "", "the local supervisors are nonblocking ones; not with " + n.closed);
+    if (!request.forbidden.empty())
+      throw InputError(n.forbidden, "/forbidden", "forbidden states need the monolithic synthesis");
+    if (request.specs.empty())
+      throw InputError(n.modular, "", "no specification: give " + n.specs + " or a problem file");
+  }
+  if (request.guards && request.engine.engine == Engine::explicit_states)
+    throw InputError(n.guards, "", "guards come from the symbolic engine: add " + n.symbolic);
+}
+
 }  // namespace
 
+SynthesisRequest synthesis_request(const SynthesisProblem& problem) {
+  SynthesisRequest request;
+  request.plants = pointers(problem.plants);
+  request.specs = pointers(problem.specs);
+  request.forbidden = problem.forbidden;
+  request.events.controllable = problem.controllable;
+  request.closed = problem.closed;
+  request.minimize = problem.minimize;
+  request.max_states = problem.max_states;
+  return request;
+}
+
+std::vector<const Automaton*> synthesis_components(const SynthesisRequest& request) {
+  std::vector<const Automaton*> components = request.plants;
+  components.insert(components.end(), request.specs.begin(), request.specs.end());
+  return components;
+}
+
+ControlData supervisor_control_data(const SynthesisResult& result, const SynthesisRequest& request) {
+  if (!result.supervisor) throw InputError("synthesis", "", "the supervisor was not made as an automaton");
+  const Automaton& supervisor = *result.supervisor;
+  ControlData data;
+  if (result.reduction) {
+    for (const std::vector<EventId>& events : result.reduction->disabled) {
+      std::vector<EventId>& kept = data.disabled.emplace_back();
+      for (EventId e : events)
+        if (supervisor.alphabet()[e].controllable()) kept.push_back(e);
+    }
+    return data;
+  }
+  // The plant events the request declares controllable are those condat may find disabled.
+  const Alphabet& alphabet = result.alphabet;
+  std::vector<Automaton> plants;
+  for (const Automaton* plant : request.plants) {
+    Automaton& controlled = plants.emplace_back(*plant);
+    for (EventId e = 0; e < controlled.alphabet().size(); ++e)
+      controlled.alphabet()[e].control = alphabet[alphabet.find(controlled.alphabet()[e].name)].control;
+  }
+  return control_data(pointers(plants), supervisor, request.max_states);
+}
+
+void write_supervisor_dot(std::ostream& out, const SynthesisResult& result,
+                          const SynthesisRequest& request) {
+  const ControlData data = supervisor_control_data(result, request);
+  DotOptions options;
+  options.disabled = &data.disabled;
+  write_dot(out, *result.supervisor, options);
+}
+
+void write_supervisor_guards(std::ostream& out, const SynthesisResult& result,
+                             const SynthesisRequest& request) {
+  if (!result.symbolic) throw InputError("synthesis", "", "guards come from the symbolic engine");
+  write_guards_json(out, result.symbolic->supervisor, synthesis_components(request));
+}
+
+void write_supervisor_guards_dot(std::ostream& out, const SynthesisResult& result) {
+  if (!result.symbolic) throw InputError("synthesis", "", "guards come from the symbolic engine");
+  write_guards_dot(out, result.symbolic->supervisor);
+}
+
 SynthesisResult synthesize(const SynthesisRequest& request) {
+  check_request(request);
   SynthesisResult result;
   result.alphabet = request_alphabet(request);
   if (request.modular)

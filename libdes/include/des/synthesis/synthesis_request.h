@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,9 +18,11 @@
 #include "des/checks/supervision.h"
 #include "des/core/automaton.h"
 #include "des/core/composition.h"
+#include "des/io/synthesis_problem.h"
 #include "des/symbolic/engine_choice.h"
 #include "des/symbolic/symbolic_supcon.h"
 #include "des/synthesis/modular_synthesis.h"
+#include "des/synthesis/control_data.h"
 #include "des/synthesis/observation_synthesis.h"
 #include "des/synthesis/supcon.h"
 #include "des/synthesis/supervisor_reduction.h"
@@ -32,6 +35,16 @@ inline constexpr std::size_t kDefaultExplicitStates = 10000000;
 /// `auto` runs the explicit engine up to this many product states, then starts over
 /// symbolically: below it the explicit engine is the faster one (docs/benchmarks.md).
 inline constexpr std::size_t kAutoExplicitStates = 4096;
+
+/// How refusals name the request's settings: the command names its flags, Python its
+/// keywords.
+struct SynthesisNames {
+  std::string observation = "observation", observable = "observable", guards = "guards",
+              modular = "modular", closed = "closed", reduce = "reduce", specs = "specs",
+              engine = "engine", symbolic = "the symbolic engine";
+  /// The file (or argument) whose "/forbidden" patterns a refusal points at.
+  std::string forbidden = "forbidden";
+};
 
 struct SynthesisRequest {
   std::vector<const Automaton*> plants, specs;
@@ -63,6 +76,7 @@ struct SynthesisRequest {
   /// Modular: called once the local supervisors are made, before their check (the
   /// command's synthesis_ms ends there).
   std::function<void()> locals_made;
+  SynthesisNames names;
 };
 
 struct SynthesisResult {
@@ -94,7 +108,34 @@ struct SynthesisResult {
   bool empty = false;
 };
 
+/// The request of a problem: its components (pointers into `problem`, which must outlive
+/// the request), forbidden states, controllable events and options.
+SynthesisRequest synthesis_request(const SynthesisProblem& problem);
+
+/// Carries the request out. InputError naming the setting at fault (request.names) for a
+/// combination no engine offers: observation with modular synthesis, another engine,
+/// guards or forbidden states; observable events without observation; guards with the
+/// explicit engine or modular synthesis; modular synthesis without specifications or with
+/// closed, reduce or forbidden states.
 SynthesisResult synthesize(const SynthesisRequest& request);
+
+/// The plants, then the specs: the components the symbolic engine's guards and order name.
+std::vector<const Automaton*> synthesis_components(const SynthesisRequest& request);
+
+/// What each state of the monolithic supervisor disables of the controllable events, for
+/// DOT: a reduced supervisor runs strings the plant cannot, so its reduction says; any
+/// other is compared with the plants under the request's attributes (control_data).
+ControlData supervisor_control_data(const SynthesisResult& result, const SynthesisRequest& request);
+
+/// The supervisor as Graphviz DOT with its disabled events (des synth --dot).
+void write_supervisor_dot(std::ostream& out, const SynthesisResult& result,
+                          const SynthesisRequest& request);
+
+/// The symbolic supervisor's guards as JSON (des synth --guards) and as DOT (--guards-dot);
+/// InputError when the symbolic engine did not run.
+void write_supervisor_guards(std::ostream& out, const SynthesisResult& result,
+                             const SynthesisRequest& request);
+void write_supervisor_guards_dot(std::ostream& out, const SynthesisResult& result);
 
 /// "nonconflicting", "conflicting" or "unknown".
 const char* conflict_verdict_name(ConflictVerdict verdict);
