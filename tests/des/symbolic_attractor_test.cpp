@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "build_automaton.h"
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -434,13 +436,7 @@ TEST_CASE("symbolic attractor ranks of the benchmark families' supervisors") {
 }
 
 TEST_CASE("symbolic attractor refuses what it cannot run") {
-  AutomatonBuilder b("N");
-  const EventId a = b.add_event({"a", Control::controllable});
-  b.add_states(2);
-  b.add_initial(0);
-  b.add_transition(0, a, 0);
-  b.add_transition(0, a, 1);
-  const Automaton nondeterministic = std::move(b).build();
+  const Automaton nondeterministic = des::test::build("N", 2, {{0, "a", 0}, {0, "a", 1}}, {}, {"a"});
   CHECK_THROWS_AS(symbolic_attractor({&nondeterministic}), ModelError);
 
   const bench::Problem line = bench::transfer_line(2, 2);

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "build_automaton.h"
+
 #include <random>
 #include <string>
 #include <vector>
@@ -276,13 +278,7 @@ TEST_CASE("the guards run through the Supervisor interface as the explicit super
 }
 
 TEST_CASE("symbolic supcon refuses what the explicit engine refuses, with its messages") {
-  AutomatonBuilder b("N");
-  const EventId a = b.add_event({"a", Control::controllable});
-  b.add_states(2);
-  b.add_initial(0);
-  b.add_transition(0, a, 0);
-  b.add_transition(0, a, 1);
-  const Automaton nondeterministic = std::move(b).build();
+  const Automaton nondeterministic = des::test::build("N", 2, {{0, "a", 0}, {0, "a", 1}}, {}, {"a"});
   AutomatonBuilder c("U");
   c.add_event({"a", Control::uncontrollable});
   c.add_states(1);

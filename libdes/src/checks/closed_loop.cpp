@@ -52,6 +52,24 @@ ClosedLoop::ClosedLoop(const std::vector<const Automaton*>& plants, const Automa
   started_ = plant_.initial_state() != kNoState && supervisor.initial_state() != kNoState;
 }
 
+RunPair step_runs(const ClosedLoop& loop, const RunPair& pair, EventId e) {
+  const StateId g1 = loop.plant_step(pair[0], e);
+  const StateId k1 = g1 == kNoState ? kNoState : loop.supervisor_step(pair[1], e);
+  const StateId g2 = loop.plant_step(pair[2], e);
+  const StateId k2 = g2 == kNoState ? kNoState : loop.supervisor_step(pair[3], e);
+  return {g1, k1, g2, k2};
+}
+
+void RunPairSearch::extend(const RunPair& pair, const RunPair& next, StateId parent, EventId event,
+                           bool observable, bool first_can, bool second_can) {
+  if (observable) {
+    if (first_can && second_can) reach(next, parent, event, Mover::both);
+    return;
+  }
+  if (first_can) reach({next[0], next[1], pair[2], pair[3]}, parent, event, Mover::first);
+  if (second_can) reach({pair[0], pair[1], next[2], next[3]}, parent, event, Mover::second);
+}
+
 void RunPairSearch::reach(const RunPair& pair, StateId parent, EventId event, Mover mover) {
   std::uint64_t hash = kHashSeed;
   for (StateId s : pair) hash = mix64(hash + s);

@@ -58,6 +58,10 @@ class ClosedLoop {
 /// language (used by the normality check, whose first run follows the plant alone).
 using RunPair = std::array<StateId, 4>;
 
+/// Both runs of `pair` stepped by `e`: each plant state by the plant, each supervisor state
+/// by the supervisor where its plant moved (kNoState where a component cannot move).
+RunPair step_runs(const ClosedLoop& loop, const RunPair& pair, EventId e);
+
 /// Which run a step of the search moves: the first, the second, or both (an observable
 /// event, which the two runs must share to keep looking alike).
 enum class Mover : std::uint8_t { first, second, both };
@@ -69,6 +73,12 @@ class RunPairSearch {
   /// Adds `pair` unless known, reached from `parent` (kNoState: initial) by `event`
   /// moving `mover`. Throws ResourceLimit beyond max_states pairs.
   void reach(const RunPair& pair, StateId parent, EventId event, Mover mover);
+  /// The pairs `event` leads to from `pair` (id `parent`), `next` being step_runs: an
+  /// observable event moves both runs when both can, an unobservable one each run that
+  /// can, alone, so that the runs keep looking alike. The checks differ in what "can"
+  /// means for a run, hence the two flags.
+  void extend(const RunPair& pair, const RunPair& next, StateId parent, EventId event,
+              bool observable, bool first_can, bool second_can);
   /// The next pair to expand, or false when all are expanded.
   bool next(StateId& id, RunPair& pair);
   /// The event strings of the first and second run leading to `id`.

@@ -29,17 +29,10 @@ Verdict is_normal(const std::vector<const Automaton*>& plants, const Automaton& 
                             "but an observer cannot tell it from the look-alike string, which stays in it";
       return verdict;
     }
+    // The first run follows the plant alone, the second stays supervised.
     for (EventId e = 0; e < loop.num_events(); ++e) {
-      const StateId g1 = loop.plant_step(p[0], e);
-      const StateId k1 = g1 == kNoState ? kNoState : loop.supervisor_step(p[1], e);
-      const StateId g2 = loop.plant_step(p[2], e);
-      const StateId k2 = g2 == kNoState ? kNoState : loop.supervisor_step(p[3], e);
-      if (loop.observable(e)) {
-        if (g1 != kNoState && k2 != kNoState) search.reach({g1, k1, g2, k2}, id, e, detail::Mover::both);
-        continue;
-      }
-      if (g1 != kNoState) search.reach({g1, k1, p[2], p[3]}, id, e, detail::Mover::first);
-      if (k2 != kNoState) search.reach({p[0], p[1], g2, k2}, id, e, detail::Mover::second);
+      const detail::RunPair next = detail::step_runs(loop, p, e);
+      search.extend(p, next, id, e, loop.observable(e), next[0] != kNoState, next[3] != kNoState);
     }
   }
   return verdict;

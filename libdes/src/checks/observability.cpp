@@ -36,10 +36,8 @@ Verdict is_observable(const std::vector<const Automaton*>& plants, const Automat
       return verdict;
     }
     for (EventId e = 0; e < loop.num_events(); ++e) {
-      const StateId g1 = loop.plant_step(p[0], e);
-      const StateId k1 = g1 == kNoState ? kNoState : loop.supervisor_step(p[1], e);
-      const StateId g2 = loop.plant_step(p[2], e);
-      const StateId k2 = g2 == kNoState ? kNoState : loop.supervisor_step(p[3], e);
+      const detail::RunPair next = detail::step_runs(loop, p, e);
+      const StateId k1 = next[1], g2 = next[2], k2 = next[3];
       if (loop.controllable(e) && k1 != kNoState && g2 != kNoState && k2 == kNoState) {
         auto [s, s_prime] = search.runs_to(id);
         s.push_back(e);
@@ -52,12 +50,7 @@ Verdict is_observable(const std::vector<const Automaton*>& plants, const Automat
                               "which the plant can execute and an observer cannot tell apart";
         return verdict;
       }
-      if (loop.observable(e)) {
-        if (k1 != kNoState && k2 != kNoState) search.reach({g1, k1, g2, k2}, id, e, detail::Mover::both);
-        continue;
-      }
-      if (k1 != kNoState) search.reach({g1, k1, p[2], p[3]}, id, e, detail::Mover::first);
-      if (k2 != kNoState) search.reach({p[0], p[1], g2, k2}, id, e, detail::Mover::second);
+      search.extend(p, next, id, e, loop.observable(e), k1 != kNoState, k2 != kNoState);
     }
   }
   return verdict;
