@@ -154,11 +154,8 @@ TEST_CASE("crossing times agree with the analytic crossing of a constant field")
   const RegionId start = partition.id({3, 7});
   const double middle = partition.angle(7) + partition.sector_width() / 2;
   const Vec2 x0 = polar(20, middle);
-  SECTION("radially inward: through E_r- after (20 - r_4) / 1.5 s") {
-    const Vec2 u = -1.5 * polar(1, middle);
-    for (Label label : kLabels) tables.set_table(start, label, {u, u, u, u});
-    Actuator actuator(partition, tables);
-    actuator.start(start, Label::Cr_minus, 0);
+  // From x0 in steps of 10 ms until one crosses a facet: the time before that step, and it.
+  const auto fly_to_crossing = [&](Actuator& actuator) {
     Vec2 x = x0;
     double t = 0;
     Rk4Step step;
@@ -166,6 +163,14 @@ TEST_CASE("crossing times agree with the analytic crossing of a constant field")
       x = step.x;
       t += step.length;
     }
+    return std::make_pair(t, step);
+  };
+  SECTION("radially inward: through E_r- after (20 - r_4) / 1.5 s") {
+    const Vec2 u = -1.5 * polar(1, middle);
+    for (Label label : kLabels) tables.set_table(start, label, {u, u, u, u});
+    Actuator actuator(partition, tables);
+    actuator.start(start, Label::Cr_minus, 0);
+    const auto [t, step] = fly_to_crossing(actuator);
     CHECK(std::abs(t + step.length - (20 - partition.radius(3)) / 1.5) < 2e-9);
     CHECK(step.region == partition.id({2, 7}));
   }
@@ -178,13 +183,7 @@ TEST_CASE("crossing times agree with the analytic crossing of a constant field")
     const Vec2 e = polar(1, partition.angle(8));
     const auto cross = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
     const double analytic = -cross(e, x0) / cross(e, u);
-    Vec2 x = x0;
-    double t = 0;
-    Rk4Step step;
-    while (!(step = rk4_step(partition, actuator, x, t, 0.01, 1e-9)).crossed) {
-      x = step.x;
-      t += step.length;
-    }
+    const auto [t, step] = fly_to_crossing(actuator);
     CHECK(std::abs(t + step.length - analytic) < 2e-9);
     CHECK(step.region == partition.id({3, 8}));
   }

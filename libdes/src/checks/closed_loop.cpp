@@ -60,6 +60,11 @@ RunPair step_runs(const ClosedLoop& loop, const RunPair& pair, EventId e) {
   return {g1, k1, g2, k2};
 }
 
+void RunPairSearch::start(const ClosedLoop& loop) {
+  const StateId g0 = loop.plant_initial(), k0 = loop.supervisor_initial();
+  reach({g0, k0, g0, k0}, kNoState, 0, Mover::both);
+}
+
 void RunPairSearch::extend(const RunPair& pair, const RunPair& next, StateId parent, EventId event,
                            bool observable, bool first_can, bool second_can) {
   if (observable) {

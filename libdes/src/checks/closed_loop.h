@@ -70,6 +70,8 @@ enum class Mover : std::uint8_t { first, second, both };
 class RunPairSearch {
  public:
   explicit RunPairSearch(std::size_t max_states) : max_states_(max_states) {}
+  /// Reaches the pair of both runs at the closed loop's initial state.
+  void start(const ClosedLoop& loop);
   /// Adds `pair` unless known, reached from `parent` (kNoState: initial) by `event`
   /// moving `mover`. Throws ResourceLimit beyond max_states pairs.
   void reach(const RunPair& pair, StateId parent, EventId event, Mover mover);

@@ -15,8 +15,7 @@ Verdict is_normal(const std::vector<const Automaton*>& plants, const Automaton& 
   Verdict verdict;
   if (!loop.started()) return verdict;  // K is empty (normal) or L(G) is (so is K)
   detail::RunPairSearch search(options.max_states);
-  const StateId g0 = loop.plant_initial(), k0 = loop.supervisor_initial();
-  search.reach({g0, k0, g0, k0}, kNoState, 0, detail::Mover::both);
+  search.start(loop);
   StateId id = 0;
   detail::RunPair p{};
   while (search.next(id, p)) {

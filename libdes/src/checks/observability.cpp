@@ -18,8 +18,7 @@ Verdict is_observable(const std::vector<const Automaton*>& plants, const Automat
   Verdict verdict;
   if (!loop.started()) return verdict;
   detail::RunPairSearch search(options.max_states);
-  const StateId g0 = loop.plant_initial(), k0 = loop.supervisor_initial();
-  search.reach({g0, k0, g0, k0}, kNoState, 0, detail::Mover::both);
+  search.start(loop);
   StateId id = 0;
   detail::RunPair p{};
   while (search.next(id, p)) {
