@@ -35,9 +35,11 @@ NUMERIC = ("t", "leader_x", "leader_y", "follower_x", "follower_y", "rel_x", "re
 
 
 def read_run(path):
-    columns = {}
+    """The run's columns by name; a run that never flew has every column, empty."""
     with open(path, newline="") as f:
-        for row in csv.DictReader(f):
+        reader = csv.DictReader(f)
+        columns = {key: [] for key in reader.fieldnames or []}
+        for row in reader:
             for key, value in row.items():
                 columns.setdefault(key, []).append(float(value) if key in NUMERIC else value)
     return columns
@@ -78,8 +80,17 @@ def main(directory):
         partition = json.load(f)
     with open(os.path.join(directory, "summary.json")) as f:
         summary = json.load(f)
-    t = run["t"]
+    t = run.get("t", [])
     reach = summary.get("reach_time_s")
+    if not t:
+        # Nothing was flown (a refused start): the partition is all there is to draw.
+        fig, ax = plt.subplots(figsize=(8, 8))
+        draw_partition(ax, partition)
+        ax.set_title("No flight: %s" % summary.get("status", "not flown"))
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, "paths.png"), dpi=120)
+        plt.close(fig)
+        return
 
     fig, (absolute, relative) = plt.subplots(1, 2, figsize=(13, 6))
     absolute.plot(run["leader_x"], run["leader_y"], "k-", label="leader")
@@ -177,42 +188,59 @@ def draw_team_partitions(ax, partitions):
 def main_team(directory):
     with open(os.path.join(directory, "summary.json")) as f:
         summary = json.load(f)
+    with open(os.path.join(directory, "team.json")) as f:
+        record = json.load(f)
     names = [follower["name"] for follower in summary["followers"]]
     for name in names:
         main(os.path.join(directory, name))
     runs = [read_run(os.path.join(directory, name, "run.csv")) for name in names]
+    flown = all(run.get("t") for run in runs)
     partitions = []
     for name in names:
         with open(os.path.join(directory, name, "regions.json")) as f:
             partitions.append(json.load(f))
+    starts = {follower["name"]: follower["start"] for follower in record.get("followers", [])}
 
-    fig, (world, frame) = plt.subplots(1, 2, figsize=(14, 6.5))
-    world.plot(runs[0]["leader_x"], runs[0]["leader_y"], "k-", label="leader")
-    world.plot(runs[0]["leader_x"][0], runs[0]["leader_y"][0], "k^")
+    if flown:
+        fig, (world, frame) = plt.subplots(1, 2, figsize=(14, 6.5))
+    else:
+        # Nothing flew (a refused start): the starts over the partitions say why.
+        fig, frame = plt.subplots(figsize=(8, 7))
     draw_team_partitions(frame, partitions)
     for index, (name, run) in enumerate(zip(names, runs)):
         colour = "C%d" % index
+        if name in starts:
+            frame.plot(*starts[name], "s", color=colour, markersize=6, label=name + " start")
+        if not flown:
+            continue
+        if index == 0:
+            world.plot(run["leader_x"], run["leader_y"], "k-", label="leader")
+            world.plot(run["leader_x"][0], run["leader_y"][0], "k^")
         world.plot(run["follower_x"], run["follower_y"], colour, label=name)
         world.plot(run["follower_x"][0], run["follower_y"][0], "o", color=colour)
         x = [f - l for f, l in zip(run["follower_x"], run["leader_x"])]
         y = [f - l for f, l in zip(run["follower_y"], run["leader_y"])]
         frame.plot(x, y, colour, label=name)
-        frame.plot(x[0], y[0], "o", color=colour)
-    world.set_aspect("equal", adjustable="datalim")
-    world.set_xlabel("x (m)")
-    world.set_ylabel("y (m)")
-    world.set_title("Positions in the x-y plane")
-    world.legend(fontsize=8)
-    world.grid(True, linewidth=0.3)
+    if flown:
+        world.set_aspect("equal", adjustable="datalim")
+        world.set_xlabel("x (m)")
+        world.set_ylabel("y (m)")
+        world.set_title("Positions in the x-y plane")
+        world.legend(fontsize=8)
+        world.grid(True, linewidth=0.3)
     frame.set_aspect("equal", adjustable="datalim")
     frame.autoscale_view()
     frame.set_xlabel("x relative to the leader (m)")
     frame.set_ylabel("y relative to the leader (m)")
-    frame.set_title("In the leader's frame, over each follower's partition")
+    refusal = (record.get("plan") or {}).get("refused") or (record.get("stop") or {}).get("reason")
+    frame.set_title("In the leader's frame, over each follower's partition" if flown or not refusal
+                    else "Refused: " + refusal, fontsize=9 if refusal else None)
     frame.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "team_paths.png"), dpi=120)
     plt.close(fig)
+    if not flown:
+        return
 
     fig, ax = plt.subplots(figsize=(12, 4.5))
     t = runs[0]["t"]
@@ -226,7 +254,8 @@ def main_team(directory):
                label="separation (%.2f m)" % summary["separation_m"])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("distance between followers (m)")
-    ax.set_title("Least separation %.2f m" % summary["min_separation_m"])
+    if summary.get("min_separation_m") is not None:
+        ax.set_title("Least separation %.2f m" % summary["min_separation_m"])
     ax.legend(fontsize=8)
     ax.grid(True, linewidth=0.3)
     fig.tight_layout()

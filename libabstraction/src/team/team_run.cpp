@@ -74,6 +74,21 @@ nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& team_r
   const TeamSimulationResult& run = team_run.smoothed;
   json record;
   record["plan"] = team_run.planned ? to_json(model, *team_run.planned) : json(nullptr);
+  // What flew, or would have: enough to draw a refused team.
+  json followers = json::array();
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const TeamFollower& f = model.follower(i);
+    const TeamMember& member = model.scenario().followers[i];
+    const PolarPartition& partition = f.model.partition();
+    const std::optional<RegionId> start = partition.locate(member.scenario.follower_start);
+    followers.push_back({{"name", f.name},
+                         {"offset", {f.offset.x(), f.offset.y()}},
+                         {"start", {member.start.x(), member.start.y()}},
+                         {"start_region", start ? json(partition.region_name(*start)) : json(nullptr)},
+                         {"partition", {{"Rm", partition.horizon()}, {"nr", partition.nr()}, {"ntheta", partition.ntheta()}}},
+                         {"refined", nullptr}});
+  }
+  record["followers"] = std::move(followers);
   json modules = json::array();
   for (const TeamModule& module : supervision.modules)
     modules.push_back({{"name", module.name},
