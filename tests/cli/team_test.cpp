@@ -193,27 +193,61 @@ TEST_CASE("des verify flies four followers from sampled joint starts") {
   CHECK(report["team"]["min_separation_m"].get<double>() >= 4.0);
 }
 
-TEST_CASE("des run draws a refused team's starts and partitions, with no traceback") {
-  // The issue's three followers: west and south start 11.2 m apart in regions closer than
-  // the 3 m separation, which the paper's partition cannot tell apart.
-  ScratchDir dir("team_refused_figures");
-  const std::string file = dir / "crossing_three.json";
-  write_text(file, R"({"name": "crossing_three", "Rm": 50, "nr": 10, "ntheta": 20,
+namespace {
+// The three followers of the refinement issue: west and south start 11.2 m apart in
+// regions of the paper's partition closer than the 3 m separation.
+std::string crossing_three(const std::string& extra) {
+  return R"({"name": "crossing_three", "Rm": 50, "nr": 10, "ntheta": 20,
     "vertex_speed": 1.3, "safety_radius_m": 3, "separation_m": 3, "duration_s": 200,
-    "target_ring": 1, "leader_path": {"type": "line", "start": [0, 0], "velocity": [1.0, 0.5]},
+    "target_ring": 1, "leader_path": {"type": "line", "start": [0, 0], "velocity": [1.0, 0.5]},)" +
+         extra + R"(
     "followers": [{"name": "west", "offset": [-20, 0], "start": [10, 20]},
                   {"name": "east", "offset": [20, 0], "start": [-15, -25]},
-                  {"name": "south", "offset": [0, -25], "start": [0, 15]}]})");
+                  {"name": "south", "offset": [0, -25], "start": [0, 15]}]})";
+}
+}  // namespace
+
+TEST_CASE("des run refines the partitions a start conflict names and flies the team") {
+  ScratchDir dir("team_refined");
+  const std::string file = dir / "crossing_three.json";
+  write_text(file, crossing_three(""));
+  const std::string out = dir / "out";
+  const Run run = run_ok({"run", file, "--out", out, "--no-figures"});
+  const nlohmann::json summary = nlohmann::json::parse(run.out);
+  CHECK(summary["formation_kept"] == true);
+  CHECK(summary["min_separation_m"].get<double>() >= 3);
+  CHECK(summary["entered_forbidden"] == false);
+  const nlohmann::json record = nlohmann::json::parse(read_text(out + "/team.json"));
+  CHECK(record["plan"].contains("waves"));
+  // West and south were split once (each ring and sector in two); east kept the file's.
+  const nlohmann::json finer = {{"Rm", 50.0}, {"nr", 19}, {"ntheta", 39}};
+  CHECK(record["followers"][0]["partition"] == finer);
+  CHECK(record["followers"][2]["partition"] == finer);
+  CHECK(record["followers"][1]["partition"] == nlohmann::json({{"Rm", 50.0}, {"nr", 10}, {"ntheta", 20}}));
+  CHECK(record["followers"][0]["refined"] == "west in R_7_2 and south in R_8_5 start in conflict");
+  CHECK(record["followers"][1]["refined"].is_null());
+  CHECK(record["followers"][0]["start_region"] == "R_13_4");
+  // Each follower's files describe the partition it flew.
+  const nlohmann::json regions = nlohmann::json::parse(read_text(out + "/west/regions.json"));
+  CHECK(regions["nr"] == 19);
+}
+
+TEST_CASE("des run draws a refused team's starts and partitions, with no traceback") {
+  // max_regions at the paper's 171 regions forbids the refinement that would fly it.
+  ScratchDir dir("team_refused_figures");
+  const std::string file = dir / "crossing_three.json";
+  write_text(file, crossing_three(R"( "max_regions": 171,)"));
   const std::string out = dir / "out";
   const Run run = run_des({"run", file, "--out", out});
   CHECK(run.code == 1);
-  CHECK_THAT(run.err, Catch::Contains("start in conflict"));
+  CHECK_THAT(run.err, Catch::Contains("start in conflict; no partition it names can be refined within max_regions"));
   CHECK_THAT(run.err, !Catch::Contains("Traceback") && !Catch::Contains("no figures"));
   CHECK(fs::exists(fs::path(out) / "team_paths.png"));
   for (const char* follower : {"west", "east", "south"}) CHECK(fs::exists(fs::path(out) / follower / "paths.png"));
   CHECK(undeclared_files(out).empty());
   const nlohmann::json record = nlohmann::json::parse(read_text(out + "/team.json"));
-  CHECK(record["plan"]["refused"] == "west in R_7_2 and south in R_8_5 start in conflict");
+  CHECK(record["plan"]["refused"] ==
+        "west in R_7_2 and south in R_8_5 start in conflict; no partition it names can be refined within max_regions");
   REQUIRE(record["followers"].size() == 3);
   CHECK(record["followers"][0]["start_region"] == "R_7_2");
   CHECK(record["followers"][2]["start"] == nlohmann::json::array({0.0, 15.0}));

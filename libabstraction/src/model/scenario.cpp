@@ -114,6 +114,8 @@ class ScenarioReader {
       if (const auto value = root.optional(key))
         value->fail("not allowed with \"followers\": positions are in the leader's frame");
     const double separation = non_negative(root.required("separation_m"));
+    std::size_t team_max_regions = kDefaultMaxRegions;
+    if (const auto value = root.optional("max_regions")) team_max_regions = regions_bound(*value);
     const des::JsonValue followers_value = root.required("followers");
     root.reject_other_keys();
     const std::vector<des::JsonValue> list =
@@ -131,6 +133,8 @@ class ScenarioReader {
       const des::JsonValue start_value = object.required("start");
       const Vec2 start = point(start_value);
       const Formation own = formation_keys(object, &formation);
+      std::size_t max_regions = team_max_regions;
+      if (const auto value = object.optional("max_regions")) max_regions = regions_bound(*value);
       object.reject_other_keys();
       // In the follower's own frame its desired position is the origin.
       Scenario scenario =
@@ -146,7 +150,7 @@ class ScenarioReader {
                            " m from follower \"" + other.name +
                            "\", closer than the separation " + des::number_text(separation) + " m");
       }
-      team.followers.push_back({name, offset, start, std::move(scenario)});
+      team.followers.push_back({name, offset, start, std::move(scenario), max_regions});
       offsets.push_back(offset_value);
     }
     check_formations_compatible(team, offsets);
@@ -274,7 +278,8 @@ class ScenarioReader {
                     at.leader,
                     f.target - 1,
                     shared.path,
-                    shared.air};
+                    shared.air,
+                    !overrides.empty()};
   }
 
  private:
@@ -283,6 +288,12 @@ class ScenarioReader {
     Label label;
     VertexTable values;
   };
+
+  static std::size_t regions_bound(const des::JsonValue& value) {
+    const std::uint64_t n = value.integer<std::uint64_t>();
+    if (n < 1) value.fail("max_regions must be at least 1");
+    return static_cast<std::size_t>(std::min<std::uint64_t>(n, kMaxRegions));
+  }
 
   static double positive(const des::JsonValue& value) {
     const double x = value.number();
@@ -553,6 +564,16 @@ TeamScenario read_team_scenario(const nlohmann::json& root, const std::string& f
 
 TeamScenario read_team_scenario_file(const std::string& path) {
   return read_team_scenario(des::read_json_file(path), path);
+}
+
+Scenario refined_scenario(const Scenario& scenario, int factor) {
+  if (scenario.tables_given) throw std::logic_error("refined_scenario: the file gave vertex tables");
+  const PolarPartition& p = scenario.partition;
+  Scenario refined = scenario;
+  refined.partition = PolarPartition(p.horizon(), (p.nr() - 1) * factor + 1, (p.ntheta() - 1) * factor + 1);
+  refined.tables = ControlTables(refined.partition, scenario.vertex_speed);
+  refined.target_ring = (scenario.target_ring + 1) * factor - 1;
+  return refined;
 }
 
 }  // namespace abstraction

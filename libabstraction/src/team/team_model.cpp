@@ -74,7 +74,8 @@ des::Automaton renamed(const des::Automaton& automaton, const std::string& prefi
 
 }  // namespace
 
-TeamModel::TeamModel(TeamScenario scenario, const ModelOptions& options) : scenario_(std::move(scenario)) {
+TeamModel::TeamModel(TeamScenario scenario, const ModelOptions& options)
+    : scenario_(std::move(scenario)), options_(options) {
   for (const TeamMember& member : scenario_.followers) {
     const std::string prefix = member.name + ".";
     TeamFollower follower{member.name, member.offset, FormationModel(member.scenario, options), {}, {}, {}};

@@ -108,12 +108,20 @@ des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
   return state;
 }
 
-std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, std::string* why) const {
+std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, std::string* why,
+                                          std::vector<std::size_t>* blocked) const {
   const std::size_t n = model_.size();
   if (starts.size() != n) throw std::invalid_argument("team plan: one start per follower is needed");
-  const auto refuse = [&](std::string reason) -> std::optional<TeamPlan> {
+  const auto refuse = [&](std::string reason, std::vector<std::size_t> named) -> std::optional<TeamPlan> {
     if (why) *why = std::move(reason);
+    if (blocked) *blocked = std::move(named);
     return std::nullopt;
+  };
+  // A blocked turn names everyone: any follower's region, waiting or arrived, may block it.
+  const auto everyone = [n] {
+    std::vector<std::size_t> all(n);
+    for (std::size_t i = 0; i < n; ++i) all[i] = i;
+    return all;
   };
   const auto where = [&](std::size_t i, RegionId r) {
     return model_.follower(i).name + " in " + model_.follower(i).model.partition().region_name(r);
@@ -122,10 +130,10 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
   for (std::size_t i = 0; i < n; ++i) {
     const des::Automaton& plant = model_.follower(i).plant;
     const des::StateId started = plant.successor(plant.initial_state(), model_.start_event(i, starts[i]));
-    if (started == des::kNoState) return refuse(where(i, starts[i]) + " starts where the leader forbids");
+    if (started == des::kNoState) return refuse(where(i, starts[i]) + " starts where the leader forbids", {i});
     for (std::size_t j = 0; j < i; ++j)
       if (conflict(j, starts[j], i, starts[i]))
-        return refuse(where(j, starts[j]) + " and " + where(i, starts[i]) + " start in conflict");
+        return refuse(where(j, starts[j]) + " and " + where(i, starts[i]) + " start in conflict", {j, i});
     plan.start_states.push_back(settle(i, started));
   }
 
@@ -154,7 +162,7 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
       end[i] = turn(i, state[i], others, steps, passed);
       if (end[i] == des::kNoState) {
         if (model_.follower(i).layout.hold[at[i]] == des::kNoState)
-          return refuse(where(i, at[i]) + " can neither wait nor fly");
+          return refuse(where(i, at[i]) + " can neither wait nor fly", everyone());
         continue;
       }
       wave.push_back({i, plan.steps.size(), plan.steps.size() + steps.size()});
@@ -165,7 +173,7 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
       std::string stuck;
       for (std::size_t i = 0; i < n; ++i)
         if (!done[i]) stuck += (stuck.empty() ? "" : ", ") + where(i, at[i]);
-      return refuse("no turn can be forced for " + stuck + " with the others where they are");
+      return refuse("no turn can be forced for " + stuck + " with the others where they are", everyone());
     }
     for (const TeamPlanTurn& t : wave) {
       state[t.follower] = end[t.follower];
@@ -197,11 +205,12 @@ PlannedStart TeamPlanner::plan_start(const std::vector<Vec2>& starts) const {
     const std::optional<RegionId> region = model_.follower(i).model.partition().locate(starts.at(i));
     if (!region) {
       planned.refusal = model_.follower(i).name + " starts beyond its horizon";
+      planned.blocked = {i};
       return planned;
     }
     planned.regions.push_back(*region);
   }
-  planned.plan = plan(planned.regions, &planned.refusal);
+  planned.plan = plan(planned.regions, &planned.refusal, &planned.blocked);
   if (planned.plan) planned.time_bound = time_bound(*planned.plan);
   return planned;
 }

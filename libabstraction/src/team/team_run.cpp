@@ -9,6 +9,7 @@
 
 #include "abstraction/simulation/run_directory.h"
 #include "abstraction/simulation/run_summary.h"
+#include "abstraction/team/team_refinement.h"
 #include "des/io/automaton_io.h"
 #include "des/io/guards_format.h"
 #include "des/support/number_text.h"
@@ -27,19 +28,27 @@ TeamRun run_team_formation(const TeamModel& model, const TeamRunOptions& options
   SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
   if (options.duration) simulation.duration = *options.duration;
   run.duration = simulation.duration;
-  // Prioritised: the plan from the file's joint start, which both flights follow.
+  // Prioritised: the plan from the file's joint start, which both flights follow, on
+  // finer partitions where the file's cannot separate it.
   if (run.supervision.planner) {
-    run.planned = run.supervision.planner->plan_start(starts);
+    RefinedStart refined = TeamRefiner(model).plan_start(starts);
+    run.planned = std::move(refined.planned);
+    run.refined_reasons = std::move(refined.reasons);
+    if (refined.refined()) {
+      run.refined = std::move(refined.model);
+      run.supervision = synthesise_team(*run.refined, synthesis);
+    }
     if (run.planned->plan && run.planned->time_bound > simulation.duration)
       run.note = "the plan may need up to " + des::number_text(run.planned->time_bound) +
                  " s of flight, and the run lasts " + des::number_text(simulation.duration) +
                  " s (duration_s, --duration)";
   }
   const PlannedStart* plan = run.planned ? &*run.planned : nullptr;
-  run.smoothed = simulate_team(model, run.supervision, starts, simulation, plan);
+  const TeamModel& flown = run.flown(model);
+  run.smoothed = simulate_team(flown, run.supervision, starts, simulation, plan);
   simulation.smoothing = false;
-  run.unsmoothed = simulate_team(model, run.supervision, starts, simulation, plan);
-  run.summary = summarize_team(model, run.supervision, run.smoothed, run.unsmoothed);
+  run.unsmoothed = simulate_team(flown, run.supervision, starts, simulation, plan);
+  run.summary = summarize_team(flown, run.supervision, run.smoothed, run.unsmoothed);
   if (run.summary.succeeded()) return run;
   const TeamSummary& s = run.summary;
   if (run.smoothed.status != SimulationStatus::completed)
@@ -56,20 +65,21 @@ TeamRun run_team_formation(const TeamModel& model, const TeamRunOptions& options
   return run;
 }
 
-nlohmann::ordered_json to_json(const TeamModel& model, const TeamRun& run) {
+nlohmann::ordered_json to_json(const TeamModel& file_model, const TeamRun& run) {
   nlohmann::ordered_json summary = to_json(run.summary);
-  summary["scenario"] = model.scenario().name;
+  summary["scenario"] = file_model.scenario().name;
   return summary;
 }
 
-nlohmann::ordered_json follower_summary(const TeamModel& model, const TeamRun& run, std::size_t i) {
+nlohmann::ordered_json follower_summary(const TeamModel& file_model, const TeamRun& run, std::size_t i) {
   nlohmann::ordered_json single = to_json(run.summary.followers[i]);
-  single["name"] = model.follower(i).name;
+  single["name"] = file_model.follower(i).name;
   return single;
 }
 
-nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& team_run) {
+nlohmann::ordered_json team_record(const TeamModel& file_model, const TeamRun& team_run) {
   using json = nlohmann::ordered_json;
+  const TeamModel& model = team_run.flown(file_model);
   const TeamSupervision& supervision = team_run.supervision;
   const TeamSimulationResult& run = team_run.smoothed;
   json record;
@@ -86,7 +96,8 @@ nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& team_r
                          {"start", {member.start.x(), member.start.y()}},
                          {"start_region", start ? json(partition.region_name(*start)) : json(nullptr)},
                          {"partition", {{"Rm", partition.horizon()}, {"nr", partition.nr()}, {"ntheta", partition.ntheta()}}},
-                         {"refined", nullptr}});
+                         {"refined", i < team_run.refined_reasons.size() && !team_run.refined_reasons[i].empty()
+                                         ? json(team_run.refined_reasons[i]) : json(nullptr)}});
   }
   record["followers"] = std::move(followers);
   json modules = json::array();
@@ -133,7 +144,8 @@ nlohmann::ordered_json team_record(const TeamModel& model, const TeamRun& team_r
   return record;
 }
 
-void stage_team_run(des::OutputDirectory& output, const TeamModel& model, const TeamRun& run) {
+void stage_team_run(des::OutputDirectory& output, const TeamModel& file_model, const TeamRun& run) {
+  const TeamModel& model = run.flown(file_model);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < model.size(); ++i) {
     const TeamFollower& f = model.follower(i);
@@ -153,8 +165,8 @@ void stage_team_run(des::OutputDirectory& output, const TeamModel& model, const 
       des::write_guards_json(stream, supervision.supervisor, supervision.components);
     });
   }
-  stage_json(output, "team.json", team_record(model, run));
-  stage_json(output, "summary.json", to_json(model, run));
+  stage_json(output, "team.json", team_record(file_model, run));
+  stage_json(output, "summary.json", to_json(file_model, run));
   add_figures(output, names);
 }
 

@@ -84,7 +84,16 @@ struct Scenario {
   int target_ring = 0;         // 0-based
   LeaderPath leader_path;      // absolute leader positions
   RealAir real_air;
+  /// The file replaced some of the paper's vertex tables, which are per region: such a
+  /// partition cannot be refined.
+  bool tables_given = false;
 };
+
+/// The scenario on the partition whose rings and sectors are each split into `factor`
+/// equal parts (nr - 1 and ntheta - 1 times `factor`), with the paper's tables for it and
+/// the same target disc (the target ring's outer radius); everything else as it was.
+/// Throws std::logic_error for a scenario whose tables were given.
+Scenario refined_scenario(const Scenario& scenario, int factor);
 
 /// Reads a scenario object. Keys (all others are errors):
 ///   required: "Rm" (m, > 0), "nr" (integer >= 2), "ntheta" (integer >= 3),
@@ -121,7 +130,13 @@ struct TeamMember {
   Vec2 offset = Vec2::Zero();  // desired position relative to the leader, m
   Vec2 start = Vec2::Zero();   // initial position relative to the leader, m
   Scenario scenario;
+  /// The most regions a refinement of this follower's partition may have ("max_regions").
+  std::size_t max_regions = 0;
 };
+
+/// "max_regions" when a team file gives none: two halvings of the paper's partition
+/// (171 regions, 2736 after two).
+inline constexpr std::size_t kDefaultMaxRegions = 3000;
 
 /// Followers of one leader that must keep `separation` apart (docs/formats.md, "Teams").
 struct TeamScenario {
@@ -143,7 +158,8 @@ double conflict_distance(const TeamScenario& team, std::size_t i, std::size_t j)
 /// positions are in the leader's frame), plus "separation_m" (m, >= 0) and "followers",
 /// a non-empty array of {"name": [A-Za-z0-9_]+ (unique), "offset": [x, y], "start":
 /// [x, y]} (both relative to the leader), each optionally overriding "Rm", "nr",
-/// "ntheta", "vertex_speed" and "target_ring". Every other key is shared, and
+/// "ntheta", "vertex_speed", "target_ring" and "max_regions" (integer >= 1, default
+/// kDefaultMaxRegions: how far the planner may refine that follower's partition). Every other key is shared, and
 /// vertex_tables are checked against each follower's partition. Throws
 /// des::InputError(file, JSON pointer, reason) for what read_scenario refuses in any
 /// follower's scenario, and for a duplicate or malformed name, a start beyond its

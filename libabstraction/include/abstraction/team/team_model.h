@@ -37,6 +37,8 @@ class TeamModel {
   explicit TeamModel(TeamScenario scenario, const ModelOptions& options = {});
 
   const TeamScenario& scenario() const { return scenario_; }
+  /// The options every follower's model was built with.
+  const ModelOptions& options() const { return options_; }
   std::size_t size() const { return followers_.size(); }
   const TeamFollower& follower(std::size_t i) const { return followers_[i]; }
 
@@ -56,6 +58,7 @@ class TeamModel {
 
  private:
   TeamScenario scenario_;
+  ModelOptions options_;
   std::vector<TeamFollower> followers_;
   std::vector<std::vector<std::pair<RegionId, RegionId>>> conflicts_;  // by pair_index
   std::size_t pair_index(std::size_t i, std::size_t j) const;

@@ -50,6 +50,10 @@ struct PlannedStart {
   std::vector<RegionId> regions;  // each follower's start region
   std::optional<TeamPlan> plan;   // nullopt: refused, for `refusal`
   std::string refusal;
+  /// Refused: the followers whose partitions a refinement would split: the two whose
+  /// starts conflict, the one the leader forbids or beyond its horizon, and everyone for
+  /// a blocked turn (any follower's region may block it).
+  std::vector<std::size_t> blocked;
   double time_bound = 0;  // s, TeamPlanner::time_bound of the plan; 0 without one
 };
 
@@ -65,8 +69,9 @@ class TeamPlanner {
   /// The plan from the joint start (one region per follower), or nullopt with `why` set:
   /// a start the leader forbids, two starts in conflicting regions, a follower that would
   /// have to wait where C0 is not offered, or a point where no remaining follower's turn
-  /// can be forced.
-  std::optional<TeamPlan> plan(const std::vector<RegionId>& starts, std::string* why = nullptr) const;
+  /// can be forced. `blocked`, when given, receives the followers the refusal names.
+  std::optional<TeamPlan> plan(const std::vector<RegionId>& starts, std::string* why = nullptr,
+                               std::vector<std::size_t>* blocked = nullptr) const;
 
   /// A bound on the plan's flight time, s: per wave, the longest turn's exit-time bounds
   /// (abstraction/certification/exit_analysis.h) and transition times; the waves one after another.

@@ -5,6 +5,7 @@
 // two team flights).
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,12 @@ struct TeamRun {
   /// The team's supervisor admits no joint start: nothing was flown.
   bool supervisor_empty() const { return supervision.empty(); }
   std::optional<PlannedStart> planned;  // prioritised: the plan from the file's starts
+  /// Prioritised: the team that flew when its start needed finer partitions
+  /// (abstraction/team/team_refinement.h), `supervision` then being its own; null when
+  /// the file's flew. Per follower, the refusal that refined it (empty: not refined).
+  std::shared_ptr<const TeamModel> refined;
+  std::vector<std::string> refined_reasons;
+  const TeamModel& flown(const TeamModel& file) const { return refined ? *refined : file; }
   double duration = 0;                  // s, flown
   TeamSimulationResult smoothed, unsmoothed;
   TeamSummary summary;
@@ -39,7 +46,8 @@ struct TeamRun {
   std::string note;
 };
 
-/// Each follower starts at its scenario's follower_start. Throws des::InputError for a
+/// Each follower starts at its scenario's follower_start; on the prioritised route, with
+/// its partition refined where the file's cannot separate the start. Throws des::InputError for a
 /// team in real air (require_nominal_team), and what synthesise_team throws.
 TeamRun run_team_formation(const TeamModel& model, const TeamRunOptions& options);
 
@@ -49,7 +57,9 @@ nlohmann::ordered_json to_json(const TeamModel& model, const TeamRun& run);
 /// Follower i's summary.json: its RunSummary and "name".
 nlohmann::ordered_json follower_summary(const TeamModel& model, const TeamRun& run, std::size_t i);
 
-/// team.json: "plan" (prioritised: to_json of the planned start, else null), "modules"
+/// team.json: "plan" (prioritised: to_json of the planned start, else null), "followers"
+/// (name, offset, start, start_region, the partition that flew and why it was refined),
+/// "modules"
 /// ({"name", "states", "transitions"}), "seconds" per stage, "ranks", "nonconflict"
 /// (modular), "interacting_pairs", "trace" ({"t", "event"}), "waits" ({"t", "follower",
 /// "region"}) and "stop" (null, or {"t", "reason"}).
