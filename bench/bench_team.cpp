@@ -1,7 +1,7 @@
-// des_bench_team: times a team of followers on the prioritised route. For N = 2..6
+// des_bench_team: times a team of followers on the prioritised route. For N = 2..8
 // followers on a ring of 12 m around the leader (the team_two_crossing parameters): the
-// models, the planner and the plans from 1000 keyed joint starts (for two, against the
-// starts the monolithic supervisor admits). Then, on
+// models, the planner and the plans, refined where needed, from 1000 keyed joint starts
+// (for two, against the starts the monolithic supervisor admits). Then, on
 // specs/uav/team_four_diamond.json: a 60 s flight at 100 Hz and verify_team's 1000
 // flights. Prints one JSON line each.
 
@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <memory>
+#include <numeric>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@
 #include "abstraction/team/team_controller.h"
 #include "abstraction/team/team_model.h"
 #include "abstraction/team/team_plan.h"
+#include "abstraction/team/team_refinement.h"
 #include "abstraction/team/team_simulation.h"
 #include "abstraction/team/team_synthesis.h"
 #include "abstraction/team/team_verifier.h"
@@ -31,6 +34,14 @@ using abstraction::Vec2;
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What kind of refusal a plan's reason is, for the counts by kind.
+std::string refusal_kind(const std::string& reason) {
+  for (const char* kind : {"start in conflict", "starts where the leader forbids", "can neither wait nor fly",
+                           "no turn can be forced", "beyond its horizon"})
+    if (reason.find(kind) != std::string::npos) return kind;
+  return reason;
 }
 
 // N followers evenly on a ring of 12 m, each starting 20 m further out and 0.6 rad on.
@@ -55,7 +66,7 @@ abstraction::TeamScenario ring_team(std::size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const std::size_t max_followers = argc > 1 ? std::stoul(argv[1]) : 6;
+  const std::size_t max_followers = argc > 1 ? std::stoul(argv[1]) : 8;
   constexpr std::size_t kStarts = 1000;
   for (std::size_t n = 2; n <= max_followers; ++n) {
     auto start = std::chrono::steady_clock::now();
@@ -73,31 +84,50 @@ int main(int argc, char** argv) try {
       exact.route = abstraction::TeamRoute::monolithic;
       monolithic = abstraction::synthesise_team(model, exact);
     }
-    std::size_t admitted = 0, longest = 0, separable = 0, supervisor_admits = 0;
-    double slowest_ms = 0, plans_ms = 0;
+    // The measure of a start that real geometry allows: every pair of followers
+    // further apart than the separation (plus both detector bands, none here) plus 0.5 m,
+    // every follower outside the leader's safety disc.
+    const double separation = model.scenario().separation;
+    const double safety = model.follower(0).model.scenario().safety_radius;
+    abstraction::TeamRefiner refiner(model);
+    std::size_t admitted = 0, refined = 0, longest = 0, separable = 0, supervisor_admits = 0;
+    std::size_t separable_flown = 0;
+    std::map<std::string, std::size_t> refusals;  // of separable starts, by kind
+    std::vector<double> plan_ms;
     for (std::size_t k = 0; k < kStarts; ++k) {
+      std::vector<Vec2> starts, in_leader_frame;
       std::vector<abstraction::RegionId> regions;
       for (std::size_t i = 0; i < n; ++i) {
         const abstraction::PolarPartition& partition = model.follower(i).model.partition();
-        regions.push_back(partition.locate(abstraction::disc_start(partition, des::splitmix64(k * n + i))).value_or(0));
+        starts.push_back(abstraction::disc_start(partition, des::splitmix64(k * n + i)));
+        in_leader_frame.push_back(starts.back() + model.follower(i).offset);
+        regions.push_back(partition.locate(starts.back()).value_or(0));
       }
       bool apart = true;
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i + 1; j < n; ++j) apart = apart && !supervision.planner->conflict(i, regions[i], j, regions[j]);
+      for (std::size_t i = 0; i < n; ++i) {
+        apart = apart && in_leader_frame[i].norm() > safety;
+        for (std::size_t j = i + 1; j < n; ++j)
+          apart = apart && (in_leader_frame[i] - in_leader_frame[j]).norm() > separation + 0.5;
+      }
       separable += apart;
       if (n == 2) {
         const std::unique_ptr<abstraction::TeamController> c = abstraction::make_team_controller(model, monolithic);
         supervisor_admits += c->admit(0, regions[0]) && c->admit(1, regions[1]);
       }
       const auto one = std::chrono::steady_clock::now();
-      const std::optional<abstraction::TeamPlan> plan = supervision.planner->plan(regions);
-      const double took = ms_since(one);
-      plans_ms += took;
-      slowest_ms = std::max(slowest_ms, took);
-      if (!plan) continue;
+      const abstraction::RefinedStart planned = refiner.plan_start(starts);
+      plan_ms.push_back(ms_since(one));
+      if (!planned.planned.plan) {
+        if (apart) ++refusals[refusal_kind(planned.planned.refusal)];
+        continue;
+      }
       ++admitted;
-      longest = std::max(longest, plan->steps.size());
+      refined += planned.refined();
+      separable_flown += apart;
+      longest = std::max(longest, planned.planned.plan->steps.size());
     }
+    const double mean_ms = std::accumulate(plan_ms.begin(), plan_ms.end(), 0.0) / kStarts;
+    std::sort(plan_ms.begin(), plan_ms.end());
     std::cout << nlohmann::ordered_json{{"bench", "team_plan"},
                                         {"followers", n},
                                         {"model_ms", model_ms},
@@ -105,9 +135,13 @@ int main(int argc, char** argv) try {
                                         {"starts", kStarts},
                                         {"separable", separable},
                                         {"admitted", admitted},
+                                        {"refined", refined},
+                                        {"separable_admitted", separable_flown},
+                                        {"separable_refused", refusals},
                                         {"monolithic_admits", n == 2 ? nlohmann::json(supervisor_admits) : nlohmann::json(nullptr)},
-                                        {"plan_ms_mean", plans_ms / kStarts},
-                                        {"plan_ms_max", slowest_ms},
+                                        {"plan_ms_mean", mean_ms},
+                                        {"plan_ms_median", plan_ms[kStarts / 2]},
+                                        {"plan_ms_max", plan_ms.back()},
                                         {"longest_plan", longest}}
                      .dump()
               << std::endl;

@@ -104,6 +104,25 @@ TEST_CASE("sector distance: random sectors against dense sampling") {
   CHECK(meeting > 20);
 }
 
+TEST_CASE("conflicting regions agree with every pair evaluated on random partitions") {
+  // The search only evaluates the regions near each one; brute force evaluates all.
+  std::mt19937_64 rng(25122026);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> nr(2, 9), ntheta(3, 40);
+  for (int trial = 0; trial < 300; ++trial) {
+    const PolarPartition p(5 + 45 * unit(rng), nr(rng), ntheta(rng)), q(5 + 45 * unit(rng), nr(rng), ntheta(rng));
+    const Vec2 cp(0, 0), cq(60 * unit(rng) - 30, 60 * unit(rng) - 30);
+    const double separation = 0.1 + 8 * unit(rng);
+    std::vector<std::pair<RegionId, RegionId>> expected;
+    for (RegionId a = 0; a < p.num_regions(); ++a)
+      for (RegionId b = 0; b < q.num_regions(); ++b)
+        if (sector_distance(region_sector(p, a, cp), region_sector(q, b, cq)) < separation)
+          expected.emplace_back(a, b);
+    INFO("trial " << trial);
+    CHECK(conflicting_regions(p, cp, q, cq, separation) == expected);
+  }
+}
+
 TEST_CASE("conflicting regions: every pair closer than the separation, no other") {
   const PolarPartition p(10, 4, 7), q(8, 3, 5);
   const Vec2 cp(0, 0), cq(12, 3);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "des/support/constants.h"
+
 namespace abstraction {
 
 namespace {
@@ -181,22 +183,47 @@ std::vector<std::pair<RegionId, RegionId>> conflicting_regions(const PolarPartit
                                                                const Vec2& second_centre,
                                                                double separation) {
   std::vector<std::pair<RegionId, RegionId>> pairs;
-  const double d = (second_centre - first_centre).norm();
+  std::vector<RegionId> near;
+  const int rings = second.num_rings(), sectors = second.num_sectors();
+  const double two_pi = 2 * des::kPi;
   for (RegionId a = 0; a < first.num_regions(); ++a) {
     const AnnularSector sa = region_sector(first, a, first_centre);
-    for (int ring = 0; ring < second.num_rings(); ++ring) {
-      // The two full annuli are at least this far apart: no sector pair can be closer.
-      const double s0 = second.radius(ring), s1 = second.radius(ring + 1);
-      const double apart = std::max({0.0, d - sa.outer - s1, sa.inner - d - s1, s0 - d - sa.outer});
-      if (apart >= separation) continue;
-      for (int sector = 0; sector < second.num_sectors(); ++sector) {
-        const RegionId b = second.id({ring, sector});
-        if (sector_distance(sa, region_sector(second, b, second_centre)) < separation)
-          pairs.emplace_back(a, b);
+    // A disc about the middle of a's sector that holds it: its farthest points from the
+    // middle are its corners. A region of `second` within `separation` of a meets the
+    // disc grown by `separation`, which bounds its ring and, when the disc leaves out
+    // second's centre, its sectors.
+    const double mid_angle = sa.begin + sa.span / 2, mid_radius = (sa.inner + sa.outer) / 2;
+    const Vec2 middle = sa.centre + mid_radius * Vec2(std::cos(mid_angle), std::sin(mid_angle));
+    double reach = 0;
+    for (const double rho : {sa.inner, sa.outer})
+      for (const double phi : {sa.begin, sa.begin + sa.span})
+        reach = std::max(reach, (sa.centre + rho * Vec2(std::cos(phi), std::sin(phi)) - middle).norm());
+    reach += separation;
+    const Vec2 q = middle - second_centre;
+    const double distance = q.norm();
+    const int ring_lo = std::max(0, static_cast<int>(std::floor((distance - reach) / second.ring_width())));
+    const int ring_hi = std::min(rings - 1, static_cast<int>(std::floor((distance + reach) / second.ring_width())));
+    if (ring_lo > ring_hi) continue;
+    int sector_lo = 0, sector_hi = sectors - 1;  // sectors lo..hi, modulo `sectors`
+    if (distance > reach) {
+      const double half = std::asin(reach / distance);
+      if (2 * half < two_pi - 2 * second.sector_width()) {
+        double from = std::atan2(q.y(), q.x()) - half;
+        from -= two_pi * std::floor(from / two_pi);
+        sector_lo = static_cast<int>(std::floor(from / second.sector_width()));
+        sector_hi = sector_lo + static_cast<int>(std::ceil(2 * half / second.sector_width())) + 1;
       }
     }
+    near.clear();
+    for (int ring = ring_lo; ring <= ring_hi; ++ring)
+      for (int k = sector_lo; k <= sector_hi && k - sector_lo < sectors; ++k) {
+        const RegionId b = second.id({ring, k % sectors});
+        if (sector_distance(sa, region_sector(second, b, second_centre)) < separation) near.push_back(b);
+      }
+    std::sort(near.begin(), near.end());
+    for (const RegionId b : near) pairs.emplace_back(a, b);
   }
-  return pairs;  // in increasing (a, b): b grows with ring, then sector
+  return pairs;  // in increasing (a, b)
 }
 
 }  // namespace abstraction

@@ -74,35 +74,47 @@ des::Automaton renamed(const des::Automaton& automaton, const std::string& prefi
 
 }  // namespace
 
+TeamFollower team_follower(const TeamMember& member, const ModelOptions& options) {
+  const std::string prefix = member.name + ".";
+  TeamFollower follower{member.name, member.offset, FormationModel(member.scenario, options), {}, {}, {}};
+  follower.plant = team_plant(follower.model, prefix, follower.layout);
+  follower.spec = renamed(follower.model.abstraction().spec, prefix);
+  return follower;
+}
+
+RegionConflicts follower_conflicts(const TeamFollower& first, const TeamFollower& second, double distance) {
+  return conflicting_regions(first.model.partition(), first.offset, second.model.partition(), second.offset,
+                             distance);
+}
+
 TeamModel::TeamModel(TeamScenario scenario, const ModelOptions& options)
     : scenario_(std::move(scenario)), options_(options) {
-  for (const TeamMember& member : scenario_.followers) {
-    const std::string prefix = member.name + ".";
-    TeamFollower follower{member.name, member.offset, FormationModel(member.scenario, options), {}, {}, {}};
-    follower.plant = team_plant(follower.model, prefix, follower.layout);
-    follower.spec = renamed(follower.model.abstraction().spec, prefix);
-    followers_.push_back(std::move(follower));
-  }
+  for (const TeamMember& member : scenario_.followers)
+    followers_.push_back(std::make_shared<const TeamFollower>(team_follower(member, options)));
   const std::size_t n = followers_.size();
   conflicts_.resize(n * n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      conflicts_[pair_index(i, j)] =
-          conflicting_regions(followers_[i].model.partition(), followers_[i].offset,
-                              followers_[j].model.partition(), followers_[j].offset,
-                              conflict_distance(scenario_, i, j));
+      conflicts_[pair_index(i, j)] = std::make_shared<const RegionConflicts>(
+          follower_conflicts(*followers_[i], *followers_[j], conflict_distance(scenario_, i, j)));
 }
+
+TeamModel::TeamModel(TeamScenario scenario, const ModelOptions& options,
+                     std::vector<std::shared_ptr<const TeamFollower>> followers,
+                     std::vector<std::shared_ptr<const RegionConflicts>> conflicts)
+    : scenario_(std::move(scenario)), options_(options), followers_(std::move(followers)),
+      conflicts_(std::move(conflicts)) {}
 
 std::size_t TeamModel::pair_index(std::size_t i, std::size_t j) const { return i * followers_.size() + j; }
 
-const std::vector<std::pair<RegionId, RegionId>>& TeamModel::conflicts(std::size_t i, std::size_t j) const {
-  return conflicts_[pair_index(i, j)];
+const RegionConflicts& TeamModel::conflicts(std::size_t i, std::size_t j) const {
+  return *conflicts_[pair_index(i, j)];
 }
 
 std::vector<des::ForbiddenStates> TeamModel::separation(std::size_t i, std::size_t j, std::size_t first,
                                                         std::size_t second) const {
-  const TeamFollower& a = followers_[i];
-  const TeamFollower& b = followers_[j];
+  const TeamFollower& a = *followers_[i];
+  const TeamFollower& b = *followers_[j];
   return separation_patterns(a.model.partition(), a.layout, first, b.model.partition(), b.layout,
                              second, conflicts(i, j));
 }

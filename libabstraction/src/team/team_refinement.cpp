@@ -12,7 +12,7 @@ bool RefinedStart::refined() const {
   return false;
 }
 
-TeamRefiner::TeamRefiner(const TeamModel& model) : model_(model) {
+TeamRefiner::TeamRefiner(const TeamModel& model) : model_(model), followers_(model.size()) {
   for (const TeamMember& member : model.scenario().followers) {
     int level = 0;
     if (!member.scenario.tables_given) {
@@ -24,18 +24,48 @@ TeamRefiner::TeamRefiner(const TeamModel& model) : model_(model) {
   }
 }
 
+std::shared_ptr<const TeamFollower> TeamRefiner::follower(std::size_t i, int level) {
+  if (level == 0) return model_.followers_[i];
+  std::shared_ptr<const TeamFollower>& part = followers_[i][level];
+  if (!part) {
+    TeamMember member = model_.scenario().followers[i];
+    member.scenario = refined_scenario(member.scenario, 1 << level);
+    part = std::make_shared<const TeamFollower>(team_follower(member, model_.options()));
+  }
+  return part;
+}
+
+std::shared_ptr<const RegionConflicts> TeamRefiner::conflicts(std::size_t i, int level_i, std::size_t j,
+                                                              int level_j) {
+  if (level_i == 0 && level_j == 0) return model_.conflicts_[model_.pair_index(i, j)];
+  std::shared_ptr<const RegionConflicts>& part =
+      conflicts_[{i, static_cast<std::size_t>(level_i), j, static_cast<std::size_t>(level_j)}];
+  if (!part)
+    part = std::make_shared<const RegionConflicts>(follower_conflicts(
+        *follower(i, level_i), *follower(j, level_j), conflict_distance(model_.scenario(), i, j)));
+  return part;
+}
+
 const TeamRefiner::Team& TeamRefiner::team(const std::vector<int>& levels) {
   Team& team = teams_[levels];
   if (team.planner) return team;
+  const std::size_t n = levels.size();
   bool refined = false;
   TeamScenario scenario = model_.scenario();
-  for (std::size_t i = 0; i < levels.size(); ++i)
+  std::vector<std::shared_ptr<const TeamFollower>> followers;
+  for (std::size_t i = 0; i < n; ++i) {
     if (levels[i] > 0) {
       scenario.followers[i].scenario = refined_scenario(scenario.followers[i].scenario, 1 << levels[i]);
       refined = true;
     }
+    followers.push_back(follower(i, levels[i]));
+  }
+  std::vector<std::shared_ptr<const RegionConflicts>> pairs(n * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) pairs[model_.pair_index(i, j)] = conflicts(i, levels[i], j, levels[j]);
   // The file's team is the caller's: shared without being owned.
-  team.model = refined ? std::make_shared<const TeamModel>(std::move(scenario), model_.options())
+  team.model = refined ? std::shared_ptr<const TeamModel>(new TeamModel(std::move(scenario), model_.options(),
+                                                                        std::move(followers), std::move(pairs)))
                        : std::shared_ptr<const TeamModel>(&model_, [](const TeamModel*) {});
   team.planner = std::make_unique<TeamPlanner>(*team.model);
   return team;

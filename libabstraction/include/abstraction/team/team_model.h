@@ -7,6 +7,7 @@
 // O(N regions + pairs x target-ring and conflict evaluations).
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,17 @@ struct TeamFollower {
   PlantLayout layout;   // the model's layout, with `started`
 };
 
+/// Follower `member`'s model, team plant and specification (throws as FormationModel
+/// does).
+TeamFollower team_follower(const TeamMember& member, const ModelOptions& options);
+
+/// Region pairs closer than `distance` of two followers (conflicting_regions at their
+/// offsets).
+using RegionConflicts = std::vector<std::pair<RegionId, RegionId>>;
+RegionConflicts follower_conflicts(const TeamFollower& first, const TeamFollower& second, double distance);
+
+class TeamRefiner;
+
 class TeamModel {
  public:
   /// Builds every follower's model (throws as FormationModel does) and the conflicts of
@@ -40,15 +52,15 @@ class TeamModel {
   /// The options every follower's model was built with.
   const ModelOptions& options() const { return options_; }
   std::size_t size() const { return followers_.size(); }
-  const TeamFollower& follower(std::size_t i) const { return followers_[i]; }
+  const TeamFollower& follower(std::size_t i) const { return *followers_[i]; }
 
   /// The team plant's id of follower i's start event into `region`.
   des::EventId start_event(std::size_t i, RegionId region) const {
-    return static_cast<des::EventId>(followers_[i].model.events().size() + region);
+    return static_cast<des::EventId>(followers_[i]->model.events().size() + region);
   }
   /// Region pairs (a of follower i, b of follower j), i < j, whose footprints in the
   /// leader's frame come closer than conflict_distance(i, j); sorted.
-  const std::vector<std::pair<RegionId, RegionId>>& conflicts(std::size_t i, std::size_t j) const;
+  const RegionConflicts& conflicts(std::size_t i, std::size_t j) const;
   /// The composed states of a synthesis in which followers i and j (plant components
   /// first and second) occupy conflicting regions, as forbidden patterns.
   std::vector<des::ForbiddenStates> separation(std::size_t i, std::size_t j, std::size_t first,
@@ -57,10 +69,17 @@ class TeamModel {
   std::vector<std::pair<std::size_t, std::size_t>> interacting_pairs() const;
 
  private:
+  friend class TeamRefiner;
+  /// A team of parts built already (for `scenario`'s followers and their pairs, by
+  /// pair_index), shared with other teams that have them in common.
+  TeamModel(TeamScenario scenario, const ModelOptions& options,
+            std::vector<std::shared_ptr<const TeamFollower>> followers,
+            std::vector<std::shared_ptr<const RegionConflicts>> conflicts);
+
   TeamScenario scenario_;
   ModelOptions options_;
-  std::vector<TeamFollower> followers_;
-  std::vector<std::vector<std::pair<RegionId, RegionId>>> conflicts_;  // by pair_index
+  std::vector<std::shared_ptr<const TeamFollower>> followers_;
+  std::vector<std::shared_ptr<const RegionConflicts>> conflicts_;  // by pair_index, i < j
   std::size_t pair_index(std::size_t i, std::size_t j) const;
 };
 

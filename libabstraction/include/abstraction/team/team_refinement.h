@@ -4,9 +4,11 @@
 // followers its refusal names are split uniformly, every ring and sector in two, each
 // refined partition certified anew (Theorems 1/2, Corollary 2) with its plant built, and
 // the start planned again, until it is admitted or no named follower can be refined
-// within its max_regions. A team at one tuple of levels is built once and kept.
+// within its max_regions. A follower at one level, a pair's conflicts at two and a team
+// at one tuple of levels are each built once and kept.
 // O(refinements x (certification of the team + its conflicts + one plan)).
 
+#include <array>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -49,10 +51,16 @@ class TeamRefiner {
     std::unique_ptr<TeamPlanner> planner;
   };
   const Team& team(const std::vector<int>& levels);
+  // The parts of the teams, each built once: a follower at a level, and a pair's
+  // conflicts at the levels of both.
+  std::shared_ptr<const TeamFollower> follower(std::size_t i, int level);
+  std::shared_ptr<const RegionConflicts> conflicts(std::size_t i, int level_i, std::size_t j, int level_j);
 
   const TeamModel& model_;
   std::vector<int> max_levels_;
   std::map<std::vector<int>, Team> teams_;
+  std::vector<std::map<int, std::shared_ptr<const TeamFollower>>> followers_;
+  std::map<std::array<std::size_t, 4>, std::shared_ptr<const RegionConflicts>> conflicts_;
 };
 
 }  // namespace abstraction
