@@ -19,7 +19,7 @@ namespace {
 constexpr Property kProperties[] = {Property::controllable,   Property::normal,
                                     Property::observable,     Property::nonblocking,
                                     Property::nonconflicting, Property::equivalent,
-                                    Property::control_equivalent};
+                                    Property::control_equivalent, Property::diagnosable};
 
 const Automaton& required(const Automaton* automaton, const char* what, Property property) {
   if (!automaton)
@@ -32,6 +32,39 @@ void require_inputs(const CheckRequest& request, std::size_t least, std::size_t 
   if (n < least || n > most)
     throw ModelError(std::string("check ") + property_name(request.property) + ": " +
                      std::to_string(n) + " automata given");
+}
+
+// The first class that fails gives the witness: its faulty run and the fault-free run
+// with its observations, each with its cycle once.
+Verdict diagnosability_verdict(const DiagnosabilityResult& result) {
+  Verdict verdict;
+  std::vector<std::string> failing;
+  for (const ClassDiagnosis& c : result.classes) {
+    if (c.diagnosable) continue;
+    if (failing.empty()) {
+      verdict.witness = c.faulty.prefix;
+      verdict.witness.insert(verdict.witness.end(), c.faulty.cycle.begin(), c.faulty.cycle.end());
+      verdict.look_alike = c.normal.prefix;
+      verdict.look_alike.insert(verdict.look_alike.end(), c.normal.cycle.begin(), c.normal.cycle.end());
+      const auto events = [](std::size_t k) {
+        return std::to_string(k) + (k == 1 ? " event" : " events");
+      };
+      verdict.explanation =
+          "after a fault of class '" + c.name + "' the witness can repeat its last " +
+          events(c.faulty.cycle.size()) +
+          (c.unobservable_cycle ? ", all unobservable," : "") +
+          " without end while the fault-free look-alike, repeating its last " +
+          events(c.normal.cycle.size()) + ", is observed the same";
+    }
+    failing.push_back(c.name);
+  }
+  verdict.holds = failing.empty();
+  if (failing.size() > 1) {
+    std::string also;
+    for (std::size_t i = 1; i < failing.size(); ++i) also += (i > 1 ? ", '" : " '") + failing[i] + "'";
+    verdict.explanation += "; classes not diagnosable besides:" + also;
+  }
+  return verdict;
 }
 
 Verdict supervised(const CheckRequest& request) {
@@ -63,6 +96,7 @@ const char* property_name(Property property) {
     case Property::nonconflicting: return "nonconflicting";
     case Property::equivalent: return "equivalent";
     case Property::control_equivalent: return "control-equivalent";
+    case Property::diagnosable: return "diagnosable";
   }
   return "";
 }
@@ -73,7 +107,7 @@ Property parse_property(const std::string& name, const std::string& source) {
   throw InputError(source, "",
                    "unknown property '" + name +
                        "' (expected controllable, normal, observable, nonblocking, "
-                       "nonconflicting, equivalent or control-equivalent)");
+                       "nonconflicting, equivalent, control-equivalent or diagnosable)");
 }
 
 CheckResult check_property(const CheckRequest& request) {
@@ -138,6 +172,14 @@ CheckResult check_property(const CheckRequest& request) {
       result.verdict = languages_equal(*request.inputs[0], *request.inputs[1], options);
       break;
     }
+    case Property::diagnosable:
+      require_inputs(request, 1, 1);
+      result.diagnosability = diagnosability(
+          *request.inputs.front(),
+          fault_model(*request.inputs.front(), request.faults, request.events, request.fault_source),
+          request.max_states);
+      result.verdict = diagnosability_verdict(*result.diagnosability);
+      break;
   }
   return result;
 }
@@ -159,10 +201,12 @@ nlohmann::json to_json(const CheckResult& result) {
   const Verdict& verdict = result.verdict;
   nlohmann::json line = {{"property", property_name(result.property)}, {"holds", verdict.holds}};
   if (result.nonconflict) line["method"] = result.nonconflict->method;
+  if (result.diagnosability) line.update(to_json(*result.diagnosability));
   if (verdict.holds) return line;
   line["witness"] = verdict.witness;
   line["explanation"] = verdict.explanation;
-  if (result.property == Property::normal || result.property == Property::observable)
+  if (result.property == Property::normal || result.property == Property::observable ||
+      result.property == Property::diagnosable)
     line["look_alike"] = verdict.look_alike;
   if (result.nonconflict) {
     if (!result.nonconflict->witness_known) line["witness"] = nullptr;

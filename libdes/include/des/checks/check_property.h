@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "des/checks/diagnosability.h"
 #include "des/checks/nonconflict.h"
 #include "des/checks/supervision.h"
 #include "des/core/automaton.h"
@@ -27,9 +28,10 @@ enum class Property {
   nonconflicting,
   equivalent,
   control_equivalent,
+  diagnosable,
 };
 
-/// "controllable", ..., "control-equivalent": the names of des check's subcommands.
+/// "controllable", ..., "control-equivalent", "diagnosable": the names of des check's subcommands.
 const char* property_name(Property property);
 /// The property of that name; InputError(source, "", ...) listing the names otherwise.
 Property parse_property(const std::string& name, const std::string& source);
@@ -61,6 +63,10 @@ struct CheckRequest {
   /// controllable, nonblocking, nonconflicting: the engine and its settings.
   EngineChoice engine;
   CheckNames names;
+  /// diagnosable: one automaton in `inputs`, its fault classes, and how messages name
+  /// their list; `events.observable` replaces the file's observability.
+  std::vector<FaultClass> faults;
+  std::string fault_source = "fault";
 };
 
 struct CheckResult {
@@ -73,6 +79,8 @@ struct CheckResult {
   CheckNames names;
   /// When auto chose the symbolic engine, why; else empty.
   std::string engine_note;
+  /// diagnosable only: the verdict of each fault class and the assumptions.
+  std::optional<DiagnosabilityResult> diagnosability;
 };
 
 /// Decides the property. Nonconflict left undecided within the bounds is a
@@ -81,7 +89,9 @@ CheckResult check_property(const CheckRequest& request);
 
 /// des check's JSON line: property and holds; when it fails, witness and explanation
 /// (and look_alike for normal and observable); for nonconflicting, method and, on a
-/// conflict, conflicting_subset (by names, else positions) and subset_witness.
+/// conflict, conflicting_subset (by names, else positions) and subset_witness; for
+/// diagnosable, whether or not it holds, the fields of to_json(DiagnosabilityResult), and
+/// on failure look_alike (the fault-free run of the first class that fails).
 nlohmann::json to_json(const CheckResult& result);
 
 /// What the command says on stderr when the property fails, "P: does not hold: ..."
