@@ -1,5 +1,5 @@
 // des check: controllable, normal, observable, nonblocking, nonconflicting, equivalent,
-// control-equivalent. Prints one JSON line (holds, witness, explanation) and exits 0 when
+// control-equivalent, diagnosable. Prints one JSON line (holds, witness, explanation) and exits 0 when
 // the property holds, 1 otherwise.
 
 #include <iostream>
@@ -19,6 +19,7 @@ struct CheckArgs {
   std::size_t max_states = 0;
   bool closed_only = false;  // check observable: the closed-language condition alone
   EngineSettings engine;
+  std::vector<std::string> faults;  // check diagnosable: one fault class per --fault
 };
 
 // Reads what the property takes, names the inputs by their paths, and prints the
@@ -35,6 +36,8 @@ int run_check(const CheckArgs& args, Property property) {
   for (const CLI::Option* option : args.observable_options)
     observable_given = observable_given || option->count() > 0;
   request.events = event_overrides(args.controllable, observable_given ? &args.observable : nullptr);
+  request.faults = parse_fault_classes(args.faults, "--fault");
+  request.fault_source = "--fault";
   std::vector<std::string> paths = args.inputs;
   if (!args.supervisor.empty()) {
     paths = args.plants;
@@ -123,7 +126,22 @@ Subcommand add_check(CLI::App& parent) {
       ->check(input_file());
   add_max_states_option(*control_equivalent_app, args->max_states,
                         "Stop (exit 3) beyond this many states of either closed loop");
-  for (CLI::App* sub : {controllable, normal, observable, nonblocking, nonconflicting, equivalent, control_equivalent_app})
+  CLI::App* diagnosable = app->add_subcommand(
+      "diagnosable",
+      "Is every fault class diagnosable: is each fault detected within a bounded number of "
+      "events by the observations alone?");
+  diagnosable->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(input_file());
+  diagnosable
+      ->add_option("--fault", args->faults,
+                   "A fault class: NAME=f1,f2 or f1,f2 (repeatable, one class each)")
+      ->required()
+      ->allow_extra_args(false);
+  args->observable_options.push_back(add_list_option(
+      *diagnosable, "--observable", args->observable,
+      "Exactly these events are observable (comma-separated, repeatable; empty: none)"));
+  add_max_states_option(*diagnosable, args->max_states,
+                        "Stop (exit 3) beyond this many verifier states of one class");
+  for (CLI::App* sub : {controllable, normal, observable, nonblocking, nonconflicting, equivalent, control_equivalent_app, diagnosable})
     add_format_option(*sub, args->format, Stdio::input);
   for (CLI::App* sub : {controllable, nonblocking, nonconflicting}) add_engine_options(*sub, args->engine);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
