@@ -1,7 +1,7 @@
 // The operations of the Python module des (docs/python.md): product, synthesis, the
-// checks of des check, minimisation, projection, bisimulation, control data, reduction
-// and info. Each converts its arguments and calls the library's one entry point, whose
-// report it returns as a dict.
+// checks of des check, minimisation, projection, bisimulation, control data, reduction,
+// info and the diagnoser. Each converts its arguments and calls the library's one entry
+// point, whose report it returns as a dict.
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -15,6 +15,7 @@
 #include "bindings.h"
 #include "des/checks/bisimulation_report.h"
 #include "des/checks/check_property.h"
+#include "des/checks/diagnoser.h"
 #include "des/checks/supervision.h"
 #include "des/core/automaton.h"
 #include "des/operations/automaton_info.h"
@@ -55,6 +56,7 @@ struct CheckArgs {
   std::size_t max_states = 0;
   bool closed_only = false;
   des::EngineSettings engine;
+  py::object fault;  // diagnosable
 };
 
 // What a property takes, as the options of its des check subcommand.
@@ -73,7 +75,30 @@ constexpr CheckShape kCheckShapes[] = {
     {des::Property::nonconflicting, 1, kAnyNumber, false, false, false, false, true, true, false},
     {des::Property::equivalent, 2, 2, false, false, false, false, true, false, false},
     {des::Property::control_equivalent, 0, 0, true, true, false, false, true, false, false},
+    {des::Property::diagnosable, 1, 1, false, false, false, true, true, false, false},
 };
+
+// fault=: a list of event names (one class), or a dict of class names to such lists, as
+// the --fault values of des check diagnosable and des diagnoser.
+std::vector<des::FaultClass> fault_classes(const py::object& fault) {
+  const auto events = [](const py::handle& list) {
+    if (py::isinstance<py::str>(list)) return std::vector<std::string>{list.cast<std::string>()};
+    try {
+      return list.cast<std::vector<std::string>>();
+    } catch (const py::cast_error&) {
+      throw py::type_error("fault: expected a list of event names or a dict of such lists");
+    }
+  };
+  if (py::isinstance<py::dict>(fault)) {
+    std::vector<des::FaultClass> classes;
+    for (const auto& item : fault.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(item.first)) throw py::type_error("fault: class names must be str");
+      classes.push_back({item.first.cast<std::string>(), events(item.second)});
+    }
+    return classes;
+  }
+  return {{"", events(fault)}};
+}
 
 // Refuses, with TypeError, the arguments the property does not take and the missing ones.
 void require_shape(des::Property property, const CheckArgs& args) {
@@ -100,6 +125,8 @@ void require_shape(des::Property property, const CheckArgs& args) {
   refuse(!shape->observable && args.observable, "takes no observable=");
   refuse(!shape->bounded && args.max_states != 0, "takes no max_states=");
   refuse(!shape->closed_only && args.closed_only, "takes no closed_only=");
+  const bool diagnosable = property == des::Property::diagnosable;
+  refuse(diagnosable == args.fault.is_none(), diagnosable ? "needs fault=" : "takes no fault=");
   const des::EngineSettings defaults;
   refuse(!shape->engine && (args.engine.engine != defaults.engine ||
                             args.engine.order != defaults.order ||
@@ -128,6 +155,7 @@ py::object run_check(const std::string& property_name, const CheckArgs& args) {
     inputs = automaton_list(args.inputs, "check");
     request.inputs = inputs.pointers;
   }
+  if (!args.fault.is_none()) request.faults = fault_classes(args.fault);
   des::CheckResult result;
   {
     const LongCall call;
@@ -223,10 +251,11 @@ void bind_operations(py::module_& m) {
          const py::object& supervisor, const py::object& reduced, const EventList& controllable,
          const EventList& observable, std::size_t max_states, bool closed_only,
          const std::string& engine, const std::string& bdd_order, const std::string& bdd_schedule,
-         bool bdd_reorder, std::size_t bdd_nodes) {
+         bool bdd_reorder, std::size_t bdd_nodes, const py::object& fault) {
         return run_check(property, {inputs, plant, supervisor, reduced, controllable, observable,
                                     max_states, closed_only,
-                                    {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes}});
+                                    {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes},
+                                    fault});
       },
       py::arg("property"), py::arg("plant") = py::none(),
       py::arg("supervisor") = py::none(), py::arg("reduced") = py::none(),
@@ -234,7 +263,7 @@ void bind_operations(py::module_& m) {
       py::arg("max_states") = 0, py::arg("closed_only") = false,
       py::arg("engine") = "explicit", py::arg("bdd_order") = "force",
       py::arg("bdd_schedule") = "chaining", py::arg("bdd_reorder") = false,
-      py::arg("bdd_nodes") = 0,
+      py::arg("bdd_nodes") = 0, py::arg("fault") = py::none(),
       "des check PROPERTY: a dict of its JSON line (property, holds and, when it fails, "
       "witness and explanation; look_alike for normal and observable; method, "
       "conflicting_subset and subset_witness for nonconflicting). controllable, normal, "
@@ -242,7 +271,9 @@ void bind_operations(py::module_& m) {
       "closed_only= (observable); nonblocking: one automaton; nonconflicting: one or more; "
       "equivalent: two; control-equivalent: plant=, supervisor=, reduced=. controllable, "
       "nonblocking and nonconflicting take engine='explicit', 'symbolic' or 'auto' and "
-      "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*).");
+      "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*). "
+      "diagnosable: one automaton, fault= (a list of events: one class; a dict of class "
+      "names to lists), observable=, max_states=; adds classes, live, unobservable_cycle.");
 
   m.def(
       "minimize",
@@ -331,6 +362,28 @@ void bind_operations(py::module_& m) {
       py::arg("max_states") = 0,
       "des reduce: a control-equivalent supervisor with fewer states and the --stats dict "
       "(without its times and memory).");
+
+  m.def(
+      "diagnoser",
+      [](const des::Automaton& automaton, const py::object& fault, const EventList& observable,
+         std::size_t max_states) {
+        des::DiagnoserRequest request;
+        request.automaton = &automaton;
+        request.faults = fault_classes(fault);
+        request.events.observable = observable;
+        request.max_states = max_states;
+        des::DiagnoserResult result;
+        {
+          const LongCall call;
+          result = des::build_diagnoser(request);
+        }
+        py::object report = to_python(des::to_json(result));
+        return py::make_tuple(std::move(result.diagnoser), std::move(report));
+      },
+      py::arg("automaton"), py::arg("fault"), py::kw_only(), py::arg("observable") = py::none(),
+      py::arg("max_states") = 0,
+      "des diagnoser: the diagnoser as an automaton (states named by their (state, label) "
+      "pairs) and the dict of its --report; fault= as for check('diagnosable').");
 
   m.def(
       "info",
