@@ -47,3 +47,6 @@ endif()
 # A team of followers on the prioritised route: plans for N = 2..6, a flight and the
 # team's sampled flights of team_four_diamond.
 des_add_bench(des_bench_team bench_team.cpp des::abstraction)
+
+# The diagnosability verifier on sparse automata of 10^4, 3 10^4 and 10^5 states.
+des_add_bench(des_bench_diagnosability bench_diagnosability.cpp des::des)
