@@ -180,6 +180,9 @@ void check_diagnoser(const Automaton& a, const FaultModel& m, const DiagnoserRes
       all &= pair.second;
       any |= pair.second;
     }
+    bool marked = false;
+    for (const auto& pair : current) marked = marked || a.is_marked(pair.first);
+    CHECK(d.diagnoser.is_marked(x) == marked);
     CHECK(d.certain[x] == all);
     CHECK(d.possible[x] == (any & ~all));
     for (EventId e = 0; e < a.alphabet().size(); ++e) {

@@ -91,6 +91,8 @@ DiagnoserResult build_diagnoser(const DiagnoserRequest& request) {
   for (StateId x = 0; x < automaton.num_states(); ++x)
     result.input_states.push_back(automaton.state_label(x));
   labelled.add_states(static_cast<StateId>(state.size()));
+  for (StateId id = 0; id < state.size(); ++id)
+    if (automaton.is_marked(state[id])) labelled.set_marked(id);
   const Automaton product = std::move(labelled).build();
 
   std::vector<std::uint8_t> silent(model.observable.size());
