@@ -14,6 +14,7 @@
 #include "des/support/error.h"
 #include "des/support/id_index.h"
 #include "io/gen_lexer.h"
+#include "io/text_lines.h"
 
 namespace des {
 namespace {
@@ -635,28 +636,10 @@ Automaton GenParser::build() {
   return std::move(builder).build();
 }
 
-std::string read_all(std::istream& in, const std::string& file) {
-  std::string data;
-  // Reserving the remaining size of a seekable stream saves the copies of growth.
-  const std::istream::pos_type here = in.tellg();
-  if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
-    const std::istream::pos_type end = in.tellg();
-    in.seekg(here);
-    if (end != std::istream::pos_type(-1) && end > here)
-      data.reserve(static_cast<std::size_t>(end - here));
-  }
-  in.clear();
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk), in.gcount() > 0)
-    data.append(chunk, static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(file, "", "read error");
-  return data;
-}
-
 }  // namespace
 
 Automaton read_gen(std::istream& in, const std::string& file) {
-  const std::string text = read_all(in, file);
+  const std::string text = text::read_all(in, file);
   GenParser parser(text, file);
   return parser.parse();
 }
