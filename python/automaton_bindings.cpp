@@ -150,7 +150,7 @@ void bind_automaton(py::module_& m) {
         const LongCall call;
         return des::read_automaton_file(file);
       },
-      py::arg("path"), "Reads an automaton from a .json or .gen file.");
+      py::arg("path"), "Reads an automaton from a .json, .gen, .ads or .fsm file.");
 
   m.def(
       "write",
@@ -160,7 +160,7 @@ void bind_automaton(py::module_& m) {
         des::write_automaton_file(file, automaton);
       },
       py::arg("automaton"), py::arg("path"),
-      "Writes an automaton as .json, .gen or .dot by extension; atomically: the whole "
+      "Writes an automaton as .json, .gen, .ads, .fsm or .dot by extension; atomically: the whole "
       "file or nothing.");
 }
 

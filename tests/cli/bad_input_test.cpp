@@ -139,7 +139,7 @@ TEST_CASE("synthesis problem errors name the problem file and the pointer") {
                {R"({"plant": ["m1.json"], "options": {"max_states": "5"}})", "/options/max_states",
                 "expected a non-negative integer"},
                {R"({"plant": ["m1.json"], "optinos": {}})", "/optinos", "unknown key"},
-               {R"({"plant": ["m1.json", "m.dot"]})", "/plant/1", "expected a .json or .gen file"},
+               {R"({"plant": ["m1.json", "m.dot"]})", "/plant/1", "expected a .json, .gen, .ads or .fsm file"},
                {R"({"plant": ["m1.json", {"events": ["x", "x"], "states": [], "transitions": []}]})",
                 "/plant/1/events/1", "duplicate event \"x\""},
                {R"({"plant": ["m1.json"], "forbidden": [{"M": "asleep"}]})", "/forbidden/0/M",

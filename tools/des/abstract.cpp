@@ -40,7 +40,7 @@ Subcommand add_abstract(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "abstract", "Certify a scenario's vertex controls and write its plant and specification");
   add_scenario_argument(*app, args->scenario);
-  app->add_option("-o,--output", args->plant, "Plant automaton (.json or .gen)")->required();
+  app->add_option("-o,--output", args->plant, "Plant automaton (.json, .gen, .ads or .fsm)")->required();
   app->add_option("--spec-out", args->spec, "Formation specification automaton");
   app->add_option("--report", args->report, "Certification report (.json)");
   add_assume_certified_flag(*app, args->assume_certified);

@@ -33,7 +33,7 @@ Subcommand add_bisim(CLI::App& parent) {
       "bisim",
       "Strong bisimulation of two automata (Paige-Tarjan); exit 0 if bisimilar, 1 with a "
       "Hennessy-Milner formula such as <a>(<b>true & [c]marked) if not");
-  app->add_option("inputs", args->inputs, "Two automata (.json or .gen; - for stdin)")
+  app->add_option("inputs", args->inputs, "Two automata (.json, .gen, .ads or .fsm; - for stdin)")
       ->required()
       ->expected(2)
       ->check(input_file());

@@ -48,7 +48,7 @@ Subcommand add_codegen(CLI::App& parent) {
       "Code that runs a deterministic supervisor (C99 module or Structured Text block), or "
       "with --formation a scenario's on-board controller (C99)");
   CLI::Option* input =
-      app->add_option("supervisor", args->input, "Supervisor (.json or .gen; - for stdin)")
+      app->add_option("supervisor", args->input, "Supervisor (.json, .gen, .ads or .fsm; - for stdin)")
           ->check(input_file());
   CLI::Option* formation =
       app->add_option("--formation", args->formation,

@@ -76,16 +76,20 @@ CLI::Validator input_file() {
 }
 
 void add_format_option(CLI::App& app, std::string& value, Stdio use) {
-  const std::string input = "Format of standard input - (default: sniffed, { means JSON)";
+  const std::string input =
+      "Format of standard input - (json, gen, ads or fsm; default: sniffed, { means JSON, "
+      "anything else .gen)";
   app.add_option("--format", value,
                  use == Stdio::input ? input
                                      : input + " and of standard output -o - (default: JSON)")
-      ->check(CLI::IsMember({"json", "gen"}));
+      ->check(CLI::IsMember({"json", "gen", "ads", "fsm"}));
 }
 
 AutomatonFileFormat parse_format(const std::string& value) {
   if (value == "json") return AutomatonFileFormat::json;
   if (value == "gen") return AutomatonFileFormat::gen;
+  if (value == "ads") return AutomatonFileFormat::ads;
+  if (value == "fsm") return AutomatonFileFormat::fsm;
   return AutomatonFileFormat::unknown;
 }
 
@@ -156,10 +160,9 @@ void warn_if_no_initial_state(const Automaton& automaton, const std::string& whe
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options, const std::string& format) {
   if (path == kStdio) {
-    write_automaton(std::cout,
-                    automaton, parse_format(format) == AutomatonFileFormat::gen
-                                   ? AutomatonFileFormat::gen
-                                   : AutomatonFileFormat::json,
+    const AutomatonFileFormat named = parse_format(format);
+    write_automaton(std::cout, automaton,
+                    named == AutomatonFileFormat::unknown ? AutomatonFileFormat::json : named,
                     options);
     std::cout.flush();
   } else {

@@ -110,7 +110,7 @@ std::vector<Automaton> read_automata(const std::vector<std::string>& paths,
 void warn_if_no_initial_state(const Automaton& automaton, const std::string& where);
 
 /// Writes to `path` by extension (atomically), or to stdout when `path` is "-": JSON, or
-/// .gen when `format` (--format) is "gen".
+/// the format `format` (--format) names: "gen", "ads" or "fsm".
 void write_result(const std::string& path, const Automaton& automaton,
                   const JsonWriteOptions& options = {}, const std::string& format = {});
 

@@ -18,8 +18,8 @@ struct ComposeArgs {
 Subcommand add_compose(CLI::App& parent) {
   auto args = std::make_shared<ComposeArgs>();
   CLI::App* app = parent.add_subcommand("compose", "Synchronous product over the union alphabet");
-  app->add_option("inputs", args->inputs, "Automata (.json or .gen; - for stdin)")->required()->check(input_file());
-  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+  app->add_option("inputs", args->inputs, "Automata (.json, .gen, .ads or .fsm; - for stdin)")->required()->check(input_file());
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .ads, .fsm, .dot; - for stdout)")
       ->capture_default_str();
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many states");
   add_naming_option(*app, args->names);

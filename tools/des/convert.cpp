@@ -1,4 +1,4 @@
-// des convert: between JSON, libFAUDES .gen and Graphviz DOT, chosen by extension.
+// des convert: between JSON, libFAUDES .gen, TCT .ads, UMDES .fsm and Graphviz DOT, chosen by extension.
 
 #include <memory>
 
@@ -15,9 +15,9 @@ struct ConvertArgs {
 
 Subcommand add_convert(CLI::App& parent) {
   auto args = std::make_shared<ConvertArgs>();
-  CLI::App* app = parent.add_subcommand("convert", "Convert IN to OUT by extension (.json, .gen, .dot)");
-  app->add_option("input", args->input, "Input (.json or .gen; - for stdin)")->required()->check(input_file());
-  app->add_option("output", args->output, "Output (.json, .gen, .dot; - for stdout)")->required();
+  CLI::App* app = parent.add_subcommand("convert", "Convert IN to OUT by extension (.json, .gen, .ads, .fsm, .dot)");
+  app->add_option("input", args->input, "Input (.json, .gen, .ads or .fsm; - for stdin)")->required()->check(input_file());
+  app->add_option("output", args->output, "Output (.json, .gen, .ads, .fsm, .dot; - for stdout)")->required();
   add_format_option(*app, args->format, Stdio::input_and_output);
   app->add_flag("--compact", args->compact, "JSON: integer state ids instead of names");
   return {app, [args] {

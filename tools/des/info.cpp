@@ -18,7 +18,7 @@ struct InfoArgs {
 Subcommand add_info(CLI::App& parent) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* app = parent.add_subcommand("info", "States, transitions, marked states, events, determinism, components");
-  app->add_option("input", args->input, "Automaton (.json or .gen; - for stdin)")->required()->check(input_file());
+  app->add_option("input", args->input, "Automaton (.json, .gen, .ads or .fsm; - for stdin)")->required()->check(input_file());
   add_format_option(*app, args->format, Stdio::input);
   app->add_flag("--json", args->json, "One JSON object on stdout");
   return {app, [args] {

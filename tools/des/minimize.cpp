@@ -23,8 +23,8 @@ Subcommand add_minimize(CLI::App& parent) {
   auto args = std::make_shared<MinimizeArgs>();
   CLI::App* app = parent.add_subcommand(
       "minimize", "Minimal deterministic automaton (Valmari-Lehtinen), same closed and marked languages");
-  app->add_option("input", args->input, "Automaton (.json or .gen; - for stdin)")->required()->check(input_file());
-  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+  app->add_option("input", args->input, "Automaton (.json, .gen, .ads or .fsm; - for stdin)")->required()->check(input_file());
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .ads, .fsm, .dot; - for stdout)")
       ->capture_default_str();
   add_max_states_option(*app, args->max_states,
                         "Stop (exit 3) beyond this many subsets when the input is nondeterministic");

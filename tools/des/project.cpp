@@ -20,9 +20,9 @@ Subcommand add_project(CLI::App& parent) {
   auto args = std::make_shared<ProjectArgs>();
   CLI::App* app = parent.add_subcommand(
       "project", "Natural projection onto the kept events (subset construction)");
-  app->add_option("input", args->input, "Automaton (.json or .gen; - for stdin)")->required()->check(input_file());
+  app->add_option("input", args->input, "Automaton (.json, .gen, .ads or .fsm; - for stdin)")->required()->check(input_file());
   add_list_option(*app, "--keep", args->keep, "Events to keep (comma-separated, repeatable)")->required();
-  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .dot; - for stdout)")
+  app->add_option("-o,--output", args->output, "Result file (.json, .gen, .ads, .fsm, .dot; - for stdout)")
       ->capture_default_str();
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many subsets");
   add_format_option(*app, args->format, Stdio::input_and_output);

@@ -49,7 +49,7 @@ Subcommand add_reduce(CLI::App& parent) {
       "reduce", "Control-equivalent supervisor with fewer states (Su & Wonham supervisor reduction)");
   add_supervision_options(*app, args->plants, args->supervisor, args->controllable);
   app->add_option("-o,--output", args->output,
-                  "Reduced supervisor file (.json, .gen or .dot; - for stdout)");
+                  "Reduced supervisor file (.json, .gen, .ads, .fsm or .dot; - for stdout)");
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   add_max_states_option(*app, args->max_states, "Stop (exit 3) beyond this many plant x supervisor states");
   add_format_option(*app, args->format, Stdio::input_and_output);

@@ -47,7 +47,7 @@ Subcommand add_simulate(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "simulate", "Simulate the leader-follower closed loop under a supervisor");
   add_scenario_argument(*app, args->scenario);
-  app->add_option("--supervisor", args->supervisor, "Supervisor automaton (.json or .gen)")
+  app->add_option("--supervisor", args->supervisor, "Supervisor automaton (.json, .gen, .ads or .fsm)")
       ->required()
       ->check(CLI::ExistingFile);
   app->add_option("-o,--output", args->output, "Trajectory (.csv or .json)")->required();

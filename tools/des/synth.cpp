@@ -164,7 +164,7 @@ int run_modular(const SynthArgs& args, const Problem& problem, const Stopwatch& 
   const char* verdict_name = conflict_verdict_name(verdict.verdict);
 
   std::vector<std::string> used{kManifest}, files;
-  const std::string extension = args.format == "gen" ? ".gen" : ".json";
+  const std::string extension = "." + (args.format.empty() ? std::string("json") : args.format);
   for (std::size_t s = 0; s < locals.size(); ++s) {
     files.push_back(file_stem(problem.specs[s].name(), s, used) + extension);
     write_result(output.stage(files.back()), locals[s].supervisor, {}, args.format);
@@ -285,16 +285,16 @@ Subcommand add_synth(CLI::App& parent) {
       "synth", "Supremal controllable and nonblocking supervisor (Wonham & Ramadge)");
   app->add_option("problem", args->problem, "Synthesis problem file (.json)")->check(CLI::ExistingFile);
   add_list_option(*app, "--plant", args->plants,
-                  "Plant components (.json or .gen; - for stdin), composed; comma-separated, "
+                  "Plant components (.json, .gen, .ads or .fsm; - for stdin), composed; comma-separated, "
                   "repeatable")
       ->check(input_file());
   add_list_option(*app, "--spec", args->specs,
-                  "Specification components (.json or .gen; - for stdin), composed; "
+                  "Specification components (.json, .gen, .ads or .fsm; - for stdin), composed; "
                   "comma-separated, repeatable")
       ->check(input_file());
   add_list_option(*app, "--controllable", args->controllable,
                   "Exactly these events are controllable (comma-separated, repeatable)");
-  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen or .dot; - for stdout); with --modular, a directory");
+  app->add_option("-o,--output", args->output, "Supervisor file (.json, .gen, .ads, .fsm or .dot; - for stdout); with --modular, a directory");
   app->add_option("--dot", args->dot, "Also write the supervisor as Graphviz DOT, with disabled events");
   app->add_flag("--stats", args->stats, "Print one JSON line of sizes, time and memory to stdout");
   app->add_flag("--closed", args->closed, "Prefix-closed variant: controllable, blocking allowed");

@@ -9,7 +9,9 @@
 #include <streambuf>
 #include <string_view>
 
+#include "des/io/ads_format.h"
 #include "des/io/dot_format.h"
+#include "des/io/fsm_format.h"
 #include "des/io/gen_format.h"
 #include "des/support/atomic_write.h"
 #include "des/support/error.h"
@@ -36,6 +38,8 @@ class StringReadBuffer : public std::streambuf {
 AutomatonFileFormat automaton_file_format(const std::string& path) {
   if (ends_with(path, ".json")) return AutomatonFileFormat::json;
   if (ends_with(path, ".gen")) return AutomatonFileFormat::gen;
+  if (ends_with(path, ".ads")) return AutomatonFileFormat::ads;
+  if (ends_with(path, ".fsm")) return AutomatonFileFormat::fsm;
   if (ends_with(path, ".dot")) return AutomatonFileFormat::dot;
   return AutomatonFileFormat::unknown;
 }
@@ -44,11 +48,13 @@ Automaton read_automaton_file(const std::string& path) {
   switch (automaton_file_format(path)) {
     case AutomatonFileFormat::json: return read_automaton_json_file(path);
     case AutomatonFileFormat::gen: return read_gen_file(path);
+    case AutomatonFileFormat::ads: return read_ads_file(path);
+    case AutomatonFileFormat::fsm: return read_fsm_file(path);
     case AutomatonFileFormat::dot:
       throw InputError(path, "", ".dot files can be written but not read");
     case AutomatonFileFormat::unknown: break;
   }
-  throw InputError(path, "", "unknown file extension (expected .json or .gen)");
+  throw InputError(path, "", "unknown file extension (expected .json, .gen, .ads or .fsm)");
 }
 
 AutomatonFileFormat sniff_automaton_format(std::string_view text) {
@@ -62,6 +68,8 @@ Automaton read_automaton(std::istream& in, const std::string& file, AutomatonFil
   switch (format) {
     case AutomatonFileFormat::json: return read_automaton_json(in, file);
     case AutomatonFileFormat::gen: return read_gen(in, file);
+    case AutomatonFileFormat::ads: return read_ads(in, file);
+    case AutomatonFileFormat::fsm: return read_fsm(in, file);
     case AutomatonFileFormat::dot: throw InputError(file, "", "DOT can be written but not read");
     case AutomatonFileFormat::unknown: break;
   }
@@ -81,6 +89,8 @@ void write_automaton(std::ostream& out, const Automaton& automaton, AutomatonFil
   switch (format) {
     case AutomatonFileFormat::json: write_automaton_json(out, automaton, options); return;
     case AutomatonFileFormat::gen: write_gen(out, automaton); return;
+    case AutomatonFileFormat::ads: write_ads(out, automaton); return;
+    case AutomatonFileFormat::fsm: write_fsm(out, automaton); return;
     case AutomatonFileFormat::dot: write_dot(out, automaton); return;
     case AutomatonFileFormat::unknown: break;
   }
@@ -91,7 +101,7 @@ void write_automaton_file(const std::string& path, const Automaton& automaton,
                           const JsonWriteOptions& options) {
   const AutomatonFileFormat format = automaton_file_format(path);
   if (format == AutomatonFileFormat::unknown)
-    throw InputError(path, "", "unknown file extension (expected .json, .gen or .dot)");
+    throw InputError(path, "", "unknown file extension (expected .json, .gen, .ads, .fsm or .dot)");
   write_file_atomically(path,
                         [&](std::ostream& out) { write_automaton(out, automaton, format, options); });
 }

@@ -12,7 +12,6 @@
 
 #include "des/io/automaton_io.h"
 #include "des/io/automaton_json.h"
-#include "des/io/gen_format.h"
 #include "des/support/error.h"
 #include "des/support/json_input.h"
 
@@ -59,11 +58,10 @@ class ProblemReader {
     if (value.json().is_string()) {
       const std::string name = value.string();
       const std::string path = (base_ / name).string();
-      switch (automaton_file_format(name)) {
-        case AutomatonFileFormat::json: return read_automaton_json_file(path);
-        case AutomatonFileFormat::gen: return read_gen_file(path);
-        default: value.fail("\"" + name + "\": expected a .json or .gen file");
-      }
+      const AutomatonFileFormat format = automaton_file_format(name);
+      if (format == AutomatonFileFormat::dot || format == AutomatonFileFormat::unknown)
+        value.fail("\"" + name + "\": expected a .json, .gen, .ads or .fsm file");
+      return read_automaton_file(path);
     }
     if (!value.json().is_object()) value.fail("expected a file name or an automaton object");
     // Re-serialising one inline automaton is cheap and keeps a single automaton reader.
