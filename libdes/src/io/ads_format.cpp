@@ -186,9 +186,9 @@ void write_ads(std::ostream& out, const Automaton& automaton) {
                : std::to_string(automaton.initial_states().size()) +
                      " initial states, and TCT has one");
   const std::string& name = automaton.name();
-  if (name.find_first_of("\n\r#") != std::string::npos || text::trim(name) != name ||
+  if (name.find_first_of("\n#") != std::string::npos || text::trim(name) != name ||
       starts_with(name, kStateSize))
-    refuse("its name does not fit on the name line (no line break, no '#', no blanks around "
+    refuse("its name does not fit on the name line (no line feed, no '#', no blanks around "
            "it, not starting with 'State size')");
 
   // TCT's initial state is 0: it comes first, the others keep their order.
