@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 build=build-sanitize
-harnesses=(automaton_json gen_format synthesis_problem scenario)
+harnesses=(automaton_json gen_format tct_ads umdes_fsm synthesis_problem scenario)
 scripts/sanitize.sh "${harnesses[@]/#/fuzz_}"
 # The corpora live in the build folder, so that runs after the first start from what
 # earlier runs found; the seeds are copied in again each time.

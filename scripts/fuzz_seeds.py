@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
 # Assembles the fuzz corpora (docs/fuzzing.md): per harness, the committed seeds and past
 # findings of tests/fuzz, plus the models, problems (components inlined, as the harness
-# has no files beside the problem) and scenarios of specs/. Linear in their total size.
+# has no files beside the problem) and scenarios of specs/, and the TCT and UMDES files
+# of tests/data. Linear in their total size.
 import json
 import pathlib
 import shutil
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-HARNESSES = ["automaton_json", "gen_format", "synthesis_problem", "scenario"]
+HARNESSES = [
+    "automaton_json", "gen_format", "tct_ads", "umdes_fsm", "synthesis_problem", "scenario"]
+# The folders of tests/data whose files feed a harness.
+DATA = {"tct": "tct_ads", "umdes": "umdes_fsm"}
 
 
 def inlined(problem_path):
@@ -43,6 +47,9 @@ def main():
             shutil.copyfile(f, out / "automaton_json" / stem)
     for f in sorted((ROOT / "specs" / "uav").glob("*.json")):
         shutil.copyfile(f, out / "scenario" / f"specs-{f.name}")
+    for folder, harness in DATA.items():
+        for f in sorted((ROOT / "tests" / "data" / folder).iterdir()):
+            shutil.copyfile(f, out / harness / f"data-{f.name}")
 
 
 if __name__ == "__main__":

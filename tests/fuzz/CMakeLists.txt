@@ -1,7 +1,7 @@
 # The fuzz harnesses (docs/fuzzing.md). With DES_FUZZ, libFuzzer binaries; otherwise each
 # harness is linked with a plain main and run by ctest on its seeds and past findings,
 # so that every finding's input is checked again in every build.
-set(DES_FUZZ_HARNESSES automaton_json gen_format synthesis_problem scenario)
+set(DES_FUZZ_HARNESSES automaton_json gen_format tct_ads umdes_fsm synthesis_problem scenario)
 foreach(name ${DES_FUZZ_HARNESSES})
   set(target fuzz_${name})
   if(DES_FUZZ)

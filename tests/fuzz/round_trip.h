@@ -11,7 +11,9 @@
 
 #include "automaton_difference.h"
 #include "des/core/automaton.h"
+#include "des/io/ads_format.h"
 #include "des/io/automaton_json.h"
+#include "des/io/fsm_format.h"
 #include "des/io/gen_format.h"
 
 namespace des::fuzz {
@@ -59,6 +61,27 @@ inline void require_gen_round_trip(const Automaton& a) {
   const Automaton again = read_back(".gen round trip", out.str(),
                                     [](std::istream& in) { return read_gen(in, "again.gen"); });
   require_same(".gen round trip", a, again, true);
+}
+
+/// For automata as read_ads gives them: numbered states, state 0 initial, events ordered
+/// by number and declared by parity.
+inline void require_ads_round_trip(const Automaton& a) {
+  std::ostringstream out;
+  write_ads(out, a);
+  const Automaton again = read_back(".ads round trip", out.str(),
+                                    [](std::istream& in) { return read_ads(in, "again.ads"); });
+  require_same(".ads round trip", a, again, true);
+}
+
+/// For automata as read_fsm gives them: the initial state first, events in order of
+/// first use, which is the order write_fsm uses them in again.
+inline void require_fsm_round_trip(const Automaton& a) {
+  std::ostringstream out;
+  write_fsm(out, a);
+  const Automaton again = read_back(".fsm round trip", out.str(), [&a](std::istream& in) {
+    return read_fsm(in, "again.fsm", a.name());
+  });
+  require_same(".fsm round trip", a, again, true);
 }
 
 }  // namespace des::fuzz

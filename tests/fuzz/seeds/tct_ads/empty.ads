@@ -1,0 +1,6 @@
+EMPTY
+State size
+0
+Marker states:
+Vocal states:
+Transitions:
