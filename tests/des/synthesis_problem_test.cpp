@@ -132,7 +132,7 @@ TEST_CASE("malformed problems are rejected with the pointer of the offending val
     require_error(file, file, place, reason);
   };
   const std::string m1 = R"("models/machine1.json")";
-  check(R"({"plant": [)" + m1 + R"(, "models/machine2.txt"]})", "/plant/1", ".json or .gen");
+  check(R"({"plant": [)" + m1 + R"(, "models/machine2.txt"]})", "/plant/1", ".json, .gen, .ads or .fsm");
   check(R"({"plant": [)" + m1 + R"(, {"events": [{"name": "x", "controlable": true}], "states": [], "transitions": []}]})",
         "/plant/1/events/0/controlable", "unknown key");
   check(R"({"plant": [)" + m1 + R"(, {"events": [], "states": []}]})", "/plant/1",
