@@ -1,5 +1,5 @@
 // des check: controllable, normal, observable, nonblocking, nonconflicting, equivalent,
-// control-equivalent. Prints one JSON line (holds, witness, explanation) and exits 0 when
+// control-equivalent, observer, occ, lcc. Prints one JSON line (holds, witness, explanation) and exits 0 when
 // the property holds, 1 otherwise.
 
 #include <iostream>
@@ -13,7 +13,7 @@ namespace des::cli {
 namespace {
 
 struct CheckArgs {
-  std::vector<std::string> plants, inputs, controllable, observable;
+  std::vector<std::string> plants, inputs, controllable, observable, keep;
   std::vector<CLI::Option*> observable_options;  // --observable of normal and observable
   std::string supervisor, reduced, format;
   std::size_t max_states = 0;
@@ -31,6 +31,8 @@ int run_check(const CheckArgs& args, Property property) {
   request.engine = engine_choice(args.engine);
   request.names.supervisor = input_name(args.supervisor);
   request.names.reduced = input_name(args.reduced);
+  request.keep = args.keep;
+  request.keep_source = "--keep";
   bool observable_given = false;
   for (const CLI::Option* option : args.observable_options)
     observable_given = observable_given || option->count() > 0;
@@ -127,6 +129,26 @@ Subcommand add_check(CLI::App& parent) {
     add_format_option(*sub, args->format, Stdio::input);
   for (CLI::App* sub : {controllable, nonblocking, nonconflicting}) add_engine_options(*sub, args->engine);
   add_max_states_option(*equivalent, args->max_states, "Stop (exit 3) beyond this many states");
+
+  CLI::App* observer = app->add_subcommand(
+      "observer", "Is the projection onto the kept events an Lm-observer (L-observer with --closed-only)?");
+  CLI::App* occ = app->add_subcommand(
+      "occ", "Is the projection onto the kept events output control consistent?");
+  CLI::App* lcc = app->add_subcommand(
+      "lcc", "Is the projection onto the kept events locally control consistent?");
+  for (CLI::App* sub : {observer, occ, lcc}) {
+    sub->add_option("input", args->inputs, "Automaton")->required()->expected(1)->check(input_file());
+    add_list_option(*sub, "--keep", args->keep, "Events the projection keeps (comma-separated, repeatable)")
+        ->required();
+    add_format_option(*sub, args->format, Stdio::input);
+  }
+  observer->add_flag("--closed-only", args->closed_only,
+                     "The L-observer of the closed language instead of the Lm-observer");
+  add_max_states_option(*observer, args->max_states,
+                        "Stop (exit 3) beyond this many pairs of states in the counterexample search");
+  for (CLI::App* sub : {occ, lcc})
+    add_list_option(*sub, "--controllable", args->controllable,
+                    "Exactly these events are controllable (comma-separated, repeatable)");
 
   return {app, [=] {
             // require_subcommand(1): exactly one property was named.

@@ -3,12 +3,15 @@
 
 #include "des/checks/check_property.h"
 
+#include "des/checks/control_consistency.h"
 #include "des/checks/control_equivalence.h"
 #include "des/checks/controllability.h"
 #include "des/checks/language.h"
+#include "des/checks/natural_observer.h"
 #include "des/checks/nonblocking.h"
 #include "des/checks/normality.h"
 #include "des/checks/observability.h"
+#include "des/checks/supervision.h"
 #include "des/support/error.h"
 #include "des/symbolic/symbolic_checks.h"
 
@@ -19,7 +22,8 @@ namespace {
 constexpr Property kProperties[] = {Property::controllable,   Property::normal,
                                     Property::observable,     Property::nonblocking,
                                     Property::nonconflicting, Property::equivalent,
-                                    Property::control_equivalent};
+                                    Property::control_equivalent, Property::observer,
+                                    Property::occ,            Property::lcc};
 
 const Automaton& required(const Automaton* automaton, const char* what, Property property) {
   if (!automaton)
@@ -52,6 +56,24 @@ Verdict supervised(const CheckRequest& request) {
                                               : is_observable(request.plants, supervisor, options);
 }
 
+// observer, occ, lcc: the one automaton's projection onto the kept events.
+ProjectionVerdict projection_check(const CheckRequest& request) {
+  require_inputs(request, 1, 1);
+  const Automaton& a = *request.inputs.front();
+  const std::vector<std::uint8_t> kept = kept_event_mask(a, request.keep, request.keep_source);
+  if (request.property == Property::observer)
+    return check_natural_observer(
+        a, kept, request.closed_only ? ObserverLanguage::closed : ObserverLanguage::marked,
+        request.max_states);
+  Alphabet alphabet = a.alphabet();
+  if (request.events.controllable)
+    set_controllable(alphabet, *request.events.controllable, request.events.controllable_source);
+  const std::vector<std::uint8_t> controllable = controllable_event_mask(alphabet);
+  return request.property == Property::occ
+             ? check_output_control_consistency(a, kept, controllable)
+             : check_local_control_consistency(a, kept, controllable);
+}
+
 }  // namespace
 
 const char* property_name(Property property) {
@@ -63,6 +85,9 @@ const char* property_name(Property property) {
     case Property::nonconflicting: return "nonconflicting";
     case Property::equivalent: return "equivalent";
     case Property::control_equivalent: return "control-equivalent";
+    case Property::observer: return "observer";
+    case Property::occ: return "occ";
+    case Property::lcc: return "lcc";
   }
   return "";
 }
@@ -73,7 +98,7 @@ Property parse_property(const std::string& name, const std::string& source) {
   throw InputError(source, "",
                    "unknown property '" + name +
                        "' (expected controllable, normal, observable, nonblocking, "
-                       "nonconflicting, equivalent or control-equivalent)");
+                       "nonconflicting, equivalent, control-equivalent, observer, occ or lcc)");
 }
 
 CheckResult check_property(const CheckRequest& request) {
@@ -138,6 +163,15 @@ CheckResult check_property(const CheckRequest& request) {
       result.verdict = languages_equal(*request.inputs[0], *request.inputs[1], options);
       break;
     }
+    case Property::observer:
+    case Property::occ:
+    case Property::lcc: {
+      ProjectionVerdict checked = projection_check(request);
+      result.verdict = std::move(checked.verdict);
+      result.projection = std::move(checked.projection);
+      result.continuation = std::move(checked.continuation);
+      break;
+    }
   }
   return result;
 }
@@ -162,8 +196,14 @@ nlohmann::json to_json(const CheckResult& result) {
   if (verdict.holds) return line;
   line["witness"] = verdict.witness;
   line["explanation"] = verdict.explanation;
-  if (result.property == Property::normal || result.property == Property::observable)
+  if (result.property == Property::normal || result.property == Property::observable ||
+      result.property == Property::observer)
     line["look_alike"] = verdict.look_alike;
+  if (result.property == Property::observer || result.property == Property::occ ||
+      result.property == Property::lcc)
+    line["projection"] = result.projection;
+  if (result.property == Property::observer || result.property == Property::lcc)
+    line["continuation"] = result.continuation;
   if (result.nonconflict) {
     if (!result.nonconflict->witness_known) line["witness"] = nullptr;
     line["conflicting_subset"] = subset_json(result);

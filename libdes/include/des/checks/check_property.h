@@ -27,6 +27,9 @@ enum class Property {
   nonconflicting,
   equivalent,
   control_equivalent,
+  observer,
+  occ,
+  lcc,
 };
 
 /// "controllable", ..., "control-equivalent": the names of des check's subcommands.
@@ -57,10 +60,16 @@ struct CheckRequest {
   /// 0: none. Bounds the check's states or pairs (ResourceLimit beyond); the symbolic
   /// checks ignore it.
   std::size_t max_states = 0;
-  bool closed_only = false;  // observable: the closed-language condition alone
+  /// observable: the closed-language condition alone; observer: the L(G)-observer in
+  /// place of the Lm(G)-observer.
+  bool closed_only = false;
   /// controllable, nonblocking, nonconflicting: the engine and its settings.
   EngineChoice engine;
   CheckNames names;
+  /// observer, occ, lcc (one automaton in `inputs`, controllability from `events` for
+  /// occ and lcc): the events the projection keeps, and how messages name that list.
+  std::vector<std::string> keep;
+  std::string keep_source = "keep";
 };
 
 struct CheckResult {
@@ -73,6 +82,9 @@ struct CheckResult {
   CheckNames names;
   /// When auto chose the symbolic engine, why; else empty.
   std::string engine_note;
+  /// observer, occ, lcc when they fail: the projection of the witness and (observer, lcc)
+  /// the continuation of ProjectionVerdict.
+  std::vector<std::string> projection, continuation;
 };
 
 /// Decides the property. Nonconflict left undecided within the bounds is a
@@ -80,7 +92,8 @@ struct CheckResult {
 CheckResult check_property(const CheckRequest& request);
 
 /// des check's JSON line: property and holds; when it fails, witness and explanation
-/// (and look_alike for normal and observable); for nonconflicting, method and, on a
+/// (and look_alike for normal, observable and observer; projection for observer, occ and
+/// lcc, continuation for observer and lcc); for nonconflicting, method and, on a
 /// conflict, conflicting_subset (by names, else positions) and subset_witness.
 nlohmann::json to_json(const CheckResult& result);
 
