@@ -20,6 +20,7 @@
 #include "des/operations/automaton_info.h"
 #include "des/operations/determinize.h"
 #include "des/operations/minimize.h"
+#include "des/operations/observer_extension.h"
 #include "des/operations/projection.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
@@ -55,6 +56,7 @@ struct CheckArgs {
   std::size_t max_states = 0;
   bool closed_only = false;
   des::EngineSettings engine;
+  EventList keep;
 };
 
 // What a property takes, as the options of its des check subcommand.
@@ -73,7 +75,16 @@ constexpr CheckShape kCheckShapes[] = {
     {des::Property::nonconflicting, 1, kAnyNumber, false, false, false, false, true, true, false},
     {des::Property::equivalent, 2, 2, false, false, false, false, true, false, false},
     {des::Property::control_equivalent, 0, 0, true, true, false, false, true, false, false},
+    {des::Property::observer, 1, 1, false, false, false, false, true, false, true},
+    {des::Property::occ, 1, 1, false, false, true, false, false, false, false},
+    {des::Property::lcc, 1, 1, false, false, true, false, false, false, false},
 };
+
+// The properties of a projection, which need keep= and alone take it.
+bool takes_keep(des::Property property) {
+  return property == des::Property::observer || property == des::Property::occ ||
+         property == des::Property::lcc;
+}
 
 // Refuses, with TypeError, the arguments the property does not take and the missing ones.
 void require_shape(des::Property property, const CheckArgs& args) {
@@ -100,6 +111,8 @@ void require_shape(des::Property property, const CheckArgs& args) {
   refuse(!shape->observable && args.observable, "takes no observable=");
   refuse(!shape->bounded && args.max_states != 0, "takes no max_states=");
   refuse(!shape->closed_only && args.closed_only, "takes no closed_only=");
+  refuse(takes_keep(property) != args.keep.has_value(),
+         takes_keep(property) ? "needs keep=" : "takes no keep=");
   const des::EngineSettings defaults;
   refuse(!shape->engine && (args.engine.engine != defaults.engine ||
                             args.engine.order != defaults.order ||
@@ -118,6 +131,7 @@ py::object run_check(const std::string& property_name, const CheckArgs& args) {
   request.max_states = args.max_states;
   request.closed_only = args.closed_only;
   request.engine = des::engine_choice(args.engine);
+  if (args.keep) request.keep = *args.keep;
   AutomatonList plants, inputs;
   if (!args.plant.is_none()) {
     plants = plant_list(args.plant);
@@ -223,10 +237,11 @@ void bind_operations(py::module_& m) {
          const py::object& supervisor, const py::object& reduced, const EventList& controllable,
          const EventList& observable, std::size_t max_states, bool closed_only,
          const std::string& engine, const std::string& bdd_order, const std::string& bdd_schedule,
-         bool bdd_reorder, std::size_t bdd_nodes) {
+         bool bdd_reorder, std::size_t bdd_nodes, const EventList& keep) {
         return run_check(property, {inputs, plant, supervisor, reduced, controllable, observable,
                                     max_states, closed_only,
-                                    {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes}});
+                                    {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes},
+                                    keep});
       },
       py::arg("property"), py::arg("plant") = py::none(),
       py::arg("supervisor") = py::none(), py::arg("reduced") = py::none(),
@@ -234,7 +249,7 @@ void bind_operations(py::module_& m) {
       py::arg("max_states") = 0, py::arg("closed_only") = false,
       py::arg("engine") = "explicit", py::arg("bdd_order") = "force",
       py::arg("bdd_schedule") = "chaining", py::arg("bdd_reorder") = false,
-      py::arg("bdd_nodes") = 0,
+      py::arg("bdd_nodes") = 0, py::arg("keep") = py::none(),
       "des check PROPERTY: a dict of its JSON line (property, holds and, when it fails, "
       "witness and explanation; look_alike for normal and observable; method, "
       "conflicting_subset and subset_witness for nonconflicting). controllable, normal, "
@@ -242,7 +257,11 @@ void bind_operations(py::module_& m) {
       "closed_only= (observable); nonblocking: one automaton; nonconflicting: one or more; "
       "equivalent: two; control-equivalent: plant=, supervisor=, reduced=. controllable, "
       "nonblocking and nonconflicting take engine='explicit', 'symbolic' or 'auto' and "
-      "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*).");
+      "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*). "
+      "observer, occ, lcc: one automaton and keep= (the kept events); observer takes "
+      "closed_only= (the L-observer) and max_states=, occ and lcc controllable=; on "
+      "failure the dict has projection and (observer, lcc) continuation, and look_alike "
+      "for observer.");
 
   m.def(
       "minimize",
@@ -267,6 +286,29 @@ void bind_operations(py::module_& m) {
       },
       py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("max_states") = 0,
       "des project --keep: the natural projection onto the kept events, determinized.");
+
+  m.def(
+      "observer",
+      [](const des::Automaton& input, const std::vector<std::string>& keep, bool closed_only,
+         std::size_t max_states) {
+        des::ObserverExtensionRequest request;
+        request.automaton = &input;
+        request.keep = keep;
+        request.language = closed_only ? des::ObserverLanguage::closed : des::ObserverLanguage::marked;
+        request.max_states = max_states;
+        des::ObserverExtension extension;
+        {
+          const LongCall call;
+          extension = des::extend_to_observer(request);
+        }
+        py::object report = to_python(des::to_json(extension));
+        return py::make_tuple(std::move(extension.projection), std::move(report));
+      },
+      py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("closed_only") = false,
+      py::arg("max_states") = 0,
+      "des observer --keep: (projection, report): the kept events extended until the "
+      "projection onto them is an Lm-observer (an L-observer with closed_only=True), the "
+      "minimal deterministic projection onto them, and des observer's JSON line as a dict.");
 
   m.def(
       "bisimilar",

@@ -52,6 +52,7 @@ Subcommand add_verify(CLI::App& parent);
 Subcommand add_plot(CLI::App& parent);
 Subcommand add_reduce(CLI::App& parent);
 Subcommand add_codegen(CLI::App& parent);
+Subcommand add_observer(CLI::App& parent);
 
 /// Runs `body`; no exception escapes. Each becomes one line on stderr and an exit code:
 /// "des: error: ..." and kInputError, or "des: stopped: ..." and kResourceLimit for

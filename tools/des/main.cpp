@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
                                             add_condat(app),  add_info(app),    add_bisim(app),
                                             add_abstract(app), add_simulate(app), add_run(app),
                                             add_verify(app),  add_plot(app),    add_reduce(app),
-                                            add_codegen(app)};
+                                            add_codegen(app), add_observer(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
