@@ -47,3 +47,6 @@ endif()
 # A team of followers on the prioritised route: plans for N = 2..6, a flight and the
 # team's sampled flights of team_four_diamond.
 des_add_bench(des_bench_team bench_team.cpp des::abstraction)
+
+# The natural observer test and check on 10^4 to 10^5 states, an observer and not.
+des_add_bench(des_bench_observer bench_observer.cpp des::des)
