@@ -1,5 +1,5 @@
-// The observer test of natural_observer.h. With F(x) = P(Lm(G, x)), P is an Lm-observer
-// iff F(x) = P(s)\P(Lm(G)) for every s reaching x. Then F is constant on the classes of
+// The observer test of natural_observer.h. With F(x) = P(Lm(G, x)) (L(G, x) for the
+// closed language), P is an observer iff F(x) = P(s)\P(Lm(G)) for every s reaching x. Then F is constant on the classes of
 // the smallest equivalence that relates the ends of every silent (erased) transition and
 // is closed under kept successors; conversely, when the signature "a marked state follows
 // silently; these kept events follow silently and lead on to a marked state" is constant
