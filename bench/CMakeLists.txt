@@ -50,3 +50,5 @@ des_add_bench(des_bench_team bench_team.cpp des::abstraction)
 
 # The diagnosability verifier on sparse automata of 10^4, 3 10^4 and 10^5 states.
 des_add_bench(des_bench_diagnosability bench_diagnosability.cpp des::des)
+# The natural observer test and check on 10^4 to 10^5 states, an observer and not.
+des_add_bench(des_bench_observer bench_observer.cpp des::des)

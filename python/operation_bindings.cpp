@@ -24,6 +24,7 @@
 #include "des/operations/automaton_info.h"
 #include "des/operations/determinize.h"
 #include "des/operations/minimize.h"
+#include "des/operations/observer_extension.h"
 #include "des/operations/projection.h"
 #include "des/operations/synchronous_product.h"
 #include "des/support/error.h"
@@ -80,6 +81,7 @@ struct CheckArgs {
   bool closed_only = false;
   des::EngineSettings engine;
   py::object fault;  // diagnosable
+  EventList keep;
 };
 
 // What a property takes, as the options of its des check subcommand.
@@ -99,6 +101,9 @@ constexpr CheckShape kCheckShapes[] = {
     {des::Property::equivalent, 2, 2, false, false, false, false, true, false, false},
     {des::Property::control_equivalent, 0, 0, true, true, false, false, true, false, false},
     {des::Property::diagnosable, 1, 1, false, false, false, true, true, false, false},
+    {des::Property::observer, 1, 1, false, false, false, false, true, false, true},
+    {des::Property::occ, 1, 1, false, false, true, false, false, false, false},
+    {des::Property::lcc, 1, 1, false, false, true, false, false, false, false},
 };
 
 // fault=: a list of event names (one class), or a dict of class names to such lists, as
@@ -121,6 +126,12 @@ std::vector<des::FaultClass> fault_classes(const py::object& fault) {
     return classes;
   }
   return {{"", events(fault)}};
+}
+
+// The properties of a projection, which need keep= and alone take it.
+bool takes_keep(des::Property property) {
+  return property == des::Property::observer || property == des::Property::occ ||
+         property == des::Property::lcc;
 }
 
 // Refuses, with TypeError, the arguments the property does not take and the missing ones.
@@ -150,6 +161,8 @@ void require_shape(des::Property property, const CheckArgs& args) {
   refuse(!shape->closed_only && args.closed_only, "takes no closed_only=");
   const bool diagnosable = property == des::Property::diagnosable;
   refuse(diagnosable == args.fault.is_none(), diagnosable ? "needs fault=" : "takes no fault=");
+  refuse(takes_keep(property) != args.keep.has_value(),
+         takes_keep(property) ? "needs keep=" : "takes no keep=");
   const des::EngineSettings defaults;
   refuse(!shape->engine && (args.engine.engine != defaults.engine ||
                             args.engine.order != defaults.order ||
@@ -168,6 +181,7 @@ py::object run_check(const std::string& property_name, const CheckArgs& args) {
   request.max_states = args.max_states;
   request.closed_only = args.closed_only;
   request.engine = des::engine_choice(args.engine);
+  if (args.keep) request.keep = *args.keep;
   AutomatonList plants, inputs;
   if (!args.plant.is_none()) {
     plants = plant_list(args.plant);
@@ -299,11 +313,11 @@ void bind_operations(py::module_& m) {
          const py::object& supervisor, const py::object& reduced, const EventList& controllable,
          const EventList& observable, std::size_t max_states, bool closed_only,
          const std::string& engine, const std::string& bdd_order, const std::string& bdd_schedule,
-         bool bdd_reorder, std::size_t bdd_nodes, const py::object& fault) {
+         bool bdd_reorder, std::size_t bdd_nodes, const py::object& fault, const EventList& keep) {
         return run_check(property, {inputs, plant, supervisor, reduced, controllable, observable,
                                     max_states, closed_only,
                                     {engine, bdd_order, bdd_schedule, bdd_reorder, bdd_nodes},
-                                    fault});
+                                    fault, keep});
       },
       py::arg("property"), py::arg("plant") = py::none(),
       py::arg("supervisor") = py::none(), py::arg("reduced") = py::none(),
@@ -311,7 +325,7 @@ void bind_operations(py::module_& m) {
       py::arg("max_states") = 0, py::arg("closed_only") = false,
       py::arg("engine") = "explicit", py::arg("bdd_order") = "force",
       py::arg("bdd_schedule") = "chaining", py::arg("bdd_reorder") = false,
-      py::arg("bdd_nodes") = 0, py::arg("fault") = py::none(),
+      py::arg("bdd_nodes") = 0, py::arg("fault") = py::none(), py::arg("keep") = py::none(),
       "des check PROPERTY: a dict of its JSON line (property, holds and, when it fails, "
       "witness and explanation; look_alike for normal and observable; method, "
       "conflicting_subset and subset_witness for nonconflicting). controllable, normal, "
@@ -321,7 +335,11 @@ void bind_operations(py::module_& m) {
       "nonblocking and nonconflicting take engine='explicit', 'symbolic' or 'auto' and "
       "bdd_order=, bdd_schedule=, bdd_reorder=, bdd_nodes= (des check --engine, --bdd-*). "
       "diagnosable: one automaton, fault= (a list of events: one class; a dict of class "
-      "names to lists), observable=, max_states=; adds classes, live, unobservable_cycle.");
+      "names to lists), observable=, max_states=; adds classes, live, unobservable_cycle. "
+      "observer, occ, lcc: one automaton and keep= (the kept events); observer takes "
+      "closed_only= (the L-observer) and max_states=, occ and lcc controllable=; on "
+      "failure the dict has projection and (observer, lcc) continuation, and look_alike "
+      "for observer.");
 
   m.def(
       "minimize",
@@ -346,6 +364,29 @@ void bind_operations(py::module_& m) {
       },
       py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("max_states") = 0,
       "des project --keep: the natural projection onto the kept events, determinized.");
+
+  m.def(
+      "observer",
+      [](const des::Automaton& input, const std::vector<std::string>& keep, bool closed_only,
+         std::size_t max_states) {
+        des::ObserverExtensionRequest request;
+        request.automaton = &input;
+        request.keep = keep;
+        request.language = closed_only ? des::ObserverLanguage::closed : des::ObserverLanguage::marked;
+        request.max_states = max_states;
+        des::ObserverExtension extension;
+        {
+          const LongCall call;
+          extension = des::extend_to_observer(request);
+        }
+        py::object report = to_python(des::to_json(extension));
+        return py::make_tuple(std::move(extension.projection), std::move(report));
+      },
+      py::arg("automaton"), py::arg("keep"), py::kw_only(), py::arg("closed_only") = false,
+      py::arg("max_states") = 0,
+      "des observer --keep: (projection, report): the kept events extended until the "
+      "projection onto them is an Lm-observer (an L-observer with closed_only=True), the "
+      "minimal deterministic projection onto them, and des observer's JSON line as a dict.");
 
   m.def(
       "bisimilar",

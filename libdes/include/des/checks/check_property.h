@@ -29,6 +29,9 @@ enum class Property {
   equivalent,
   control_equivalent,
   diagnosable,
+  observer,
+  occ,
+  lcc,
 };
 
 /// "controllable", ..., "control-equivalent", "diagnosable": the names of des check's subcommands.
@@ -59,7 +62,9 @@ struct CheckRequest {
   /// 0: none. Bounds the check's states or pairs (ResourceLimit beyond); the symbolic
   /// checks ignore it.
   std::size_t max_states = 0;
-  bool closed_only = false;  // observable: the closed-language condition alone
+  /// observable: the closed-language condition alone; observer: the L(G)-observer in
+  /// place of the Lm(G)-observer.
+  bool closed_only = false;
   /// controllable, nonblocking, nonconflicting: the engine and its settings.
   EngineChoice engine;
   CheckNames names;
@@ -67,6 +72,10 @@ struct CheckRequest {
   /// their list; `events.observable` replaces the file's observability.
   std::vector<FaultClass> faults;
   std::string fault_source = "fault";
+  /// observer, occ, lcc (one automaton in `inputs`, controllability from `events` for
+  /// occ and lcc): the events the projection keeps, and how messages name that list.
+  std::vector<std::string> keep;
+  std::string keep_source = "keep";
 };
 
 struct CheckResult {
@@ -81,6 +90,9 @@ struct CheckResult {
   std::string engine_note;
   /// diagnosable only: the verdict of each fault class and the assumptions.
   std::optional<DiagnosabilityResult> diagnosability;
+  /// observer, occ, lcc when they fail: the projection of the witness and (observer, lcc)
+  /// the continuation of ProjectionVerdict.
+  std::vector<std::string> projection, continuation;
 };
 
 /// Decides the property. Nonconflict left undecided within the bounds is a
@@ -88,7 +100,8 @@ struct CheckResult {
 CheckResult check_property(const CheckRequest& request);
 
 /// des check's JSON line: property and holds; when it fails, witness and explanation
-/// (and look_alike for normal and observable); for nonconflicting, method and, on a
+/// (and look_alike for normal, observable and observer; projection for observer, occ and
+/// lcc, continuation for observer and lcc); for nonconflicting, method and, on a
 /// conflict, conflicting_subset (by names, else positions) and subset_witness; for
 /// diagnosable, whether or not it holds, the fields of to_json(DiagnosabilityResult), and
 /// on failure look_alike (the fault-free run of the first class that fails).
