@@ -254,3 +254,22 @@ TEST_CASE("des run draws a refused team's starts and partitions, with no traceba
   CHECK(record["followers"][1]["partition"] == nlohmann::json({{"Rm", 50.0}, {"nr", 10}, {"ntheta", 20}}));
   CHECK(record["followers"][1]["refined"].is_null());
 }
+
+TEST_CASE("des run flies eight followers on a ring, their partitions refined") {
+  ScratchDir dir("team_eight");
+  const std::string out = dir / "out";
+  const Run run = run_ok({"run", scenario("team_eight_ring.json"), "--out", out, "--no-figures"});
+  const nlohmann::json summary = nlohmann::json::parse(run.out);
+  CHECK(summary["synthesis"] == "prioritised");
+  CHECK(summary["formation_kept"] == true);
+  CHECK(summary["entered_forbidden"] == false);
+  CHECK(summary["min_separation_m"].get<double>() >= 4);
+  REQUIRE(summary["followers"].size() == 8);
+  const nlohmann::json record = nlohmann::json::parse(read_text(out + "/team.json"));
+  // The file's partitions cannot separate the starts: every follower flies a finer one.
+  for (const nlohmann::json& follower : record["followers"]) {
+    CHECK(follower["partition"]["nr"] == 19);
+    CHECK(follower["refined"].is_string());
+  }
+  CHECK(record["plan"]["waves"].size() == 2);
+}
