@@ -104,6 +104,46 @@ TEST_CASE("sector distance: random sectors against dense sampling") {
   CHECK(meeting > 20);
 }
 
+TEST_CASE("the distance from a point to a sector is the least over a fine sampling of it") {
+  std::mt19937_64 rng(26122026);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double inner = unit(rng) < 0.2 ? 0 : 5 * unit(rng);
+    const AnnularSector sector{Vec2(unit(rng), unit(rng)), inner, inner + 0.5 + 5 * unit(rng),
+                               7 * unit(rng) - 3.5, 0.1 + 3 * unit(rng)};
+    const Vec2 x(30 * unit(rng) - 15, 30 * unit(rng) - 15);
+    double sampled = INFINITY;
+    constexpr int kSteps = 300;
+    for (int i = 0; i <= kSteps; ++i)
+      for (int j = 0; j <= kSteps; ++j) {
+        const double rho = sector.inner + (sector.outer - sector.inner) * i / kSteps;
+        const double phi = sector.begin + sector.span * j / kSteps;
+        sampled = std::min(sampled, (sector.centre + rho * Vec2(std::cos(phi), std::sin(phi)) - x).norm());
+      }
+    const double exact = point_sector_distance(sector, x);
+    INFO("trial " << trial << ": exact " << exact << ", sampled " << sampled);
+    CHECK(exact <= sampled + 1e-9);
+    // The sampling's own resolution: half a step of radius and of arc at the outer radius.
+    CHECK(sampled <= exact + (sector.outer - sector.inner) / kSteps + sector.outer * sector.span / kSteps);
+  }
+}
+
+TEST_CASE("the regions near a point are those every region evaluated gives") {
+  std::mt19937_64 rng(27122026);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> nr(2, 12), ntheta(3, 60);
+  for (int trial = 0; trial < 300; ++trial) {
+    const PolarPartition p(5 + 45 * unit(rng), nr(rng), ntheta(rng));
+    const Vec2 centre(20 * unit(rng) - 10, 20 * unit(rng) - 10), x(80 * unit(rng) - 40, 80 * unit(rng) - 40);
+    const double distance = 0.1 + 8 * unit(rng);
+    std::vector<RegionId> expected;
+    for (RegionId r = 0; r < p.num_regions(); ++r)
+      if (point_sector_distance(region_sector(p, r, centre), x) < distance) expected.push_back(r);
+    INFO("trial " << trial);
+    CHECK(regions_near(p, centre, x, distance) == expected);
+  }
+}
+
 TEST_CASE("conflicting regions agree with every pair evaluated on random partitions") {
   // The search only evaluates the regions near each one; brute force evaluates all.
   std::mt19937_64 rng(25122026);

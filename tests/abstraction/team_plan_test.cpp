@@ -411,3 +411,50 @@ TEST_CASE("team plan: a start is planned once and that plan is the one flown") {
   CHECK_FALSE(beyond.plan);
   CHECK(beyond.refusal.find("beyond its horizon") != std::string::npos);
 }
+
+TEST_CASE("team plan: a follower waiting at its start is kept apart by where it holds") {
+  // Against the flights: each follower that waits at its start stays, while it waits,
+  // within the margin of the points the planner says it holds at, and every flight keeps
+  // the separation. The hold points admit at least the starts the regions admit.
+  const TeamModel model = small_team(kThree);
+  TeamSynthesisOptions options;
+  options.route = TeamRoute::prioritised;
+  const TeamSupervision supervision = synthesise_team(model, options);
+  const TeamPlanner& planner = *supervision.planner;
+  SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
+  std::size_t by_regions = 0, by_holds = 0, waited = 0;
+  for (std::uint64_t key = 1; key <= 150; ++key) {
+    std::vector<Vec2> starts;
+    for (std::size_t i = 0; i < model.size(); ++i)
+      starts.push_back(disc_start(model.follower(i).model.partition(), des::splitmix64(key * 11 + i)));
+    const PlannedStart planned = planner.plan_start(starts);
+    const bool regions_admit = planner.plan(planned.regions).has_value();
+    by_regions += regions_admit;
+    if (!planned.plan) {
+      INFO("key " << key << ": " << planned.refusal);
+      CHECK_FALSE(regions_admit);
+      continue;
+    }
+    ++by_holds;
+    const TeamSimulationResult flight = simulate_team(model, supervision, starts, simulation, &planned);
+    INFO("key " << key << ": " << flight.stop_reason);
+    REQUIRE(flight.status == SimulationStatus::completed);
+    CHECK(flight.min_separation >= model.scenario().separation);
+    for (const TeamWait& wait : flight.waits) {
+      if (wait.t != 0) continue;  // a wait at the start, before any label of its own
+      const std::size_t i = wait.follower;
+      const std::vector<Vec2> holds = planner.hold_points(i, planned.regions[i], starts[i]);
+      REQUIRE_FALSE(holds.empty());
+      ++waited;
+      for (const Sample& sample : flight.followers[i].samples) {
+        if (sample.label != Label::C0 || sample.region != planned.regions[i]) break;
+        double nearest = INFINITY;
+        for (const Vec2& p : holds) nearest = std::min(nearest, (sample.relative - p).norm());
+        CHECK(nearest <= TeamPlanner::kHoldMargin);
+      }
+    }
+  }
+  CHECK(by_holds >= by_regions);
+  CHECK(by_holds > by_regions);  // the hold points admit starts the regions refuse
+  CHECK(waited > 10);
+}

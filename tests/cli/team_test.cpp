@@ -207,36 +207,35 @@ std::string crossing_three(const std::string& extra) {
 }
 }  // namespace
 
-TEST_CASE("des run refines the partitions a start conflict names and flies the team") {
-  ScratchDir dir("team_refined");
+TEST_CASE("des run keeps others apart from where a waiting follower holds, not its region") {
+  // West and south start 11.2 m apart in regions closer than the separation: apart by
+  // where they hold under C0, the paper's partition flies them.
+  ScratchDir dir("team_held");
   const std::string file = dir / "crossing_three.json";
   write_text(file, crossing_three(""));
   const std::string out = dir / "out";
-  const Run run = run_ok({"run", file, "--out", out, "--no-figures"});
+  const Run run = run_ok({"run", file, "--out", out, "--no-figures", "--duration", "400"});
   const nlohmann::json summary = nlohmann::json::parse(run.out);
   CHECK(summary["formation_kept"] == true);
   CHECK(summary["min_separation_m"].get<double>() >= 3);
   CHECK(summary["entered_forbidden"] == false);
   const nlohmann::json record = nlohmann::json::parse(read_text(out + "/team.json"));
   CHECK(record["plan"].contains("waves"));
-  // West and south were split once (each ring and sector in two); east kept the file's.
-  const nlohmann::json finer = {{"Rm", 50.0}, {"nr", 19}, {"ntheta", 39}};
-  CHECK(record["followers"][0]["partition"] == finer);
-  CHECK(record["followers"][2]["partition"] == finer);
-  CHECK(record["followers"][1]["partition"] == nlohmann::json({{"Rm", 50.0}, {"nr", 10}, {"ntheta", 20}}));
-  CHECK(record["followers"][0]["refined"] == "west in R_7_2 and south in R_8_5 start in conflict");
-  CHECK(record["followers"][1]["refined"].is_null());
-  CHECK(record["followers"][0]["start_region"] == "R_13_4");
-  // Each follower's files describe the partition it flew.
-  const nlohmann::json regions = nlohmann::json::parse(read_text(out + "/west/regions.json"));
-  CHECK(regions["nr"] == 19);
+  for (const nlohmann::json& follower : record["followers"]) {
+    CHECK(follower["partition"] == nlohmann::json({{"Rm", 50.0}, {"nr", 10}, {"ntheta", 20}}));
+    CHECK(follower["refined"].is_null());
+  }
+  CHECK(record["followers"][0]["start_region"] == "R_7_2");
 }
 
 TEST_CASE("des run draws a refused team's starts and partitions, with no traceback") {
-  // max_regions at the paper's 171 regions forbids the refinement that would fly it.
+  // South starts 3.5 m from west, so near that where they would hold comes closer than
+  // the 3 m separation; max_regions at the paper's 171 regions forbids any refinement.
   ScratchDir dir("team_refused_figures");
   const std::string file = dir / "crossing_three.json";
-  write_text(file, crossing_three(R"( "max_regions": 171,)"));
+  std::string text = crossing_three(R"( "max_regions": 171,)");
+  text.replace(text.find("[0, 15]"), 7, "[10, 23.5]");
+  write_text(file, text);
   const std::string out = dir / "out";
   const Run run = run_des({"run", file, "--out", out});
   CHECK(run.code == 1);
@@ -247,10 +246,10 @@ TEST_CASE("des run draws a refused team's starts and partitions, with no traceba
   CHECK(undeclared_files(out).empty());
   const nlohmann::json record = nlohmann::json::parse(read_text(out + "/team.json"));
   CHECK(record["plan"]["refused"] ==
-        "west in R_7_2 and south in R_8_5 start in conflict; no partition it names can be refined within max_regions");
+        "west in R_7_2 and south in R_9_5 start in conflict; no partition it names can be refined within max_regions");
   REQUIRE(record["followers"].size() == 3);
   CHECK(record["followers"][0]["start_region"] == "R_7_2");
-  CHECK(record["followers"][2]["start"] == nlohmann::json::array({0.0, 15.0}));
+  CHECK(record["followers"][2]["start"] == nlohmann::json::array({10.0, 23.5}));
   CHECK(record["followers"][1]["partition"] == nlohmann::json({{"Rm", 50.0}, {"nr", 10}, {"ntheta", 20}}));
   CHECK(record["followers"][1]["refined"].is_null());
 }

@@ -177,6 +177,62 @@ double sector_distance(const AnnularSector& first, const AnnularSector& second) 
   return best;
 }
 
+double point_sector_distance(const AnnularSector& sector, const Vec2& x) {
+  if (contains(sector, x)) return 0;
+  const Vec2 v = x - sector.centre;
+  const double rho = v.norm();
+  double best = std::numeric_limits<double>::infinity();
+  // The arcs, where x's angle lies within the span; else their ends, which the radial
+  // segments hold.
+  if (rho > 0 && in_range(std::atan2(v.y(), v.x()), sector.begin, sector.span))
+    best = std::min(std::abs(rho - sector.outer), sector.inner > 0 ? std::abs(rho - sector.inner) : best);
+  for (const double phi : {sector.begin, sector.begin + sector.span}) {
+    const Vec2 u(std::cos(phi), std::sin(phi));
+    const double along = std::clamp(v.dot(u), sector.inner, sector.outer);
+    best = std::min(best, (v - along * u).norm());
+  }
+  return best;
+}
+
+namespace {
+
+// Calls visit(b) for every region b of `partition` that can meet the disc of radius
+// `reach` about q (relative to the partition's centre): its ring range and, when the
+// disc leaves out the centre, its sector range. A superset; O(regions visited).
+template <typename Visit>
+void regions_around(const PolarPartition& partition, const Vec2& q, double reach, Visit visit) {
+  const int rings = partition.num_rings(), sectors = partition.num_sectors();
+  const double two_pi = 2 * des::kPi;
+  const double distance = q.norm();
+  const int ring_lo = std::max(0, static_cast<int>(std::floor((distance - reach) / partition.ring_width())));
+  const int ring_hi = std::min(rings - 1, static_cast<int>(std::floor((distance + reach) / partition.ring_width())));
+  if (ring_lo > ring_hi) return;
+  int sector_lo = 0, sector_hi = sectors - 1;  // sectors lo..hi, modulo `sectors`
+  if (distance > reach) {
+    const double half = std::asin(reach / distance);
+    if (2 * half < two_pi - 2 * partition.sector_width()) {
+      double from = std::atan2(q.y(), q.x()) - half;
+      from -= two_pi * std::floor(from / two_pi);
+      sector_lo = static_cast<int>(std::floor(from / partition.sector_width()));
+      sector_hi = sector_lo + static_cast<int>(std::ceil(2 * half / partition.sector_width())) + 1;
+    }
+  }
+  for (int ring = ring_lo; ring <= ring_hi; ++ring)
+    for (int k = sector_lo; k <= sector_hi && k - sector_lo < sectors; ++k) visit(partition.id({ring, k % sectors}));
+}
+
+}  // namespace
+
+std::vector<RegionId> regions_near(const PolarPartition& partition, const Vec2& centre, const Vec2& x,
+                                   double distance) {
+  std::vector<RegionId> near;
+  regions_around(partition, x - centre, distance, [&](RegionId b) {
+    if (point_sector_distance(region_sector(partition, b, centre), x) < distance) near.push_back(b);
+  });
+  std::sort(near.begin(), near.end());
+  return near;
+}
+
 std::vector<std::pair<RegionId, RegionId>> conflicting_regions(const PolarPartition& first,
                                                                const Vec2& first_centre,
                                                                const PolarPartition& second,
@@ -184,42 +240,21 @@ std::vector<std::pair<RegionId, RegionId>> conflicting_regions(const PolarPartit
                                                                double separation) {
   std::vector<std::pair<RegionId, RegionId>> pairs;
   std::vector<RegionId> near;
-  const int rings = second.num_rings(), sectors = second.num_sectors();
-  const double two_pi = 2 * des::kPi;
   for (RegionId a = 0; a < first.num_regions(); ++a) {
     const AnnularSector sa = region_sector(first, a, first_centre);
     // A disc about the middle of a's sector that holds it: its farthest points from the
     // middle are its corners. A region of `second` within `separation` of a meets the
-    // disc grown by `separation`, which bounds its ring and, when the disc leaves out
-    // second's centre, its sectors.
+    // disc grown by `separation`.
     const double mid_angle = sa.begin + sa.span / 2, mid_radius = (sa.inner + sa.outer) / 2;
     const Vec2 middle = sa.centre + mid_radius * Vec2(std::cos(mid_angle), std::sin(mid_angle));
     double reach = 0;
     for (const double rho : {sa.inner, sa.outer})
       for (const double phi : {sa.begin, sa.begin + sa.span})
         reach = std::max(reach, (sa.centre + rho * Vec2(std::cos(phi), std::sin(phi)) - middle).norm());
-    reach += separation;
-    const Vec2 q = middle - second_centre;
-    const double distance = q.norm();
-    const int ring_lo = std::max(0, static_cast<int>(std::floor((distance - reach) / second.ring_width())));
-    const int ring_hi = std::min(rings - 1, static_cast<int>(std::floor((distance + reach) / second.ring_width())));
-    if (ring_lo > ring_hi) continue;
-    int sector_lo = 0, sector_hi = sectors - 1;  // sectors lo..hi, modulo `sectors`
-    if (distance > reach) {
-      const double half = std::asin(reach / distance);
-      if (2 * half < two_pi - 2 * second.sector_width()) {
-        double from = std::atan2(q.y(), q.x()) - half;
-        from -= two_pi * std::floor(from / two_pi);
-        sector_lo = static_cast<int>(std::floor(from / second.sector_width()));
-        sector_hi = sector_lo + static_cast<int>(std::ceil(2 * half / second.sector_width())) + 1;
-      }
-    }
     near.clear();
-    for (int ring = ring_lo; ring <= ring_hi; ++ring)
-      for (int k = sector_lo; k <= sector_hi && k - sector_lo < sectors; ++k) {
-        const RegionId b = second.id({ring, k % sectors});
-        if (sector_distance(sa, region_sector(second, b, second_centre)) < separation) near.push_back(b);
-      }
+    regions_around(second, middle - second_centre, reach + separation, [&](RegionId b) {
+      if (sector_distance(sa, region_sector(second, b, second_centre)) < separation) near.push_back(b);
+    });
     std::sort(near.begin(), near.end());
     for (const RegionId b : near) pairs.emplace_back(a, b);
   }

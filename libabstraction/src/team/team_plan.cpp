@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "abstraction/certification/exit_analysis.h"
+#include "abstraction/control/actuator.h"
+#include "abstraction/partition/sector_distance.h"
+#include "abstraction/simulation/simulation.h"
 #include "abstraction/team/team_separation.h"
 #include "des/synthesis/attractor.h"
 
@@ -51,9 +54,33 @@ des::StateId TeamPlanner::settle(std::size_t i, des::StateId state) const {
   }
 }
 
+std::vector<Vec2> TeamPlanner::hold_points(std::size_t i, RegionId r, const Vec2& x) const {
+  const TeamFollower& f = model_.follower(i);
+  if (f.layout.hold[r] == des::kNoState) return {};
+  const PolarPartition& partition = f.model.partition();
+  Actuator actuator(partition, f.model.scenario().tables);
+  actuator.start(r, Label::C0, 0);
+  std::vector<Vec2> points{x};
+  Vec2 at = x;
+  constexpr double kStep = 0.05, kSettled = 1e-7;  // s; m per step
+  for (double t = 0; t < kHoldHorizon; t += kStep) {
+    const Rk4Step step = rk4_step(partition, actuator, at, t, kStep, 1e-9);
+    if (step.crossed) return {};
+    const double moved = (step.x - at).norm();
+    at = step.x;
+    if ((at - points.back()).norm() >= kHoldSpacing) points.push_back(at);
+    if (moved < kSettled) {
+      points.push_back(at);
+      return points;
+    }
+  }
+  return {};
+}
+
 des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
                                const std::vector<std::pair<std::size_t, RegionId>>& regions,
-                               std::vector<TeamPlanStep>& steps, std::vector<RegionId>& passed) const {
+                               const std::vector<RegionId>& held, std::vector<TeamPlanStep>& steps,
+                               std::vector<RegionId>& passed) const {
   const TeamFollower& f = model_.follower(i);
   const des::Automaton& plant = f.plant;
   const std::size_t n = model_.size();
@@ -61,6 +88,7 @@ des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
   for (RegionId r = 0; r < blocked.size(); ++r) blocked[r] = f.model.forbidden(r);
   for (const auto& [j, region] : regions)
     for (const RegionId r : conflicting_[i * n + j][region]) blocked[r] = 1;
+  for (const RegionId r : held) blocked[r] = 1;
 
   // The plant with every state in a blocked region (and beyond the horizon) made an
   // unmarked sink: a controllable move there is never chosen, and a raised event
@@ -109,7 +137,8 @@ des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
 }
 
 std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, std::string* why,
-                                          std::vector<std::size_t>* blocked) const {
+                                          std::vector<std::size_t>* blocked,
+                                          const std::vector<Vec2>* points) const {
   const std::size_t n = model_.size();
   if (starts.size() != n) throw std::invalid_argument("team plan: one start per follower is needed");
   const auto refuse = [&](std::string reason, std::vector<std::size_t> named) -> std::optional<TeamPlan> {
@@ -126,16 +155,45 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
   const auto where = [&](std::size_t i, RegionId r) {
     return model_.follower(i).name + " in " + model_.follower(i).model.partition().region_name(r);
   };
+  // Where each follower holds while it waits at its start, in the leader's frame; empty
+  // without points, or where it cannot hold: then its whole region counts.
+  std::vector<std::vector<Vec2>> holds(n);
+  if (points)
+    for (std::size_t i = 0; i < n; ++i) {
+      holds[i] = hold_points(i, starts[i], points->at(i));
+      for (Vec2& p : holds[i]) p += model_.follower(i).offset;
+    }
+  const auto holds_apart = [&](std::size_t i, std::size_t j) {
+    const double apart = conflict_distance(model_.scenario(), i, j) + 2 * kHoldMargin;
+    for (const Vec2& p : holds[i])
+      for (const Vec2& q : holds[j])
+        if ((p - q).norm() < apart) return false;
+    return true;
+  };
   TeamPlan plan;
   for (std::size_t i = 0; i < n; ++i) {
     const des::Automaton& plant = model_.follower(i).plant;
     const des::StateId started = plant.successor(plant.initial_state(), model_.start_event(i, starts[i]));
     if (started == des::kNoState) return refuse(where(i, starts[i]) + " starts where the leader forbids", {i});
+    // Two that may hold conflict where their holds come close; one that must fly first
+    // has its turn kept apart from the other's hold, or both fly and their turns are.
     for (std::size_t j = 0; j < i; ++j)
-      if (conflict(j, starts[j], i, starts[i]))
+      if (holds[i].empty() || holds[j].empty() ? !points && conflict(j, starts[j], i, starts[i])
+                                                : !holds_apart(j, i))
         return refuse(where(j, starts[j]) + " and " + where(i, starts[i]) + " start in conflict", {j, i});
     plan.start_states.push_back(settle(i, started));
   }
+  // [i][j]: follower i's regions too close to where j holds at its start.
+  std::vector<std::vector<std::vector<RegionId>>> held_near(n, std::vector<std::vector<RegionId>>(n));
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == j || holds[j].empty()) continue;
+      const TeamFollower& f = model_.follower(i);
+      const double distance = conflict_distance(model_.scenario(), i, j) + kHoldMargin;
+      for (const Vec2& p : holds[j])
+        for (const RegionId r : regions_near(f.model.partition(), f.offset, p, distance))
+          held_near[i][j].push_back(r);
+    }
 
   std::vector<RegionId> at = starts;
   std::vector<des::StateId> state = plan.start_states;
@@ -150,16 +208,20 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
     std::vector<TeamPlanTurn>& wave = plan.waves.emplace_back();
     // What the next turn must keep apart from: the present regions of those not flying,
     // every region on the turns of those flying.
+    // Those still at their start that can hold there count by their hold points.
     std::vector<std::pair<std::size_t, RegionId>> apart;
-    for (std::size_t j = 0; j < n; ++j) apart.emplace_back(j, at[j]);
+    for (std::size_t j = 0; j < n; ++j)
+      if (done[j] || holds[j].empty()) apart.emplace_back(j, at[j]);
     std::vector<des::StateId> end(n, des::kNoState);
     for (const std::size_t i : candidates) {
       std::vector<TeamPlanStep> steps;
-      std::vector<RegionId> passed;
+      std::vector<RegionId> passed, held;
       std::vector<std::pair<std::size_t, RegionId>> others;
       for (const auto& [j, r] : apart)
         if (j != i) others.emplace_back(j, r);
-      end[i] = turn(i, state[i], others, steps, passed);
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && !done[j] && !holds[j].empty()) held.insert(held.end(), held_near[i][j].begin(), held_near[i][j].end());
+      end[i] = turn(i, state[i], others, held, steps, passed);
       if (end[i] == des::kNoState) {
         if (model_.follower(i).layout.hold[at[i]] == des::kNoState)
           return refuse(where(i, at[i]) + " can neither wait nor fly", everyone());
@@ -210,7 +272,13 @@ PlannedStart TeamPlanner::plan_start(const std::vector<Vec2>& starts) const {
     }
     planned.regions.push_back(*region);
   }
-  planned.plan = plan(planned.regions, &planned.refusal, &planned.blocked);
+  planned.plan = plan(planned.regions, &planned.refusal, &planned.blocked, &starts);
+  // The waves are chosen greedily, so keeping fewer regions apart can lead them where
+  // the whole regions would not: either plan flies.
+  if (!planned.plan && (planned.plan = plan(planned.regions))) {
+    planned.refusal.clear();
+    planned.blocked.clear();
+  }
   if (planned.plan) planned.time_bound = time_bound(*planned.plan);
   return planned;
 }

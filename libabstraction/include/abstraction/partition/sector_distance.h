@@ -33,11 +33,19 @@ bool contains(const AnnularSector& sector, const Vec2& x);
 /// The least |a - b| over a in `first` and b in `second`; 0 when they meet.
 double sector_distance(const AnnularSector& first, const AnnularSector& second);
 
+/// The least |x - y| over y in the sector; 0 when x lies in it. O(1).
+double point_sector_distance(const AnnularSector& sector, const Vec2& x);
+
+/// The regions of `partition` (centred at `centre`) that come closer than `distance` to
+/// x, sorted. O(regions near x).
+std::vector<RegionId> regions_near(const PolarPartition& partition, const Vec2& centre, const Vec2& x,
+                                   double distance);
+
 /// The pairs (a, b) of regions of `first` (centred at first_centre) and `second` (at
 /// second_centre) whose sectors come closer than `separation`: the region pairs that two
 /// followers with these desired offsets must never occupy together. Sorted by a, then
-/// b. O(n_first n_second) distance evaluations, fewer where a ring's bounding annuli
-/// are already far enough apart.
+/// b. For each region of `first`, only the regions of `second` that can meet a disc
+/// holding it grown by `separation` are evaluated: O(n_first x the regions near one).
 std::vector<std::pair<RegionId, RegionId>> conflicting_regions(const PolarPartition& first,
                                                                const Vec2& first_centre,
                                                                const PolarPartition& second,

@@ -70,8 +70,24 @@ class TeamPlanner {
   /// a start the leader forbids, two starts in conflicting regions, a follower that would
   /// have to wait where C0 is not offered, or a point where no remaining follower's turn
   /// can be forced. `blocked`, when given, receives the followers the refusal names.
+  /// With `points` (each follower's start in its own frame, inside its start region), a
+  /// follower that waits at its start is kept apart by the points it visits while it
+  /// holds (hold_points) instead of its whole region, and two that both can hold start
+  /// in conflict only when those points come too close.
   std::optional<TeamPlan> plan(const std::vector<RegionId>& starts, std::string* why = nullptr,
-                               std::vector<std::size_t>* blocked = nullptr) const;
+                               std::vector<std::size_t>* blocked = nullptr,
+                               const std::vector<Vec2>* points = nullptr) const;
+
+  /// The points follower i passes while it holds under C0 from x (its own frame) in
+  /// region r, every kHoldSpacing m along the nominal orbit of the C0 field, which
+  /// converges to the field's rest point inside r (Corollary 2 keeps it in r); empty
+  /// when r offers no C0 or the orbit does not settle within kHoldHorizon.
+  std::vector<Vec2> hold_points(std::size_t i, RegionId r, const Vec2& x) const;
+  static constexpr double kHoldSpacing = 0.25;  // m
+  static constexpr double kHoldHorizon = 3600;  // s
+  /// What a hold point stands for: the orbit between samples, and the integration and
+  /// the flight's sampling about it (m).
+  static constexpr double kHoldMargin = kHoldSpacing / 2 + 0.25;
 
   /// A bound on the plan's flight time, s: per wave, the longest turn's exit-time bounds
   /// (abstraction/certification/exit_analysis.h) and transition times; the waves one after another.
@@ -80,7 +96,8 @@ class TeamPlanner {
   double time_bound(const TeamPlan& plan) const;
 
   /// The plan of the joint start at `starts` (each follower's position relative to its
-  /// desired one); a start outside a follower's partition is refused.
+  /// desired one), kept apart by where the waiting followers hold or, when that refuses,
+  /// by their whole regions; a start outside a follower's partition is refused.
   PlannedStart plan_start(const std::vector<Vec2>& starts) const;
 
   /// Whether follower i in region a and follower j in region b conflict (i != j).
@@ -90,11 +107,13 @@ class TeamPlanner {
 
  private:
   /// Follower i's turn from `state`, kept apart from the other followers' `regions`
-  /// (each a follower and a region it may occupy): appends its steps and the regions it
-  /// passes, and returns its final state, or kNoState when it cannot be forced.
+  /// (each a follower and a region it may occupy) and out of its regions `held` (too
+  /// close to where others hold): appends its steps and the regions it passes, and
+  /// returns its final state, or kNoState when it cannot be forced.
   des::StateId turn(std::size_t i, des::StateId state,
                     const std::vector<std::pair<std::size_t, RegionId>>& regions,
-                    std::vector<TeamPlanStep>& steps, std::vector<RegionId>& passed) const;
+                    const std::vector<RegionId>& held, std::vector<TeamPlanStep>& steps,
+                    std::vector<RegionId>& passed) const;
   /// Follows the events the plant raises by itself (P's detection, Ob) from `state`.
   des::StateId settle(std::size_t i, des::StateId state) const;
 
