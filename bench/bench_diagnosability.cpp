@@ -21,6 +21,7 @@
 
 #include "des/checks/diagnosability.h"
 #include "des/support/splitmix64.h"
+#include "state_counts.h"
 
 namespace {
 
@@ -93,13 +94,9 @@ void run(des::StateId n, const Family& family) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<des::StateId> sizes;
-  try {
-    for (int i = 1; i < argc; ++i) sizes.push_back(static_cast<des::StateId>(std::stoul(argv[i])));
-  } catch (const std::exception&) {
-    std::cerr << "usage: des_bench_diagnosability [STATES]...\n";
-    return kUsageError;
-  }
+  const std::optional<std::vector<des::StateId>> counts = des::bench::state_counts(argc, argv, "des_bench_diagnosability [STATES]...");
+  if (!counts) return kUsageError;
+  std::vector<des::StateId> sizes = *counts;
   const bool given = !sizes.empty();
   if (!given) sizes = {10000, 30000, 100000};
   for (const Family& family : {Family{"random", false, 20}, Family{"mirror", true, 20}})

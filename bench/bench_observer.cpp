@@ -18,6 +18,7 @@
 
 #include "des/checks/natural_observer.h"
 #include "des/core/automaton.h"
+#include "state_counts.h"
 
 namespace {
 
@@ -78,13 +79,9 @@ void run(const std::string& family, const des::Automaton& a, const std::vector<s
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<des::StateId> sizes;
-  try {
-    for (int i = 1; i < argc; ++i) sizes.push_back(static_cast<des::StateId>(std::stoul(argv[i])));
-  } catch (const std::exception&) {
-    std::cerr << "usage: des_bench_observer [N]...\n";
-    return kUsageError;
-  }
+  const std::optional<std::vector<des::StateId>> counts = des::bench::state_counts(argc, argv, "des_bench_observer [N]...");
+  if (!counts) return kUsageError;
+  std::vector<des::StateId> sizes = *counts;
   if (sizes.empty()) sizes = {10000, 30000, 100000};
   for (des::StateId n : sizes) {
     run("ring", ring(n), {1, 0});

@@ -145,6 +145,19 @@ std::size_t check_waves(const TeamModel& model, const Separation& separation, co
   return waits;
 }
 
+TeamSupervision prioritised(const TeamModel& model) {
+  TeamSynthesisOptions options;
+  options.route = TeamRoute::prioritised;
+  return synthesise_team(model, options);
+}
+
+// The three of kThree on the prioritised route, with their scenario's flight options.
+struct PrioritisedThree {
+  TeamModel model = small_team(kThree);
+  TeamSupervision supervision = prioritised(model);
+  SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
+};
+
 }  // namespace
 
 TEST_CASE("team plan: every plan of two is a word of the monolithic supervisor") {
@@ -369,12 +382,11 @@ TEST_CASE("team plan flights: three keep the separation and form, the verifier f
 }
 
 TEST_CASE("team plan: a start is planned once and that plan is the one flown") {
-  const TeamModel model = small_team(kThree);
-  TeamSynthesisOptions options;
-  options.route = TeamRoute::prioritised;
-  const TeamSupervision supervision = synthesise_team(model, options);
+  const PrioritisedThree three;
+  const TeamModel& model = three.model;
+  const TeamSupervision& supervision = three.supervision;
   const TeamPlanner& planner = *supervision.planner;
-  SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
+  SimulationOptions simulation = three.simulation;
   // Keyed starts until one has a plan: its flight with the shared plan is the flight
   // that plans for itself.
   std::vector<Vec2> starts;
@@ -416,12 +428,11 @@ TEST_CASE("team plan: a follower waiting at its start is kept apart by where it 
   // Against the flights: each follower that waits at its start stays, while it waits,
   // within the margin of the points the planner says it holds at, and every flight keeps
   // the separation. The hold points admit at least the starts the regions admit.
-  const TeamModel model = small_team(kThree);
-  TeamSynthesisOptions options;
-  options.route = TeamRoute::prioritised;
-  const TeamSupervision supervision = synthesise_team(model, options);
+  const PrioritisedThree three;
+  const TeamModel& model = three.model;
+  const TeamSupervision& supervision = three.supervision;
   const TeamPlanner& planner = *supervision.planner;
-  SimulationOptions simulation = simulation_options(model.follower(0).model.scenario());
+  SimulationOptions simulation = three.simulation;
   std::size_t by_regions = 0, by_holds = 0, waited = 0;
   for (std::uint64_t key = 1; key <= 150; ++key) {
     std::vector<Vec2> starts;

@@ -15,7 +15,9 @@
 #include "des/io/automaton_json.h"
 #include "des/support/error.h"
 #include "random_automata.h"
+#include "line_refusals.h"
 #include "rebuilt_automaton.h"
+#include "textbook_sizes.h"
 
 using namespace des;
 using Catch::Matchers::Contains;
@@ -31,13 +33,6 @@ std::string write(const Automaton& a) {
   std::ostringstream out;
   write_ads(out, a);
   return out.str();
-}
-
-Automaton through_json(const Automaton& a) {
-  std::ostringstream out;
-  write_automaton_json(out, a);
-  std::istringstream in(out.str());
-  return read_automaton_json(in, "t.json");
 }
 
 // What read_ads gives for an automaton write_ads accepts: states renumbered with the
@@ -109,7 +104,7 @@ TEST_CASE("ads: '*' marks every state; lists hold several numbers a line; no nam
 
 TEST_CASE("ads: malformed input is refused with file, line and reason") {
   const std::string head = "N\nState size\n3\nMarker states:\n0\nVocal states:\nTransitions:\n";
-  const std::vector<std::tuple<std::string, int, std::string>> cases{
+  const test::LineRefusals cases{
       {"", 1, "expected 'State size:' before the end of the file"},
       {"# only a comment\n", 1, "expected 'State size:' before the end of the file"},
       {"N\nM\n", 2, "expected 'State size:', found 'M'"},
@@ -131,17 +126,7 @@ TEST_CASE("ads: malformed input is refused with file, line and reason") {
       {head + "0 1 1\n\n# c\n3 1 1\n", 11, "state 3 is not below the state size 3"},
       {head + "0 1 99999999999999999999\n", 8, "expected a state number, found '99999999999999999999'"},
   };
-  for (const auto& [text, line, reason] : cases) {
-    INFO(text);
-    try {
-      read(text);
-      FAIL("accepted");
-    } catch (const InputError& e) {
-      CHECK(e.file() == "t.ads");
-      CHECK(e.place() == "line " + std::to_string(line));
-      CHECK_THAT(e.reason(), Contains(reason));
-    }
-  }
+  test::check_line_refusals([](const std::string& text) { return read(text); }, "t.ads", cases);
 }
 
 TEST_CASE("ads: read_ads_file names the path when the file cannot be opened") {
@@ -235,11 +220,11 @@ TEST_CASE("ads: 1000 random automata survive JSON -> .ads -> JSON") {
     std::vector<StateId> order(raw.num_states());
     std::iota(order.begin(), order.end(), StateId{0});
     std::shuffle(order.begin(), order.end(), rng);
-    const Automaton a = through_json(test::rebuilt(raw, order, used, numbers));
+    const Automaton a = test::through_json(test::rebuilt(raw, order, used, numbers));
     INFO("round " << round);
     const std::string text = write(a);
     INFO(text);
-    const Automaton again = through_json(read(text));
+    const Automaton again = test::through_json(read(text));
     test::require_equal(again, as_read_back(a), false);
   }
 }
@@ -264,7 +249,7 @@ TEST_CASE("ads: the automata of specs/ survive the trip or are refused with the 
         ++seen_refused;
         continue;
       }
-      test::require_equal(through_json(read(write(a))), as_read_back(a), false);
+      test::require_equal(test::through_json(read(write(a))), as_read_back(a), false);
       ++carried;
     }
   CHECK(carried == 5);  // the transfer line's automata, which are numbered as in TCT
@@ -273,22 +258,13 @@ TEST_CASE("ads: the automata of specs/ survive the trip or are refused with the 
 
 TEST_CASE("ads: the textbook files of tests/data/tct") {
   const std::string dir = DES_SOURCE_DIR "/tests/data/tct/";
-  // (file, states, transitions, events, controllable events)
-  const std::vector<std::tuple<std::string, int, int, int, int>> expected{
-      {"MACH1.ads", 3, 4, 4, 2}, {"MACH2.ads", 3, 4, 4, 2}, {"BUF.ads", 2, 2, 2, 1},
-      {"M1.ads", 2, 2, 2, 1},    {"M2.ads", 2, 2, 2, 1},    {"TU.ads", 2, 3, 3, 1},
-      {"B1.ads", 4, 9, 3, 1},    {"B2.ads", 2, 2, 2, 1}};
   CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) ==
-        static_cast<std::ptrdiff_t>(expected.size()));
-  for (const auto& [file, states, transitions, events, controllable] : expected) {
-    INFO(file);
-    const Automaton a = read_ads_file(dir + file);
-    CHECK(a.name() == file.substr(0, file.size() - 4));
-    CHECK(a.num_states() == static_cast<StateId>(states));
-    CHECK(a.num_transitions() == static_cast<std::size_t>(transitions));
-    CHECK(a.alphabet().size() == static_cast<std::size_t>(events));
-    CHECK(std::count_if(a.alphabet().begin(), a.alphabet().end(),
-                        [](const Event& e) { return e.controllable(); }) == controllable);
+        static_cast<std::ptrdiff_t>(test::textbook_sizes().size()));
+  for (const test::TextbookSize& size : test::textbook_sizes()) {
+    INFO(size.name);
+    const Automaton a = read_ads_file(dir + size.name + ".ads");
+    CHECK(a.name() == size.name);
+    test::check_textbook_size(a, size);
     CHECK(a.marked()[0] == 1);
     test::require_equal(read(write(a)), a);
   }

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "build_automaton.h"
 #include "des/core/automaton.h"
 #include "des/random_automata.h"
 
@@ -143,6 +144,12 @@ inline bool lcc_by_definition(const Automaton& a, const std::set<std::string>& k
           !follows(x, uncontrollable, e.name))
         return false;
   return true;
+}
+
+/// MACH1 of Wonham's small factory: idle -a1-> working -b1-> idle, working -l1-> down
+/// -m1-> idle; idle marked, a1 and m1 controllable.
+inline Automaton small_factory_machine() {
+  return build("MACH1", 3, {{0, "a1", 1}, {1, "b1", 0}, {1, "l1", 2}, {2, "m1", 0}}, {0}, {"a1", "m1"});
 }
 
 }  // namespace des::test

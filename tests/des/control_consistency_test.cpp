@@ -19,10 +19,6 @@ using des::test::Word;
 
 namespace {
 
-// MACH1: idle -a1-> working -b1-> idle, working -l1-> down -m1-> idle; a1, m1 controllable.
-Automaton machine() {
-  return build("MACH1", 3, {{0, "a1", 1}, {1, "b1", 0}, {1, "l1", 2}, {2, "m1", 0}}, {0}, {"a1", "m1"});
-}
 
 ProjectionVerdict occ(const Automaton& a, const std::vector<std::string>& keep) {
   return check_output_control_consistency(a, kept_event_mask(a, keep, "keep"),
@@ -40,7 +36,7 @@ TEST_CASE("occ and lcc: completions alone need the controllable start") {
   // Keeping b1: the uncontrollable b1 follows the erased a1, which is controllable, so not
   // OCC (witness a1 b1); from idle no erased uncontrollable string leads to b1, so not
   // LCC either (witness the empty string, continuation a1 b1).
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   const ProjectionVerdict o = occ(a, {"b1"});
   CHECK_FALSE(o.verdict.holds);
   CHECK(o.verdict.witness == Word{"a1", "b1"});
@@ -55,7 +51,7 @@ TEST_CASE("occ and lcc: completions alone need the controllable start") {
 TEST_CASE("occ and lcc: hold when the start is kept") {
   // Keeping a1, b1: b1 always directly follows a kept a1; l1 and m1 lead to no kept
   // uncontrollable event without a1 first.
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   CHECK(occ(a, {"a1", "b1"}).verdict.holds);
   CHECK(lcc(a, {"a1", "b1"}).verdict.holds);
 }
@@ -70,7 +66,7 @@ TEST_CASE("occ and lcc: LCC is weaker") {
 }
 
 TEST_CASE("occ and lcc: through check_property, --controllable overriding") {
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   CheckRequest request;
   request.property = Property::occ;
   request.inputs = {&a};

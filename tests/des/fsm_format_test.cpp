@@ -14,7 +14,9 @@
 #include "des/io/fsm_format.h"
 #include "des/support/error.h"
 #include "random_automata.h"
+#include "line_refusals.h"
 #include "rebuilt_automaton.h"
+#include "textbook_sizes.h"
 
 using namespace des;
 using Catch::Matchers::Contains;
@@ -30,13 +32,6 @@ std::string write(const Automaton& a) {
   std::ostringstream out;
   write_fsm(out, a);
   return out.str();
-}
-
-Automaton through_json(const Automaton& a) {
-  std::ostringstream out;
-  write_automaton_json(out, a);
-  std::istringstream in(out.str());
-  return read_automaton_json(in, "t.json");
 }
 
 // What read_fsm gives for an automaton write_fsm accepts (read with its name): states
@@ -91,7 +86,7 @@ TEST_CASE("fsm: a machine as DESUMA writes it, tabs or spaces") {
 }
 
 TEST_CASE("fsm: malformed input is refused with file, line and reason") {
-  const std::vector<std::tuple<std::string, int, std::string>> cases{
+  const test::LineRefusals cases{
       {"", 1, "expected the number of states"},
       {"x\n", 1, "expected the number of states, found 'x'"},
       {"1 2\n", 1, "expected the number of states alone on the first line"},
@@ -111,17 +106,7 @@ TEST_CASE("fsm: malformed input is refused with file, line and reason") {
       {"1\na 1 1\n\ne nowhere c o\n", 4, "unknown target state 'nowhere'"},
       {"1\na 1 0\nb 0 0\n", 3, "the first line declares 1 states, but more follow: 'b 0 0'"},
   };
-  for (const auto& [text, line, reason] : cases) {
-    INFO(text);
-    try {
-      read(text);
-      FAIL("accepted");
-    } catch (const InputError& e) {
-      CHECK(e.file() == "t.fsm");
-      CHECK(e.place() == "line " + std::to_string(line));
-      CHECK_THAT(e.reason(), Contains(reason));
-    }
-  }
+  test::check_line_refusals([](const std::string& text) { return read(text); }, "t.fsm", cases);
 }
 
 TEST_CASE("fsm: read_fsm_file names the automaton by the file and the path on errors") {
@@ -202,11 +187,11 @@ TEST_CASE("fsm: 1000 random automata survive JSON -> .fsm -> JSON") {
     std::vector<StateId> order(raw.num_states());
     std::iota(order.begin(), order.end(), StateId{0});
     std::shuffle(order.begin(), order.end(), rng);
-    const Automaton a = through_json(test::rebuilt(raw, order, used, test::event_names(raw, used)));
+    const Automaton a = test::through_json(test::rebuilt(raw, order, used, test::event_names(raw, used)));
     INFO("round " << round);
     const std::string text = write(a);
     INFO(text);
-    test::require_equal(through_json(read(text, a.name())), as_read_back(a));
+    test::require_equal(test::through_json(read(text, a.name())), as_read_back(a));
   }
 }
 
@@ -219,7 +204,7 @@ TEST_CASE("fsm: every automaton of specs/ survives the trip") {
       if (nlohmann::json::parse(in).contains("plant")) continue;  // a problem, not an automaton
       INFO(entry.path());
       const Automaton a = read_automaton_json_file(entry.path().string());
-      test::require_equal(through_json(read(write(a), a.name())), as_read_back(a));
+      test::require_equal(test::through_json(read(write(a), a.name())), as_read_back(a));
       ++carried;
     }
   CHECK(carried == 8);
@@ -227,21 +212,12 @@ TEST_CASE("fsm: every automaton of specs/ survives the trip") {
 
 TEST_CASE("fsm: the textbook files of tests/data/umdes") {
   const std::string dir = DES_SOURCE_DIR "/tests/data/umdes/";
-  // (file, states, transitions, events, controllable events)
-  const std::vector<std::tuple<std::string, int, int, int, int>> expected{
-      {"MACH1.fsm", 3, 4, 4, 2}, {"MACH2.fsm", 3, 4, 4, 2}, {"BUF.fsm", 2, 2, 2, 1},
-      {"M1.fsm", 2, 2, 2, 1},    {"M2.fsm", 2, 2, 2, 1},    {"TU.fsm", 2, 3, 3, 1},
-      {"B1.fsm", 4, 9, 3, 1},    {"B2.fsm", 2, 2, 2, 1}};
   CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) ==
-        static_cast<std::ptrdiff_t>(expected.size()));
-  for (const auto& [file, states, transitions, events, controllable] : expected) {
-    INFO(file);
-    const Automaton a = read_fsm_file(dir + file);
-    CHECK(a.num_states() == static_cast<StateId>(states));
-    CHECK(a.num_transitions() == static_cast<std::size_t>(transitions));
-    CHECK(a.alphabet().size() == static_cast<std::size_t>(events));
-    CHECK(std::count_if(a.alphabet().begin(), a.alphabet().end(),
-                        [](const Event& e) { return e.controllable(); }) == controllable);
+        static_cast<std::ptrdiff_t>(test::textbook_sizes().size()));
+  for (const test::TextbookSize& size : test::textbook_sizes()) {
+    INFO(size.name);
+    const Automaton a = read_fsm_file(dir + size.name + ".fsm");
+    test::check_textbook_size(a, size);
     test::require_equal(read(write(a), a.name()), a);
   }
 }

@@ -22,11 +22,6 @@ using des::test::Word;
 
 namespace {
 
-// MACH1 of the small factory: idle -a1-> working -b1-> idle, working -l1-> down -m1-> idle;
-// idle marked.
-Automaton machine() {
-  return build("MACH1", 3, {{0, "a1", 1}, {1, "b1", 0}, {1, "l1", 2}, {2, "m1", 0}}, {0}, {"a1", "m1"});
-}
 
 std::set<std::string> as_set(const std::vector<std::string>& names) {
   return {names.begin(), names.end()};
@@ -62,7 +57,7 @@ void require_counterexample(const Automaton& a, const std::set<std::string>& kee
 TEST_CASE("observer: the machine's completions alone are an observer") {
   // Keeping b1: from every state a1, l1, m1 lead silently to b1 and to idle, so every
   // state's projected future is b1*, which is P(Lm) after every projection b1^k.
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   CHECK(is_natural_observer(a, kept_event_mask(a, {"b1"}, "keep")));
   CHECK(check_natural_observer(a, kept_event_mask(a, {"b1"}, "keep")).verdict.holds);
   CHECK_FALSE(find_observer_violation(a, kept_event_mask(a, {"b1"}, "keep"), ObserverLanguage::marked));
@@ -72,7 +67,7 @@ TEST_CASE("observer: starts and completions are not, after a breakdown and repai
   // Keeping a1, b1: s = a1 l1 m1 reaches idle with P(s) = a1, and P(s) b1 = P(a1 b1) is in
   // P(Lm), but from idle only a1 follows. The breadth-first search over pairs finds this
   // s with the look-alike a1.
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   const std::vector<std::uint8_t> kept = kept_event_mask(a, {"a1", "b1"}, "keep");
   CHECK_FALSE(is_natural_observer(a, kept));
   const ProjectionVerdict v = check_natural_observer(a, kept);
@@ -90,7 +85,7 @@ TEST_CASE("observer: starts and completions are not, after a breakdown and repai
 TEST_CASE("observer: the empty continuation, a marked state promised silently") {
   // Keeping b1, l1: P(a1) is empty, as that of the marked idle, but from working no
   // erased string reaches a marked state: t is the empty string.
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   const ProjectionVerdict v = check_natural_observer(a, kept_event_mask(a, {"b1", "l1"}, "keep"));
   REQUIRE_FALSE(v.verdict.holds);
   CHECK(v.continuation.empty());
@@ -106,13 +101,13 @@ TEST_CASE("observer: blocking, no kept events, no states") {
   CHECK_FALSE(is_natural_observer(blocking, kept_event_mask(blocking, {}, "keep")));
   CHECK(is_natural_observer(blocking, kept_event_mask(blocking, {"u", "v"}, "keep")));
   // With nothing kept, the observer property is nonblocking.
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   CHECK(is_natural_observer(a, kept_event_mask(a, {}, "keep")));
   CHECK(is_natural_observer(Automaton{}, {}));
 }
 
 TEST_CASE("observer: refusals") {
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   try {
     kept_event_mask(a, {"b1", "x"}, "--keep");
     FAIL("no error");
@@ -129,7 +124,7 @@ TEST_CASE("observer: refusals") {
 }
 
 TEST_CASE("observer: check_property's report") {
-  const Automaton a = machine();
+  const Automaton a = des::test::small_factory_machine();
   CheckRequest request;
   request.property = Property::observer;
   request.inputs = {&a};

@@ -4,10 +4,12 @@
 // round-trip test can state what the writer does and compare the result field by field.
 // O(n + m log m).
 
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "des/core/automaton.h"
+#include "des/io/automaton_json.h"
 
 namespace des::test {
 
@@ -64,6 +66,14 @@ inline std::vector<std::string> event_names(const Automaton& a, const std::vecto
   std::vector<std::string> out;
   for (EventId e : events) out.push_back(a.alphabet()[e].name);
   return out;
+}
+
+/// `a` written as JSON and read back: the automaton as a file holds it.
+inline Automaton through_json(const Automaton& a) {
+  std::ostringstream out;
+  write_automaton_json(out, a);
+  std::istringstream in(out.str());
+  return read_automaton_json(in, "t.json");
 }
 
 }  // namespace des::test
