@@ -138,7 +138,7 @@ des::StateId TeamPlanner::turn(std::size_t i, des::StateId state,
 
 std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, std::string* why,
                                           std::vector<std::size_t>* blocked,
-                                          const std::vector<Vec2>* points) const {
+                                          const std::vector<Vec2>* points, bool reverse) const {
   const std::size_t n = model_.size();
   if (starts.size() != n) throw std::invalid_argument("team plan: one start per follower is needed");
   const auto refuse = [&](std::string reason, std::vector<std::size_t> named) -> std::optional<TeamPlan> {
@@ -202,9 +202,11 @@ std::optional<TeamPlan> TeamPlanner::plan(const std::vector<RegionId>& starts, s
     // Those that cannot hold where they are must fly in this wave: they go first.
     std::vector<std::size_t> candidates;
     for (const bool can_wait : {false, true})
-      for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = reverse ? n - 1 - k : k;
         if (!done[i] && (model_.follower(i).layout.hold[at[i]] != des::kNoState) == can_wait)
           candidates.push_back(i);
+      }
     std::vector<TeamPlanTurn>& wave = plan.waves.emplace_back();
     // What the next turn must keep apart from: the present regions of those not flying,
     // every region on the turns of those flying.
@@ -273,11 +275,15 @@ PlannedStart TeamPlanner::plan_start(const std::vector<Vec2>& starts) const {
     planned.regions.push_back(*region);
   }
   planned.plan = plan(planned.regions, &planned.refusal, &planned.blocked, &starts);
-  // The waves are chosen greedily, so keeping fewer regions apart can lead them where
-  // the whole regions would not: either plan flies.
-  if (!planned.plan && (planned.plan = plan(planned.regions))) {
-    planned.refusal.clear();
-    planned.blocked.clear();
+  // The waves are chosen greedily, so keeping fewer regions apart, or another order, can
+  // lead them where the first attempt would not: any plan flies.
+  for (const auto& [points, reverse] : {std::pair<const std::vector<Vec2>*, bool>{&starts, true},
+                                        {nullptr, false}, {nullptr, true}}) {
+    if (planned.plan) break;
+    if ((planned.plan = plan(planned.regions, nullptr, nullptr, points, reverse))) {
+      planned.refusal.clear();
+      planned.blocked.clear();
+    }
   }
   if (planned.plan) planned.time_bound = time_bound(*planned.plan);
   return planned;

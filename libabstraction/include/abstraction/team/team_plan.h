@@ -74,9 +74,11 @@ class TeamPlanner {
   /// follower that waits at its start is kept apart by the points it visits while it
   /// holds (hold_points) instead of its whole region, and two that both can hold start
   /// in conflict only when those points come too close.
+  /// `reverse` offers each wave's turns in reverse file order, so that another follower
+  /// takes the first free way.
   std::optional<TeamPlan> plan(const std::vector<RegionId>& starts, std::string* why = nullptr,
                                std::vector<std::size_t>* blocked = nullptr,
-                               const std::vector<Vec2>* points = nullptr) const;
+                               const std::vector<Vec2>* points = nullptr, bool reverse = false) const;
 
   /// The points follower i passes while it holds under C0 from x (its own frame) in
   /// region r, every kHoldSpacing m along the nominal orbit of the C0 field, which
@@ -97,7 +99,9 @@ class TeamPlanner {
 
   /// The plan of the joint start at `starts` (each follower's position relative to its
   /// desired one), kept apart by where the waiting followers hold or, when that refuses,
-  /// by their whole regions; a start outside a follower's partition is refused.
+  /// by their whole regions, each with the turns offered in file order and then in
+  /// reverse (the waves are chosen greedily); a start outside a follower's partition is
+  /// refused, and a refusal is the first attempt's.
   PlannedStart plan_start(const std::vector<Vec2>& starts) const;
 
   /// Whether follower i in region a and follower j in region b conflict (i != j).
