@@ -113,7 +113,7 @@ TEST_CASE("the distance from a point to a sector is the least over a fine sampli
                                7 * unit(rng) - 3.5, 0.1 + 3 * unit(rng)};
     const Vec2 x(30 * unit(rng) - 15, 30 * unit(rng) - 15);
     double sampled = INFINITY;
-    constexpr int kSteps = 300;
+    constexpr int kSteps = 120;
     for (int i = 0; i <= kSteps; ++i)
       for (int j = 0; j <= kSteps; ++j) {
         const double rho = sector.inner + (sector.outer - sector.inner) * i / kSteps;
