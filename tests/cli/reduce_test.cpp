@@ -108,21 +108,21 @@ TEST_CASE("check control-equivalent: exit 1 with a shortest distinguishing strin
 TEST_CASE("reduce and check control-equivalent: bad input and bounds") {
   ScratchDir dir("reduce_bad");
   const std::string sup = supervisor(dir);
-  // The supervisor has MACH2's events, which the plant given lacks.
-  Run run = run_des({"reduce", "--plant", kMachine1, "--supervisor", sup});
-  CHECK(run.code == 2);
-  CHECK(run.out.empty());
-  CHECK_THAT(run.err, Catch::StartsWith("des: error: " + sup + ": event 'a2'"));
+  // Events no plant component has are the supervisor's own, left to it by the plant (as
+  // synthesis leaves a specification's own events): a supervisor with MACH2's events
+  // reduces against MACH1 alone, and the result controls MACH1 as it does.
+  const std::string reduced = dir / "reduced_alone.json";
+  Run run = run_des({"reduce", "--plant", kMachine1, "--supervisor", sup, "-o", reduced});
+  CHECK(run.code == 0);
   run = run_des({"check", "control-equivalent", "--plant", kMachine1, "--supervisor", sup,
-                 "--reduced", sup});
-  CHECK(run.code == 2);
-  CHECK_THAT(run.err, Catch::StartsWith("des: error: " + sup + ": "));
+                 "--reduced", reduced});
+  CHECK(run.code == 0);
+  // A stranger's own event is decided, not refused: its closed loop differs.
   const std::string stranger = dir / "stranger.json";
   write_text(stranger, R"({"name": "X", "events": ["a1", "zz"], "states": ["0"], "initial": "0",
     "marked": ["0"], "transitions": [["0", "zz", "0"]]})");
   run = control_equivalent(sup, stranger);
-  CHECK(run.code == 2);
-  CHECK_THAT(run.err, Catch::StartsWith("des: error: " + stranger + ": event 'zz'"));
+  CHECK(run.code == 1);
   // Usage errors.
   CHECK(run_des({"reduce", "--plant", kMachine1}).code == 2);
   CHECK(run_des({"reduce", "--supervisor", sup}).code == 2);
@@ -140,6 +140,34 @@ TEST_CASE("reduce and check control-equivalent: bad input and bounds") {
   CHECK(run_des({"check", "control-equivalent", "--plant", kMachine1 + "," + kMachine2, "--supervisor", sup,
                  "--reduced", sup, "--max-states", "3"}).code == 3);
   // A failing reduce writes no output file.
-  CHECK(run_des({"reduce", "--plant", kMachine1, "--supervisor", sup, "-o", dir / "out.json"}).code == 2);
+  CHECK(run_des({"reduce", "--plant", kMachine1 + "," + kMachine2, "--supervisor", sup, "--max-states", "3",
+                 "-o", dir / "out.json"}).code == 3);
   CHECK_FALSE(fs::exists(dir / "out.json"));
+}
+
+TEST_CASE("a supervisor with a specification's own event: reduce, condat, codegen, control-equivalent") {
+  // As in libFAUDES's elevator tutorial, the specification has an event the plant lacks
+  // (here the controllable `start`, which must come before the machine's first a1);
+  // synthesis keeps it, and every command that takes the supervisor takes it too.
+  ScratchDir dir("reduce_own_events");
+  const std::string spec = dir / "spec.json";
+  write_text(spec, R"({"name": "E", "events": [{"name": "start", "controllable": true},
+    {"name": "a1", "controllable": true}, "b1"], "states": ["wait", "go"], "initial": "wait",
+    "marked": ["wait", "go"], "transitions": [["wait", "start", "go"], ["go", "a1", "go"],
+    ["go", "b1", "go"]]})");
+  const std::string sup = dir / "sup.json", reduced = dir / "reduced.json";
+  run_ok({"synth", "--plant", kMachine1, "--spec", spec, "-o", sup});
+  CHECK(read_text(sup).find("\"start\"") != std::string::npos);  // the supervisor has it
+  const Run stats = run_ok({"reduce", "--plant", kMachine1, "--supervisor", sup, "-o", reduced, "--stats"});
+  CHECK(stdout_json(stats)["states"].get<int>() <= stdout_json(stats)["supervisor_states"].get<int>());
+  CHECK(control_equivalent(sup, reduced).code == 0);
+  const json data = stdout_json(run_ok({"condat", "--plant", kMachine1, "--supervisor", sup}));
+  // Before `start` the supervisor disables a1: condat says so.
+  CHECK(data["disabled"].dump().find("a1") != std::string::npos);
+  run_ok({"condat", "--plant", kMachine1, "--supervisor", sup, "--observer"});
+  run_ok({"codegen", reduced, "--lang", "c", "-o", dir / "code"});
+  // A reduction that forgets `start` is not control-equivalent.
+  write_text(dir / "free.json", R"({"name": "F", "events": [{"name": "a1", "controllable": true}, "b1"],
+    "states": ["s"], "initial": "s", "marked": ["s"], "transitions": [["s", "a1", "s"], ["s", "b1", "s"]]})");
+  CHECK(control_equivalent(sup, dir / "free.json").code == 1);
 }

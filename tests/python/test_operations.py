@@ -200,7 +200,7 @@ def test_bad_arguments_raise_the_right_exceptions(supervisor_file):
         des.check("controllable", plant=machines(), supervisor=sup, controllable=["zz"])
     assert caught.value.file == "controllable"
     with pytest.raises(des.InputError, match="supervisor.*'zz' is in no plant"):
-        des.reduce(machines()[0], des.Automaton.from_dict({
+        des.check("normal", plant=machines()[0], supervisor=des.Automaton.from_dict({
             "name": "S", "events": ["zz"], "states": ["s"], "initial": "s", "marked": ["s"],
             "transitions": []}))
     with pytest.raises(des.ModelError, match="zz"):

@@ -193,18 +193,19 @@ def test_undecided_nonconflict_is_a_resource_limit_in_both(files):
 
 
 def test_supervisor_event_check_says_the_same(files, tmp_path):
-    # A supervisor with an event no plant has: one message, naming the supervisor as each
-    # front end names it (its path, the argument).
+    # A supervisor with an event no plant has: reduce takes it as the supervisor's own
+    # (one report from both); normal and observable refuse it with one message, naming
+    # the supervisor as each front end names it (its path, the argument).
     alien = {"name": "S", "events": ["zz"], "states": ["s"], "initial": "s", "marked": ["s"],
              "transitions": []}
     path = tmp_path / "alien.json"
     path.write_text(json.dumps(alien))
-    done = run_des_any("reduce", "--plant", MACHINES[0], "--supervisor", path)
-    assert done.returncode == 2
-    with pytest.raises(des.InputError) as caught:
-        des.reduce(des.read(MACHINES[0]), des.Automaton.from_dict(alien))
-    assert caught.value.file == "supervisor"
-    assert done.stderr == f"des: error: {path}: {caught.value.reason}\n"
+    done = run_des_any("reduce", "--plant", MACHINES[0], "--supervisor", path, "--stats",
+                       "-o", tmp_path / "reduced.json")
+    assert done.returncode == 0
+    reduced, stats = des.reduce(des.read(MACHINES[0]), des.Automaton.from_dict(alien))
+    assert stats == without_process_fields(json.loads(done.stdout))
+    assert reduced.to_dict() == json.loads((tmp_path / "reduced.json").read_text())
     for prop in ("normal", "observable"):
         done = run_des_any("check", prop, "--plant", MACHINES[0], "--supervisor", path)
         assert done.returncode == 2

@@ -164,9 +164,8 @@ CheckResult check_property(const CheckRequest& request) {
     case Property::control_equivalent: {
       const Automaton& supervisor = required(request.supervisor, "a supervisor", request.property);
       const Automaton& reduced = required(request.reduced, "a reduced supervisor", request.property);
-      require_plant_events(request.plants, supervisor, request.names.supervisor);
-      require_plant_events(request.plants, reduced, request.names.reduced);
-      result.verdict = control_equivalent(request.plants, supervisor, reduced, request.max_states);
+      const SupervisedPlant plant = supervised_plant(request.plants, {&supervisor, &reduced});
+      result.verdict = control_equivalent(plant.plants, supervisor, reduced, request.max_states);
       break;
     }
     case Property::nonblocking:

@@ -43,6 +43,28 @@ Alphabet supervision_alphabet(const std::vector<const Automaton*>& plants,
   return alphabet;
 }
 
+SupervisedPlant supervised_plant(const std::vector<const Automaton*>& plants,
+                                 const std::vector<const Automaton*>& supervisors) {
+  SupervisedPlant result{plants, nullptr};
+  std::vector<Event> own;
+  for (const Automaton* supervisor : supervisors)
+    for (const Event& e : supervisor->alphabet()) {
+      bool found = false;
+      for (const Automaton* p : plants) found = found || p->alphabet().contains(e.name);
+      for (const Event& o : own) found = found || o.name == e.name;
+      if (!found) own.push_back(e);
+    }
+  if (own.empty()) return result;
+  AutomatonBuilder builder("supervisor events", Alphabet(own));
+  builder.add_states(1);
+  builder.add_initial(0);
+  builder.set_marked(0);
+  for (EventId e = 0; e < own.size(); ++e) builder.add_transition(0, e, 0);
+  result.own = std::make_unique<Automaton>(std::move(builder).build());
+  result.plants.push_back(result.own.get());
+  return result;
+}
+
 void require_plant_events(const std::vector<const Automaton*>& plants, const Automaton& automaton,
                           const std::string& source) {
   for (const Event& e : automaton.alphabet()) {

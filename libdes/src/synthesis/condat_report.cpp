@@ -9,18 +9,18 @@ namespace des {
 
 CondatResult condat(const CondatRequest& request) {
   if (!request.supervisor) throw ModelError("condat needs a supervisor");
-  const Alphabet alphabet = supervision_alphabet(request.plants, *request.supervisor, request.events);
+  const SupervisedPlant plant = supervised_plant(request.plants, {request.supervisor});
+  const Alphabet alphabet = supervision_alphabet(plant.plants, *request.supervisor, request.events);
   CondatResult result{*request.supervisor, {}, {}};
   Automaton& supervisor = result.supervisor;
   for (EventId e = 0; e < supervisor.alphabet().size(); ++e)
     supervisor.alphabet()[e].control = alphabet[alphabet.find(supervisor.alphabet()[e].name)].control;
-  result.data = control_data(request.plants, supervisor, request.max_states);
+  result.data = control_data(plant.plants, supervisor, request.max_states);
   if (request.observer) {
-    require_plant_events(request.plants, supervisor, request.supervisor_name);
     ObservationOptions options;
     options.max_states = request.max_states;
     options.alphabet = &alphabet;
-    result.observer = observer_control(request.plants, supervisor, options);
+    result.observer = observer_control(plant.plants, supervisor, options);
   }
   return result;
 }

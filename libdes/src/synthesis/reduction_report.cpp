@@ -8,12 +8,12 @@ namespace des {
 
 ReductionResult reduce_supervisor(const ReductionRequest& request) {
   if (!request.supervisor) throw ModelError("reduce needs a supervisor");
-  const Alphabet alphabet = supervision_alphabet(request.plants, *request.supervisor, request.events);
-  require_plant_events(request.plants, *request.supervisor, request.supervisor_name);
+  const SupervisedPlant plant = supervised_plant(request.plants, {request.supervisor});
+  const Alphabet alphabet = supervision_alphabet(plant.plants, *request.supervisor, request.events);
   ReductionOptions options;
   options.max_states = request.max_states;
   options.alphabet = &alphabet;
-  return reduce_supervisor(request.plants, *request.supervisor, options);
+  return reduce_supervisor(plant.plants, *request.supervisor, options);
 }
 
 nlohmann::json to_json(const ReductionResult& result) {

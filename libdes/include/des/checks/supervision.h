@@ -3,6 +3,7 @@
 // front end (the des command, the Python module): the events' attributes overridden by
 // the caller's lists, and the rule that a supervisor has only plant events. O(events).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,18 @@ struct EventOverrides {
 /// supervisor's, with `overrides` applied.
 Alphabet supervision_alphabet(const std::vector<const Automaton*>& plants,
                               const Automaton& supervisor, const EventOverrides& overrides);
+
+/// The plant a supervisor runs with: `plants` and, when the supervisors have events no
+/// plant component has (a specification's own, which synthesis accepts, as it composes
+/// plants and specifications), one more component of one marked state self-looping
+/// them with the supervisors' attributes, so that the plant leaves those events to the
+/// supervisor, as synthesis does and libFAUDES's SupReduce does. O(events).
+struct SupervisedPlant {
+  std::vector<const Automaton*> plants;  // into the caller's plants and `own`
+  std::unique_ptr<Automaton> own;        // the added component, when any
+};
+SupervisedPlant supervised_plant(const std::vector<const Automaton*>& plants,
+                                 const std::vector<const Automaton*>& supervisors);
 
 /// Throws InputError(source, "", ...) naming the first event of `automaton` that no
 /// plant component has: a supervisor of those plants cannot have it.
