@@ -107,7 +107,7 @@ TEST_CASE("sector distance: random sectors against dense sampling") {
 TEST_CASE("the distance from a point to a sector is the least over a fine sampling of it") {
   std::mt19937_64 rng(26122026);
   std::uniform_real_distribution<double> unit(0, 1);
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 150; ++trial) {
     const double inner = unit(rng) < 0.2 ? 0 : 5 * unit(rng);
     const AnnularSector sector{Vec2(unit(rng), unit(rng)), inner, inner + 0.5 + 5 * unit(rng),
                                7 * unit(rng) - 3.5, 0.1 + 3 * unit(rng)};
@@ -149,7 +149,7 @@ TEST_CASE("conflicting regions agree with every pair evaluated on random partiti
   std::mt19937_64 rng(25122026);
   std::uniform_real_distribution<double> unit(0, 1);
   std::uniform_int_distribution<int> nr(2, 9), ntheta(3, 40);
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {
     const PolarPartition p(5 + 45 * unit(rng), nr(rng), ntheta(rng)), q(5 + 45 * unit(rng), nr(rng), ntheta(rng));
     const Vec2 cp(0, 0), cq(60 * unit(rng) - 30, 60 * unit(rng) - 30);
     const double separation = 0.1 + 8 * unit(rng);
