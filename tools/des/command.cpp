@@ -216,4 +216,11 @@ double peak_rss_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+void print_stats_line(nlohmann::json stats, const Stopwatch& clock, const char* stage, double stage_ms) {
+  if (stage) stats[stage] = stage_ms;
+  stats["time_ms"] = clock.elapsed_ms();
+  stats["peak_rss_mib"] = peak_rss_mib();
+  std::cout << stats.dump() << '\n';
+}
+
 }  // namespace des::cli

@@ -141,4 +141,10 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// Prints a library report's --stats line with what only the process knows: the time of
+/// its main stage (`stage`, e.g. "synthesis_ms", when given), its whole time (time_ms)
+/// and its peak memory (peak_rss_mib).
+void print_stats_line(nlohmann::json stats, const Stopwatch& clock, const char* stage = nullptr,
+                      double stage_ms = 0);
+
 }  // namespace des::cli

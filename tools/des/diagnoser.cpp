@@ -47,11 +47,7 @@ int run_diagnoser(const DiagnoserArgs& args) {
       write_file_atomically(args.report, [&](std::ostream& out) { out << report.dump(1) << '\n'; });
   }
   if (args.stats) {
-    nlohmann::json stats = stats_json(result);
-    stats["diagnoser_ms"] = diagnoser_ms;
-    stats["time_ms"] = clock.elapsed_ms();
-    stats["peak_rss_mib"] = peak_rss_mib();
-    std::cout << stats.dump() << '\n';
+    print_stats_line(stats_json(result), clock, "diagnoser_ms", diagnoser_ms);
   }
   return kSuccess;
 }

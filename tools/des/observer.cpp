@@ -33,12 +33,10 @@ int run_observer(const ObserverArgs& args) {
   request.max_states = args.max_states;
   const ObserverExtension extension = extend_to_observer(request);
   if (!args.output.empty()) write_result(args.output, extension.projection, {}, args.format);
-  nlohmann::json line = to_json(extension);
-  if (args.stats) {
-    line["time_ms"] = clock.elapsed_ms();
-    line["peak_rss_mib"] = peak_rss_mib();
-  }
-  std::cout << line.dump() << '\n';
+  if (args.stats)
+    print_stats_line(to_json(extension), clock);
+  else
+    std::cout << to_json(extension).dump() << '\n';
   return kSuccess;
 }
 

@@ -30,11 +30,7 @@ int run_reduce(const ReduceArgs& args) {
   const double reduction_ms = clock.elapsed_ms();
   if (!args.output.empty()) write_result(args.output, result.supervisor, {}, args.format);
   if (args.stats) {
-    nlohmann::json stats = to_json(result);
-    stats["reduction_ms"] = reduction_ms;
-    stats["time_ms"] = clock.elapsed_ms();
-    stats["peak_rss_mib"] = peak_rss_mib();
-    std::cout << stats.dump() << '\n';
+    print_stats_line(to_json(result), clock, "reduction_ms", reduction_ms);
   } else if (args.output.empty()) {
     write_result(kStdio, result.supervisor, {}, args.format);
   }

@@ -94,14 +94,6 @@ SynthesisRequest synthesis_request(const SynthArgs& args, const SynthesisProblem
   return request;
 }
 
-// Prints --stats: the library's statistics with this process's times and memory.
-void print_stats(nlohmann::json stats, double synthesis_ms, const Stopwatch& clock) {
-  stats["synthesis_ms"] = synthesis_ms;
-  stats["time_ms"] = clock.elapsed_ms();
-  stats["peak_rss_mib"] = peak_rss_mib();
-  std::cout << stats.dump() << '\n';
-}
-
 void say_engine_note(const std::string& command, const std::string& note) {
   if (!note.empty()) std::cerr << "des: " << command << ": " << note << '\n';
 }
@@ -138,7 +130,7 @@ int run_modular(const SynthArgs& args, const SynthesisProblem& problem, const St
                  {"nonconflict", verdict_name}});  // adds "files"
 
   const nlohmann::json stats = to_json(result, request);
-  if (args.stats) print_stats(stats, synthesis_ms, clock);
+  if (args.stats) print_stats_line(stats, clock, "synthesis_ms", synthesis_ms);
   if (verdict.verdict == ConflictVerdict::unknown) {
     std::cerr << "des: stopped: the nonconflict of the local supervisors is undecided: "
               << verdict.detail.explanation << '\n';
@@ -194,7 +186,7 @@ int run_synth(const SynthArgs& args) {
     write_file_atomically(args.guards_dot,
                           [&](std::ostream& out) { write_supervisor_guards_dot(out, result); });
   if (args.stats)
-    print_stats(std::move(stats), synthesis_ms, clock);
+    print_stats_line(std::move(stats), clock, "synthesis_ms", synthesis_ms);
   else if (args.output.empty() && supervisor)
     write_result(kStdio, *supervisor, {}, args.format);
   return kSuccess;
